@@ -4,6 +4,7 @@ duration_s: 4.0
 sensors:
   imu: {preset: mpu6050}
 estimator:
+  initial_gyro_bias_stddev: 0.35  # MPU-6050 zero-rate offset ±20 °/s
   accel_noise_density: 0.003923
   gyro_noise_density: 8.727e-5
 pushes:

@@ -12,6 +12,7 @@ set(OWCOMM_SIM_SOURCES
   src/ground_truth.cpp
   src/push.cpp
   src/fkm.cpp
+  src/base_attitude.cpp
   src/controller.cpp
   src/harness.cpp
 )

@@ -63,6 +63,7 @@ std::string ComEstimatorConfig::validate() const {
            positive("kinematic_orientation_stddev", kinematic_orientation_stddev),
            positive("imu_orientation_stddev", imu_orientation_stddev),
            positive("angular_accel_cutoff_hz", angular_accel_cutoff_hz),
+           nonNegative("relative_motion_cutoff_hz", relative_motion_cutoff_hz),
            positive("kinematics_only_accel_density", kinematics_only_accel_density),
            positive("nominal_com_height", nominal_com_height),
            positive("gravity", gravity),
@@ -183,6 +184,9 @@ bool ComEstimator::initialize(const ComInput& in, const Eigen::Quaterniond* q_im
   last_omega_W_ = R * last_gyro_;
   omega_dot_W_.setZero();
   last_velocity_ = v;
+  last_r_ = in.W_r_IM;
+  rel_v1_.setZero();
+  rel_v2_.setZero();
   last_stamp_ = in.stamp;
   rejections_ = 0;
   initialized_ = true;
@@ -308,6 +312,20 @@ UpdateStatus ComEstimator::update(const ComInput& in) noexcept {
     Eigen::Vector3d r = in.W_r_IM;
     if (!r.allFinite()) r = -(W_R_I * model_->I_R_M()) * c.M_p_I;
     if (c.lever_arm_terms) lever_acc = omega_dot_W_.cross(r) + omega_W.cross(omega_W.cross(r));
+    // the CoM's motion relative to the IMU from the kinematics (2ω×ṙ_B + r̈_B in W): the lever
+    // arm's rate minus its rigid part, low-passed (encoder quantization makes the raw rate
+    // impulsive), differentiated by the filter's input
+    if (c.relative_motion_cutoff_hz > 0.0 && in.W_r_IM.allFinite()) {
+      if (last_r_.allFinite()) {
+        const Eigen::Vector3d v_rel = (in.W_r_IM - last_r_) / dt - omega_W.cross(in.W_r_IM);
+        const double beta = dt / (dt + 1.0 / (2.0 * kPi * c.relative_motion_cutoff_hz));
+        const Eigen::Vector3d before = rel_v2_;
+        rel_v1_ += beta * (v_rel - rel_v1_);
+        rel_v2_ += beta * (rel_v1_ - rel_v2_);
+        lever_acc += (rel_v2_ - before) / dt;
+      }
+      last_r_ = in.W_r_IM;
+    }
     // a = W_R_I f + g + ω̇×r + ω×(ω×r); the bias term −b is in F
     a_in = W_R_I * f + Eigen::Vector3d(0.0, 0.0, -c.gravity) + lever_acc;
     const double q_a = c.accel_noise_density * c.accel_noise_density +

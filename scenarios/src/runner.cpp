@@ -191,9 +191,17 @@ ow::sim::HarnessConfig toHarnessConfig(const ScenarioSpec& spec, const fs::path&
   // robot side: estimator, FKM, model (with its mass errors)
   c.comm.estimator = toEstimatorConfig(spec);
   c.comm.commanded_uses_imu = spec.estimator.commanded_uses_imu;
-  c.real_base_orientation = spec.fkm.base_orientation == BaseOrientation::kImu
-                                ? ow::sim::BaseOrientationSource::kGiven
-                                : ow::sim::BaseOrientationSource::kStanceFoot;
+  switch (spec.fkm.base_orientation) {
+    case BaseOrientation::kImu:
+      c.real_base_orientation = ow::sim::BaseOrientationSource::kGiven;
+      break;
+    case BaseOrientation::kStanceFoot:
+      c.real_base_orientation = ow::sim::BaseOrientationSource::kStanceFoot;
+      break;
+    case BaseOrientation::kFused:
+      c.real_base_orientation = ow::sim::BaseOrientationSource::kFused;
+      break;
+  }
   const std::shared_ptr<const ow::RobotModel> exact = robotModelOf(mjcf);
   const std::shared_ptr<const ow::RobotModel> perturbed = mismatchedModel(spec, *exact);
   c.robot_model = perturbed ? perturbed : exact;

@@ -532,6 +532,7 @@ void readEstimator(Reader& r, const Node& node, const std::string& path, Estimat
        {&c.kinematic_orientation_stddev, Range::openClosed(0.0, 3.2)}},
       {"imu_orientation_stddev", {&c.imu_orientation_stddev, Range::openClosed(0.0, 3.2)}},
       {"angular_accel_cutoff_hz", {&c.angular_accel_cutoff_hz, Range::openClosed(0.0, 1e4)}},
+      {"relative_motion_cutoff_hz", {&c.relative_motion_cutoff_hz, Range::closed(0.0, 1e4)}},
       {"kinematics_only_accel_density",
        {&c.kinematics_only_accel_density, Range::openClosed(0.0, 1e3)}},
       {"nominal_com_height", {&c.nominal_com_height, Range::openClosed(0.0, 10.0)}},
@@ -701,7 +702,7 @@ ScenarioSpec readScenario(Reader& r, const Node& root, const std::string& defaul
                 r.forEach(v, p, {"base_orientation"},
                           [&](const std::string&, const Node& w, const std::string& q) {
                             s.fkm.base_orientation = static_cast<BaseOrientation>(
-                                r.choice(w, q, {"stance_foot", "imu"}));
+                                r.choice(w, q, {"stance_foot", "imu", "fused"}));
                           });
               } else if (k == "model_mismatch") {
                 readMismatch(r, v, p, s.model_mismatch, has_mismatch_seed);

@@ -67,7 +67,15 @@ const char* toString(ExpectOp op) {
 }
 
 const char* toString(BaseOrientation source) {
-  return source == BaseOrientation::kImu ? "imu" : "stance_foot";
+  switch (source) {
+    case BaseOrientation::kImu:
+      return "imu";
+    case BaseOrientation::kFused:
+      return "fused";
+    case BaseOrientation::kStanceFoot:
+      break;
+  }
+  return "stance_foot";
 }
 
 }  // namespace ow::scenarios

@@ -89,12 +89,16 @@ const FkmOutput& Fkm::update(const Eigen::Ref<const Eigen::VectorXd>& q,
   const double wl = w_sum > 0.0 ? weights[0] / w_sum : 0.5;
   const double wr = 1.0 - wl;
   const std::array<double, 2> w = {wl, wr};
+  // the heavier stance foot's orientation through the leg joints (exact while it is flat)
+  const int stance = wl >= wr ? 0 : 1;
+  const Foot& sf = feet_[static_cast<std::size_t>(stance)];
+  out_.stance_foot = stance;
+  out_.W_R_B_stance = sf.W_R * data_.W_R_L[static_cast<std::size_t>(sf.link)].transpose();
   Eigen::Matrix3d R = W_R_B_given;
   Eigen::Vector3d omega = W_omega_given;
   if (source == BaseOrientationSource::kStanceFoot) {
-    const Foot& f = wl >= wr ? feet_[0] : feet_[1];
-    R = f.W_R * data_.W_R_L[static_cast<std::size_t>(f.link)].transpose();
-    omega = -(R * f.B_omega_rel);  // the stance foot does not rotate
+    R = out_.W_R_B_stance;
+    omega = -(R * sf.B_omega_rel);  // the stance foot does not rotate
   }
 
   // anchoring: base position, CoM and CoM velocity averaged over the stance feet

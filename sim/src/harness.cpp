@@ -8,6 +8,28 @@ namespace ow::sim {
 
 namespace {
 
+// Sole rectangle of geom `sole` in the frame of site `sensor` (both on the foot body, axes
+// aligned with it) and the sensor's height above the sole's bottom face.
+SoleGeometry soleGeometry(const mjModel* m, const char* sole, const char* sensor,
+                          const std::string& path) {
+  const int g = mj_name2id(m, mjOBJ_GEOM, sole);
+  const int s = mj_name2id(m, mjOBJ_SITE, sensor);
+  if (g < 0 || s < 0 || m->geom_type[g] != mjGEOM_BOX || m->geom_bodyid[g] != m->site_bodyid[s]) {
+    throw std::invalid_argument(path + ": expected a box geom '" + sole + "' and a site '" +
+                                sensor + "' on the same foot body");
+  }
+  const mjtNum* gp = m->geom_pos + 3 * g;
+  const mjtNum* gs = m->geom_size + 3 * g;
+  const mjtNum* sp = m->site_pos + 3 * s;
+  SoleGeometry out;
+  out.x_min = gp[0] - gs[0] - sp[0];
+  out.x_max = gp[0] + gs[0] - sp[0];
+  out.y_min = gp[1] - gs[1] - sp[1];
+  out.y_max = gp[1] + gs[1] - sp[1];
+  out.sensor_height = sp[2] - (gp[2] - gs[2]);
+  return out;
+}
+
 int sensorAdr(const World& w, const char* name) {
   return w.sensorAddress(name);
 }
@@ -108,6 +130,16 @@ Harness::Harness(const HarnessConfig& config)
   fkm_cmd_->setFootAnchors(pos(lf), rot(lf), pos(rf), rot(rf));
 
   comm_ = std::make_unique<ow::ComModule>(config_.comm);
+
+  // fused base attitude: the gyro's datasheet figures the CoMM uses too, the IMU mounting, and
+  // the sole's rectangle in its F/T sensor frame (both feet alike)
+  BaseAttitudeConfig bac = config_.base_attitude;
+  bac.gyro_noise_density = config_.comm.estimator.gyro_noise_density;
+  bac.gyro_bias_random_walk = config_.comm.estimator.gyro_bias_random_walk;
+  bac.initial_gyro_bias_stddev = config_.comm.estimator.initial_gyro_bias_stddev;
+  attitude_ = std::make_unique<BaseAttitudeFilter>(
+      bac, config_.comm.estimator.M_q_I.toEigen().normalized().toRotationMatrix());
+  sole_ = soleGeometry(m, "l_sole", "l_ankle_ft", config.model_path);
 
   ControllerConfig cc = config_.controller;
   cc.dcm_time_constant = b_;
@@ -214,8 +246,41 @@ const StepRecord& Harness::step() {
         W_R_I * config_.comm.estimator.M_q_I.toEigen().normalized().toRotationMatrix().transpose();
     last_W_omega_ = W_R_I * imu.I_omega;
   }
-  const FkmOutput& real = fkm_real_->update(enc.q, enc.dq, weight, config_.real_base_orientation,
-                                            last_W_R_B_, last_W_omega_);
+  // fused base attitude (kFused): gyro-propagated, corrected below by the flat stance foot
+  const bool fused = config_.real_base_orientation == BaseOrientationSource::kFused;
+  if (fused) {
+    if (!attitude_->initialized()) {
+      // before the first FKM pass, anchor the attitude with the stance foot: run it once
+      fkm_real_->update(enc.q, enc.dq, weight, BaseOrientationSource::kStanceFoot);
+      attitude_->reset(fkm_real_->output().W_R_B_stance);
+    } else {
+      attitude_->predict(imu_dropout ? Eigen::Vector3d::Constant(std::nan("")) : imu.I_omega, dt);
+    }
+  }
+  const FkmOutput& real =
+      fused ? fkm_real_->update(enc.q, enc.dq, weight, BaseOrientationSource::kGiven,
+                                attitude_->baseOrientation(), attitude_->baseAngularVelocity())
+            : fkm_real_->update(enc.q, enc.dq, weight, config_.real_base_orientation, last_W_R_B_,
+                                last_W_omega_);
+  if (fused) {
+    // the stance foot's orientation is used while that foot carries weight and its CoP is away
+    // from the sole's edges (it cannot roll yet); the IMU attitude whenever it is there
+    const int sfoot = real.stance_foot;
+    const ForceTorqueReading& ft_s = sfoot == 0 ? ft_l : ft_r;
+    Eigen::Vector2d cop;
+    const bool flat =
+        weight[static_cast<std::size_t>(sfoot)] > 0.0 &&
+        footCop(ft_s.S_wrench, sole_.sensor_height, config_.stance_load_threshold, cop) &&
+        copMargin(sole_, cop) >= config_.base_attitude.cop_edge_margin;
+    Eigen::Quaterniond q_imu;
+    const Eigen::Quaterniond* q_imu_ptr = nullptr;
+    if (!imu_dropout) {
+      q_imu = imu.W_q_I.normalized();
+      q_imu_ptr = &q_imu;
+    }
+    attitude_->correct(q_imu_ptr, flat ? &real.W_R_B_stance : nullptr);
+    record_.stance_foot_flat = flat;
+  }
   record_.raw_com = real.W_T_M.topRightCorner<3, 1>();
   record_.raw_com_velocity = real.W_v_M.head<3>();
   record_.raw_dcm = record_.raw_com + b_ * record_.raw_com_velocity;

@@ -9,6 +9,7 @@ add_executable(owcomm-test-sim
   test_world.cpp
   test_controller.cpp
   test_harness.cpp
+  test_base_attitude.cpp
 )
 target_link_libraries(owcomm-test-sim PRIVATE ow::sim GTest::gtest_main ow::warnings)
 # the world/harness tests load the project humanoid (MJCF source, URDF generated at build time)

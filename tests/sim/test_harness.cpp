@@ -183,6 +183,7 @@ TEST(Fkm, AnchoredCoMEqualsMujocoWithExactInputs) {
   c.imu = imu_presets::ideal();
   c.encoders = encoder_presets::ideal();
   c.force_torque = ft_presets::ideal();
+  c.real_base_orientation = BaseOrientationSource::kGiven;  // the exact IMU attitude
   c.pushes = {Push::fromImpulse("pelvis", {15.0, 0.0, 0.0}, 0.2, 0.1)};
   Harness h(c);
   double worst_p = 0.0, worst_v = 0.0;

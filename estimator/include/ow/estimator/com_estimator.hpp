@@ -144,6 +144,10 @@ class ComEstimator {
   Eigen::Vector3d last_omega_W_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d omega_dot_W_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d last_velocity_ = Eigen::Vector3d::Zero();
+  // relative motion of the CoM w.r.t. the IMU: last lever arm, two-pole filtered ṙ − ω×r
+  Eigen::Vector3d last_r_ = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  Eigen::Vector3d rel_v1_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d rel_v2_ = Eigen::Vector3d::Zero();
 };
 
 }  // namespace ow

@@ -39,7 +39,7 @@ struct ComEstimatorConfig {
   /// CoM acceleration the rigid-body IMU model does not explain (limbs moving relative to the
   /// pelvis: 2ω×ṙ + r̈, and the residual of the lever-arm terms), as a white-noise density
   /// (m/s²/√Hz). Covered by process noise, not modelled (see com_estimator.cpp).
-  double unmodeled_accel_density = 0.05;
+  double unmodeled_accel_density = 0.02;
   /// standard deviation of the initial accelerometer bias (m/s²); BMI088 zero-g offset ±20 mg
   double initial_accel_bias_stddev = 0.2;
   /// standard deviation of the initial gyro bias (rad/s); BMI088 zero-rate offset ±1 °/s
@@ -63,6 +63,10 @@ struct ComEstimatorConfig {
   Eigen::Vector3d M_p_I = Eigen::Vector3d::Zero();
   /// add the rigid-body lever-arm terms ω̇×r + ω×(ω×r) to the IMU acceleration
   bool lever_arm_terms = true;
+  /// cut-off (Hz) of the two-pole low-pass on the CoM's motion relative to the IMU (the
+  /// non-rigid part of the differentiated lever arm, ṙ − ω×r, when the input carries W_r_IM);
+  /// its derivative is added to the IMU acceleration. 0 = not modelled (process noise only)
+  double relative_motion_cutoff_hz = 20.0;
   /// cut-off (Hz) of the first-order low-pass on the differentiated angular velocity (ω̇)
   double angular_accel_cutoff_hz = 15.0;
   /// use the IMU (false: kinematics only, constant-velocity model, e.g. the commanded robot)

@@ -178,13 +178,14 @@ struct EstimatorSpec {
 
 /// Where the real robot's forward kinematics takes the base orientation from.
 enum class BaseOrientation {
-  kStanceFoot,  ///< leg odometry: the heavier stance foot flat where it started (default)
+  kStanceFoot,  ///< leg odometry: the heavier stance foot flat where it started
   kImu,         ///< the IMU's attitude, as OpenWalker's FKM does
+  kFused,       ///< gyro + the stance foot while its CoP is off the sole's edges (default)
 };
 
 /// Robot-side forward kinematics settings.
 struct FkmSpec {
-  BaseOrientation base_orientation = BaseOrientation::kStanceFoot;
+  BaseOrientation base_orientation = BaseOrientation::kFused;
 };
 
 /// What the robot-side model (the estimator's kinematics) gets wrong; the world is unchanged.

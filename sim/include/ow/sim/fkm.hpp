@@ -37,6 +37,9 @@ struct FkmConfig {
 enum class BaseOrientationSource {
   kGiven,       ///< W_R_B and ω_B are inputs (real robot: from the IMU)
   kStanceFoot,  ///< from the heavier stance foot's anchored orientation and the joints (commanded)
+  /// the Harness's BaseAttitudeFilter: gyro, corrected by the stance foot while it is flat and
+  /// weakly by the IMU attitude; the FKM takes it like kGiven
+  kFused,
 };
 
 /// FKM result, all in W.
@@ -51,6 +54,10 @@ struct FkmOutput {
   Eigen::Vector3d W_p_I = Eigen::Vector3d::Zero();
   /// lever arm W_r_IM = W_c − W_p_I (m)
   Eigen::Vector3d W_r_IM = Eigen::Vector3d::Zero();
+  /// base orientation the heavier stance foot gives through the leg joints (whatever the source
+  /// used), and which foot that is (0 left, 1 right)
+  Eigen::Matrix3d W_R_B_stance = Eigen::Matrix3d::Identity();
+  int stance_foot = 0;
   /// covariance of [W_c; W_ċ] from the encoder noise through the relative CoM Jacobian; NaN when
   /// the config gives no variances
   Eigen::Matrix<double, 6, 6> covariance =

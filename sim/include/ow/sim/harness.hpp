@@ -19,6 +19,7 @@
 
 #include "ow/estimator/com_module.hpp"
 #include "ow/estimator/kinematics/kinematics.hpp"
+#include "ow/sim/base_attitude.hpp"
 #include "ow/sim/controller.hpp"
 #include "ow/sim/fkm.hpp"
 #include "ow/sim/ground_truth.hpp"
@@ -77,7 +78,9 @@ struct HarnessConfig {
   /// error tilts the anchored CoM by ~0.87 m per rad), kStanceFoot = leg odometry from the
   /// heavier stance foot, assumed flat where it started (exact to encoder precision while the
   /// feet stay flat, i.e. under the ankle strategy)
-  BaseOrientationSource real_base_orientation = BaseOrientationSource::kGiven;
+  BaseOrientationSource real_base_orientation = BaseOrientationSource::kFused;
+  /// settings of the fused base attitude (real_base_orientation = kFused)
+  BaseAttitudeConfig base_attitude;
   /// sensor faults of the real robot
   std::vector<SensorFault> faults;
   /// the robot-side model; when set it replaces loading urdf_path (e.g. with perturbed masses)
@@ -129,6 +132,9 @@ struct StepRecord {
   Eigen::Vector2d cop_clamped = Eigen::Vector2d::Zero();
   /// total push force applied during this tick (N, W)
   Eigen::Vector3d push_force = Eigen::Vector3d::Zero();
+  /// kFused: the stance foot's orientation corrected the base attitude this tick (foot loaded,
+  /// its CoP away from the sole's edges)
+  bool stance_foot_flat = false;
   /// true once the robot has fallen (pelvis too low or too tilted)
   bool fell = false;
 };
@@ -194,6 +200,8 @@ class Harness {
   ForceTorqueModel ft_left_, ft_right_;
   ow::RobotModel robot_;
   std::unique_ptr<Fkm> fkm_real_, fkm_cmd_;
+  std::unique_ptr<BaseAttitudeFilter> attitude_;
+  SoleGeometry sole_;
   std::unique_ptr<ow::ComModule> comm_;
   std::unique_ptr<BalanceController> controller_;
   Eigen::VectorXd q_true_, q_cmd_, q_cmd_prev_, dq_cmd_;

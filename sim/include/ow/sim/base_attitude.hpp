@@ -1,0 +1,93 @@
+// Robot-side base attitude for the FKM anchoring: the pelvis orientation W_R_B from the gyro,
+// corrected by the stance foot's kinematic orientation while that foot is flat on the ground and,
+// weakly, by the IMU's own attitude output.
+//
+// Why: anchoring the CoM at a stance foot needs the base orientation. Taken from the IMU attitude
+// (OpenWalker's way) its ≈ 0.5° error tilts the anchored CoM by ≈ 8 mm; taken from the stance foot
+// through the leg joints it is exact to encoder precision, but only while the foot is flat — when
+// a push rolls the foot onto an edge the foot's tilt goes straight into the CoM (cm). A foot can
+// only roll about an edge once its centre of pressure (CoP) has reached it, and the ankle F/T
+// sensor measures that CoP. So: the foot's orientation is used while its CoP is at least
+// `cop_edge_margin` inside the sole, and gyro integration (bias estimated while the foot was
+// flat) carries the orientation across the roll. Each measurement also passes a χ² gate.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "ow/estimator/orientation_filter.hpp"
+
+namespace ow::sim {
+
+/// Noise settings of BaseAttitudeFilter (rad, rad/s, per axis).
+struct BaseAttitudeConfig {
+  /// gyro white-noise density (rad/s/√Hz) and bias random walk (rad/s²/√Hz), from the IMU preset
+  double gyro_noise_density = 0.014 * 3.14159265358979323846 / 180.0;
+  double gyro_bias_random_walk = 1e-5;
+  /// standard deviation of the initial gyro bias (rad/s)
+  double initial_gyro_bias_stddev = 0.02;
+  /// the IMU attitude output taken as white noise of this standard deviation (rad). Its real
+  /// error is a slowly varying offset (≈ 0.5°, τ ≈ 10 s for the BMI088 preset), so it is given a
+  /// deliberately large value: it only keeps the orientation from drifting when no foot is flat
+  double imu_orientation_stddev = 0.05;
+  /// standard deviation of the stance foot's kinematic base orientation (rad): encoder
+  /// quantization through the leg chain (≈ √3 · LSB/√12 for a 3-joint pitch chain)
+  double kinematic_orientation_stddev = 1e-3;
+  /// probability of the χ² gate on each orientation measurement
+  double gate_probability = 0.9999;
+  /// a foot counts as flat while its CoP is at least this far inside the sole (m)
+  double cop_edge_margin = 0.01;
+};
+
+/// Per-foot sole rectangle in the F/T sensor frame S (x forward, y left, z up), and the sensor's
+/// height above the sole (m): what turns an ankle wrench into a CoP.
+struct SoleGeometry {
+  double x_min = -0.09, x_max = 0.13, y_min = -0.06, y_max = 0.06;
+  double sensor_height = 0.04;
+};
+
+/// CoP (x, y) in the sensor frame S of a foot from the wrench [f; τ] at the sensor (S frame,
+/// either sign convention: the CoP is a ratio) and the sensor height d above the sole:
+/// x = −(τ_y + d f_x)/f_z, y = (τ_x − d f_y)/f_z. Returns false if |f_z| is below min_normal_force.
+bool footCop(const Eigen::Matrix<double, 6, 1>& S_wrench, double sensor_height,
+             double min_normal_force, Eigen::Vector2d& S_cop) noexcept;
+
+/// Distance (m) of `S_cop` inside the sole rectangle (negative outside).
+double copMargin(const SoleGeometry& sole, const Eigen::Vector2d& S_cop) noexcept;
+
+/// Gyro-propagated base attitude corrected by a flat stance foot and the IMU attitude. Works on
+/// the IMU frame I (W_R_I) like the CoMM's orientation filter; B_R_I is the IMU mounting in the
+/// base. No allocation; every method is noexcept.
+class BaseAttitudeFilter {
+ public:
+  BaseAttitudeFilter(const BaseAttitudeConfig& config, const Eigen::Matrix3d& B_R_I) noexcept;
+
+  /// Starts from base orientation W_R_B (e.g. the stance foot's at t = 0).
+  void reset(const Eigen::Matrix3d& W_R_B) noexcept;
+  bool initialized() const noexcept { return initialized_; }
+
+  /// Propagates with the gyro I_ω (rad/s, in I) over dt (s).
+  void predict(const Eigen::Vector3d& I_omega, double dt) noexcept;
+
+  /// Corrects with the IMU attitude W_q_I (null: none this tick) and the stance foot's kinematic
+  /// base orientation W_R_B (null: no foot flat). Returns what was used.
+  ow::OrientationCorrection correct(const Eigen::Quaterniond* imu_W_q_I,
+                                    const Eigen::Matrix3d* kinematic_W_R_B) noexcept;
+
+  /// estimated base orientation W_R_B and bias-corrected base angular velocity in W (rad/s) for
+  /// the last gyro sample
+  Eigen::Matrix3d baseOrientation() const noexcept;
+  Eigen::Vector3d baseAngularVelocity() const noexcept;
+  /// estimated gyro bias (rad/s, in I) and orientation standard deviation (rad)
+  const Eigen::Vector3d& gyroBias() const noexcept { return filter_.gyroBias(); }
+  double orientationStddev() const noexcept;
+
+ private:
+  BaseAttitudeConfig config_;
+  Eigen::Matrix3d B_R_I_;
+  ow::OrientationFilter filter_;
+  Eigen::Vector3d last_gyro_ = Eigen::Vector3d::Zero();
+  bool initialized_ = false;
+};
+
+}  // namespace ow::sim

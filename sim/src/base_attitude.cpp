@@ -1,0 +1,72 @@
+#include "ow/sim/base_attitude.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "ow/estimator/chi_squared.hpp"
+
+namespace ow::sim {
+
+bool footCop(const Eigen::Matrix<double, 6, 1>& S_wrench, double sensor_height,
+             double min_normal_force, Eigen::Vector2d& S_cop) noexcept {
+  const double fx = S_wrench[0], fy = S_wrench[1], fz = S_wrench[2];
+  const double tx = S_wrench[3], ty = S_wrench[4];
+  if (!(std::abs(fz) >= min_normal_force)) return false;
+  // foot at rest and light: the sensor wrench balances the ground force at the CoP p, so the
+  // moment about the sensor is (p − s) × f with p − s = (x, y, −d)
+  S_cop.x() = -(ty + sensor_height * fx) / fz;
+  S_cop.y() = (tx - sensor_height * fy) / fz;
+  return S_cop.allFinite();
+}
+
+double copMargin(const SoleGeometry& sole, const Eigen::Vector2d& p) noexcept {
+  return std::min({p.x() - sole.x_min, sole.x_max - p.x(), p.y() - sole.y_min, sole.y_max - p.y()});
+}
+
+BaseAttitudeFilter::BaseAttitudeFilter(const BaseAttitudeConfig& config,
+                                       const Eigen::Matrix3d& B_R_I) noexcept
+    : config_(config), B_R_I_(B_R_I) {
+  ow::OrientationNoise noise;
+  noise.gyro_noise_density = config.gyro_noise_density;
+  noise.gyro_bias_random_walk = config.gyro_bias_random_walk;
+  noise.initial_gyro_bias_stddev = config.initial_gyro_bias_stddev;
+  noise.imu_orientation_stddev = config.imu_orientation_stddev;
+  noise.kinematic_orientation_stddev = config.kinematic_orientation_stddev;
+  filter_.configure(noise, ow::chiSquaredQuantile(config.gate_probability, 3));
+}
+
+void BaseAttitudeFilter::reset(const Eigen::Matrix3d& W_R_B) noexcept {
+  filter_.reset(Eigen::Quaterniond(W_R_B * B_R_I_).normalized(),
+                config_.kinematic_orientation_stddev);
+  initialized_ = true;
+}
+
+void BaseAttitudeFilter::predict(const Eigen::Vector3d& I_omega, double dt) noexcept {
+  if (I_omega.allFinite()) last_gyro_ = I_omega;
+  filter_.predict(last_gyro_, dt);
+}
+
+ow::OrientationCorrection BaseAttitudeFilter::correct(
+    const Eigen::Quaterniond* imu_W_q_I, const Eigen::Matrix3d* kinematic_W_R_B) noexcept {
+  Eigen::Quaterniond q_kin;
+  const Eigen::Quaterniond* kin = nullptr;
+  if (kinematic_W_R_B != nullptr) {
+    q_kin = Eigen::Quaterniond(*kinematic_W_R_B * B_R_I_).normalized();
+    kin = &q_kin;
+  }
+  return filter_.correct(imu_W_q_I, kin);
+}
+
+Eigen::Matrix3d BaseAttitudeFilter::baseOrientation() const noexcept {
+  return filter_.orientation().toRotationMatrix() * B_R_I_.transpose();
+}
+
+Eigen::Vector3d BaseAttitudeFilter::baseAngularVelocity() const noexcept {
+  return filter_.orientation() * (last_gyro_ - filter_.gyroBias());
+}
+
+double BaseAttitudeFilter::orientationStddev() const noexcept {
+  return std::sqrt(std::max(filter_.orientationVariance(), 0.0));
+}
+
+}  // namespace ow::sim

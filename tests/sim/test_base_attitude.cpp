@@ -1,0 +1,143 @@
+// The fused base attitude (gyro + flat stance foot + IMU attitude) and the F/T centre of pressure
+// it relies on, both against MuJoCo: the F/T CoP against the CoP of MuJoCo's contact forces, and
+// the anchored CoM with the fused attitude against MuJoCo's CoM, compared with the two plain
+// sources (the IMU attitude and the stance foot) on the same pushes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "ow/sim/base_attitude.hpp"
+#include "ow/sim/harness.hpp"
+
+namespace ow::sim {
+namespace {
+
+HarnessConfig config() {
+  return defaultHarnessConfig(OWCOMM_HUMANOID_MJCF, OWCOMM_HUMANOID_URDF);
+}
+
+TEST(FootCop, ClosedFormOfAWrench) {
+  // a 600 N load at (0.03, −0.02) in S on a sole 0.04 m below the sensor, plus a 20 N shear in x:
+  // the wrench the leg exerts on a light foot is f = −F_ground, τ = (p − s) × f
+  const Eigen::Vector3d F_ground(20.0, 0.0, 600.0), p(0.03, -0.02, -0.04);
+  const Eigen::Vector3d f = -F_ground, tau = p.cross(f);
+  Eigen::Matrix<double, 6, 1> w;
+  w << f, tau;
+  Eigen::Vector2d cop;
+  ASSERT_TRUE(footCop(w, 0.04, 30.0, cop));
+  EXPECT_NEAR(cop.x(), 0.03, 1e-12);
+  EXPECT_NEAR(cop.y(), -0.02, 1e-12);
+  // the opposite sign convention gives the same CoP; too light a load gives none
+  ASSERT_TRUE(footCop(-w, 0.04, 30.0, cop));
+  EXPECT_NEAR(cop.x(), 0.03, 1e-12);
+  EXPECT_FALSE(footCop(w * 0.01, 0.04, 30.0, cop));
+  SoleGeometry sole;  // x ∈ [−0.09, 0.13], y ∈ [−0.06, 0.06]
+  EXPECT_NEAR(copMargin(sole, Eigen::Vector2d(0.03, -0.02)), 0.04, 1e-12);
+  EXPECT_NEAR(copMargin(sole, Eigen::Vector2d(0.125, 0.0)), 0.005, 1e-12);
+  EXPECT_LT(copMargin(sole, Eigen::Vector2d(0.0, 0.07)), 0.0);
+}
+
+TEST(FootCop, FromAnkleSensorsMatchesMujocoContactCop) {
+  // MuJoCo's own ankle force/torque sensors (noise-free) through footCop, combined over both
+  // feet, against the ground-truth CoP from the contact forces; standing and through a push
+  HarnessConfig c = config();
+  c.duration = 2.0;
+  c.pushes = {Push::fromImpulse("pelvis", {0.0, 15.0, 0.0}, 0.5, 0.1)};
+  Harness h(c);
+  const mjModel* m = h.world().model();
+  const char* force[2] = {"l_ankle_force", "r_ankle_force"};
+  const char* torque[2] = {"l_ankle_torque", "r_ankle_torque"};
+  const char* site[2] = {"l_ankle_ft", "r_ankle_ft"};
+  double worst = 0.0, worst_standing = 0.0, sum = 0.0;
+  int n = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const StepRecord& r = h.step();
+    if (k < 100) continue;
+    const mjData* d = h.world().data();
+    Eigen::Vector3d num = Eigen::Vector3d::Zero();
+    double fz_sum = 0.0;
+    for (int i = 0; i < 2; ++i) {
+      const int fa = m->sensor_adr[mj_name2id(m, mjOBJ_SENSOR, force[i])];
+      const int ta = m->sensor_adr[mj_name2id(m, mjOBJ_SENSOR, torque[i])];
+      const int s = mj_name2id(m, mjOBJ_SITE, site[i]);
+      Eigen::Matrix<double, 6, 1> w;
+      w << Eigen::Map<const Eigen::Vector3d>(d->sensordata + fa),
+          Eigen::Map<const Eigen::Vector3d>(d->sensordata + ta);
+      Eigen::Vector2d cop;
+      if (!footCop(w, 0.04, 30.0, cop)) continue;
+      const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> R(d->site_xmat + 9 * s);
+      const Eigen::Vector3d W_cop = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * s) +
+                                    R * Eigen::Vector3d(cop.x(), cop.y(), -0.04);
+      num += std::abs(w[2]) * W_cop;
+      fz_sum += std::abs(w[2]);
+    }
+    ASSERT_GT(fz_sum, 0.0);
+    const double e = (num / fz_sum - r.truth.cop).head<2>().norm();
+    if (r.t < 0.45) worst_standing = std::max(worst_standing, e);
+    worst = std::max(worst, e);
+    sum += e * e;
+    ++n;
+  }
+  const double rms = std::sqrt(sum / n);
+  std::printf("F/T CoP vs contact CoP: standing worst %.2f mm, run RMS %.2f mm, worst %.2f mm\n",
+              1e3 * worst_standing, 1e3 * rms, 1e3 * worst);
+  // footCop neglects the 1.6 kg foot below the sensor (its weight at 2 cm from the sensor axis
+  // and its acceleration): ≈ 1 mm while standing, a few mm while the push rocks the robot and a
+  // foot is lightly loaded (measured 3.8 / 2.6 / 14.8 mm; a sign error in footCop gives
+  // centimetres); the attitude's edge margin (10 mm) is
+  // chosen with that in view
+  EXPECT_LT(worst_standing, 5e-3);
+  EXPECT_LT(rms, 4e-3);
+  EXPECT_LT(worst, 3e-2);
+}
+
+/// Horizontal RMS error (m) of the real FKM's anchored CoM against MuJoCo's over a 3 s run with a
+/// 0.1 s pelvis push of `impulse` at 1 s; `flat_share` gets the fraction of ticks the fused
+/// attitude used the stance foot.
+double anchoredComRms(BaseOrientationSource source, const Eigen::Vector3d& impulse,
+                      double* flat_share = nullptr) {
+  HarnessConfig c = config();
+  c.duration = 3.0;
+  c.real_base_orientation = source;
+  c.dcm_source = DcmSource::kTrue;  // the same closed loop for every source
+  c.pushes = {Push::fromImpulse("pelvis", impulse, 1.0, 0.1)};
+  Harness h(c);
+  double sum = 0.0;
+  int n = 0, flat = 0;
+  h.run([&](const StepRecord& r) {
+    if (r.t < 0.5) return;
+    sum += (r.raw_com - r.truth.com).head<2>().squaredNorm();
+    flat += r.stance_foot_flat ? 1 : 0;
+    ++n;
+  });
+  if (flat_share) *flat_share = static_cast<double>(flat) / n;
+  return std::sqrt(sum / n);
+}
+
+TEST(BaseAttitude, FusedAnchoringBeatsImuAttitudeAndStanceFootOnPushes) {
+  // default sensors (BMI088 attitude ±0.5°, 12-bit encoders): the fused attitude must give a
+  // better anchored CoM than either plain source on a push that rolls the feet (35 N s sideways)
+  // and on one that does not (15 N s forward)
+  for (const Eigen::Vector3d& J :
+       {Eigen::Vector3d(15.0, 0.0, 0.0), Eigen::Vector3d(0.0, 35.0, 0.0)}) {
+    double flat = 0.0;
+    const double fused = anchoredComRms(BaseOrientationSource::kFused, J, &flat);
+    const double imu = anchoredComRms(BaseOrientationSource::kGiven, J);
+    const double foot = anchoredComRms(BaseOrientationSource::kStanceFoot, J);
+    std::printf(
+        "push %s N s: anchored CoM RMS fused %.2f mm, IMU attitude %.2f mm, stance foot "
+        "%.2f mm; stance foot flat %.0f %% of ticks\n",
+        J.x() > 0 ? "15 forward" : "35 sideways", 1e3 * fused, 1e3 * imu, 1e3 * foot, 100.0 * flat);
+    EXPECT_LT(fused, imu) << J.transpose();
+    EXPECT_LT(fused, foot) << J.transpose();
+    // the roll detection fires on the sideways push, and most of the run the foot is flat
+    EXPECT_GT(flat, 0.5) << J.transpose();
+    if (J.y() > 0) {
+      EXPECT_LT(flat, 0.99) << J.transpose();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace ow::sim
