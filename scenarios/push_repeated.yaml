@@ -7,9 +7,9 @@ pushes:
   - {body: pelvis, start_s: 3.0, duration_s: 0.1, impulse_ns: [-15, 0, 0]}
   - {body: pelvis, start_s: 4.0, duration_s: 0.1, impulse_ns: [0, -15, 0]}
 expect:
-  dcm_est_rmse_m: {max: 0.0385}  # target 8 mm NOT met; measured 31.9 mm
-  dcm_est_to_raw_rmse_ratio: {max: 0.333}  # >= 3x better than raw; measured 0.236
-  dcm_est_to_lpf_rmse_ratio: {max: 2.85}  # target < 1 NOT met; measured 2.349
-  dcm_est_lag_s: {min: -0.025, max: 0.025}  # target |lag| <= 5 ms NOT met; measured 16.4 ms
-  lipm_dcm_jump_error_rel: {max: 0.15}  # target 0.10 NOT met (whole-body angular momentum, docs/scenarios.md); measured 0.108
+  dcm_est_rmse_m: {max: 0.008}  # issue target; measured 4.3 mm
+  dcm_est_to_raw_rmse_ratio: {max: 0.333}  # >= 3x better than raw; measured 0.059
+  dcm_est_to_lpf_rmse_ratio: {max: 1.0}  # beats the low-pass baseline; measured 0.708
+  dcm_est_lag_s: {min: -0.020, max: 0.020}  # target |lag| <= 5 ms NOT met; measured -12.7 ms
+  lipm_dcm_jump_error_rel: {max: 0.15}  # target 0.10 NOT met (whole-body angular momentum, docs/scenarios.md); measured 0.109
   fell: false

@@ -4,8 +4,8 @@ duration_s: 4.0
 pushes:
   - {body: pelvis, start_s: 1.0, duration_s: 0.1, impulse_ns: [0, -35, 0]}
 expect:
-  dcm_est_rmse_m: {max: 0.1345}  # target 8 mm NOT met; measured 112.0 mm
-  dcm_est_to_raw_rmse_ratio: {max: 0.67}  # 3x target NOT met; measured 0.555
-  dcm_est_to_lpf_rmse_ratio: {max: 3}  # target < 1 NOT met; measured 2.484
-  lipm_dcm_jump_error_rel: {max: 0.15}  # target 0.10 NOT met (whole-body angular momentum, docs/scenarios.md); measured 0.111
+  dcm_est_rmse_m: {max: 0.0184}  # target 8 mm NOT met; measured 15.3 mm
+  dcm_est_to_raw_rmse_ratio: {max: 0.333}  # >= 3x better than raw; measured 0.169
+  dcm_est_to_lpf_rmse_ratio: {max: 1.25}  # target < 1 NOT met; measured 1.037
+  lipm_dcm_jump_error_rel: {max: 0.15}  # target 0.10 NOT met (whole-body angular momentum, docs/scenarios.md); measured 0.112
   fell: false

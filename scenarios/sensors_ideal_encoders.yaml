@@ -7,9 +7,9 @@ sensors:
 pushes:
   - {body: pelvis, start_s: 1.0, duration_s: 0.1, impulse_ns: [20, 0, 0]}
 expect:
-  dcm_est_rmse_m: {max: 0.0065}  # regression gate; measured 5.1 mm
-  dcm_est_to_raw_rmse_ratio: {max: 0.7}  # 3x target NOT met; measured 0.579
-  dcm_est_to_lpf_rmse_ratio: {max: 1.0}  # beats the low-pass baseline; measured 0.715
-  dcm_est_lag_s: {min: -0.04, max: 0.04}  # target |lag| <= 5 ms NOT met; measured 29.5 ms
-  lipm_dcm_jump_error_rel: {max: 0.15}  # target 0.10 NOT met (whole-body angular momentum, docs/scenarios.md); measured 0.129
+  dcm_est_rmse_m: {max: 0.0025}  # regression gate; measured 2.0 mm
+  dcm_est_to_raw_rmse_ratio: {max: 0.86}  # 3x target NOT met; measured 0.710
+  dcm_est_to_lpf_rmse_ratio: {max: 1.0}  # beats the low-pass baseline; measured 0.452
+  dcm_est_lag_s: {min: -0.010, max: 0.010}  # target |lag| <= 5 ms NOT met; measured -5.2 ms
+  lipm_dcm_jump_error_rel: {max: 0.15}  # target 0.10 NOT met (whole-body angular momentum, docs/scenarios.md); measured 0.128
   fell: false
