@@ -28,3 +28,10 @@ if(OWCOMM_WITH_MUJOCO)
 endif()
 add_executable(owcomm-bench ${OWCOMM_BENCH_SOURCES})
 target_link_libraries(owcomm-bench PRIVATE ${OWCOMM_BENCH_LIBS} benchmark::benchmark_main ow::warnings)
+if(OWCOMM_WITH_MUJOCO)
+  # fixed step counts of the harness / bare MuJoCo for callgrind and perf, and record dumps
+  add_executable(owcomm-profile-step profile_step.cpp)
+  target_link_libraries(owcomm-profile-step PRIVATE ow::sim mujoco::mujoco ow::warnings)
+  target_compile_definitions(owcomm-profile-step PRIVATE
+    "OWCOMM_HUMANOID_MJCF=\"${OWCOMM_HUMANOID_MJCF}\"" "OWCOMM_HUMANOID_URDF=\"${OWCOMM_HUMANOID_URDF}\"")
+endif()

@@ -1,0 +1,139 @@
+// owcomm-profile-step: a fixed number of harness or bare-MuJoCo steps, for callgrind / perf, and a
+// dump of every record for checking that an optimization leaves the results unchanged.
+//
+//   owcomm-profile-step harness|mujoco [STEPS] [--push] [--dump FILE]
+//
+// `harness` runs Harness::step() (default config, seed 1; --push adds a 20 N s forward pelvis push
+// at 1 s), `mujoco` the loop of BM_MujocoStep (joint PD on the true state + mj_step). Both call
+// one noinline function per step (profiledHarnessStep / profiledMujocoStep), so
+//   valgrind --tool=callgrind --toggle-collect='*profiledHarnessStep*' owcomm-profile-step harness
+// counts the instructions of the steps only. --dump writes each record's doubles (truth, real
+// and commanded CoMM, raw kinematics, controller; all as doubles, the support polygon padded to its
+// capacity, so every record has the same size; native endianness).
+#include <mujoco/mujoco.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "ow/sim/harness.hpp"
+
+namespace {
+
+[[gnu::noinline]] const ow::sim::StepRecord& profiledHarnessStep(ow::sim::Harness& h) {
+  return h.step();
+}
+
+[[gnu::noinline]] void profiledMujocoStep(const mjModel* m, mjData* d,
+                                          const std::vector<double>& q_key) {
+  for (int a = 0; a < m->nu; ++a) {
+    const int j = m->actuator_trnid[2 * a];
+    const int qa = m->jnt_qposadr[j], va = m->jnt_dofadr[j];
+    const bool arm = a >= 13;
+    d->ctrl[a] =
+        (arm ? 100.0 : 3000.0) * (q_key[qa] - d->qpos[qa]) - (arm ? 2.0 : 50.0) * d->qvel[va];
+  }
+  mj_step(m, d);
+}
+
+template <class T>
+void put(std::FILE* f, const T& x) {
+  std::fwrite(&x, sizeof(T), 1, f);
+}
+
+template <class Derived>
+void putMatrix(std::FILE* f, const Eigen::MatrixBase<Derived>& x) {
+  for (Eigen::Index i = 0; i < x.size(); ++i) put(f, x.derived().data()[i]);
+}
+
+void dump(std::FILE* f, const ow::sim::StepRecord& r) {
+  put(f, r.t);
+  const ow::sim::GroundTruth& g = r.truth;
+  putMatrix(f, g.com);
+  putMatrix(f, g.com_velocity);
+  putMatrix(f, g.com_acceleration);
+  putMatrix(f, g.angular_momentum);
+  putMatrix(f, g.dcm);
+  putMatrix(f, g.cop);
+  putMatrix(f, g.ground_force);
+  put(f, static_cast<double>(g.support_polygon.size));
+  for (int i = 0; i < ow::sim::SupportPolygon::kCapacity; ++i) {
+    putMatrix(f, i < g.support_polygon.size
+                     ? g.support_polygon.vertices[static_cast<std::size_t>(i)]
+                     : Eigen::Vector2d::Zero().eval());
+  }
+  put(f, g.left_normal_force);
+  put(f, g.right_normal_force);
+  putMatrix(f, g.pelvis_position);
+  putMatrix(f, g.pelvis_quaternion);
+  putMatrix(f, r.est_com);
+  putMatrix(f, r.est_com_velocity);
+  putMatrix(f, r.est_dcm);
+  putMatrix(f, r.est_dcm_covariance);
+  putMatrix(f, r.raw_com);
+  putMatrix(f, r.raw_com_velocity);
+  putMatrix(f, r.raw_dcm);
+  putMatrix(f, r.cmd_com);
+  putMatrix(f, r.cmd_dcm);
+  putMatrix(f, r.cmd_dcm_covariance);
+  put(f, static_cast<double>(r.real_status));
+  put(f, static_cast<double>(r.commanded_status));
+  putMatrix(f, r.controller_dcm);
+  putMatrix(f, r.cop_desired);
+  putMatrix(f, r.cop_clamped);
+  putMatrix(f, r.push_force);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || (std::strcmp(argv[1], "harness") != 0 && std::strcmp(argv[1], "mujoco") != 0)) {
+    std::fprintf(stderr, "usage: %s harness|mujoco [STEPS] [--push] [--dump FILE]\n", argv[0]);
+    return 2;
+  }
+  const bool harness = std::strcmp(argv[1], "harness") == 0;
+  long steps = 3000;
+  bool push = false;
+  const char* dump_path = nullptr;
+  for (int i = 2; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--push") == 0) {
+      push = true;
+    } else if (std::strcmp(argv[i], "--dump") == 0 && i + 1 < argc) {
+      dump_path = argv[++i];
+    } else {
+      steps = std::strtol(argv[i], nullptr, 10);
+    }
+  }
+
+  if (harness) {
+    ow::sim::HarnessConfig config =
+        ow::sim::defaultHarnessConfig(OWCOMM_HUMANOID_MJCF, OWCOMM_HUMANOID_URDF);
+    if (push) config.pushes = {ow::sim::Push::fromImpulse("pelvis", {20.0, 0.0, 0.0}, 1.0, 0.1)};
+    ow::sim::Harness h(config);
+    std::FILE* f = dump_path != nullptr ? std::fopen(dump_path, "wb") : nullptr;
+    for (long k = 0; k < steps; ++k) {
+      const ow::sim::StepRecord& r = profiledHarnessStep(h);
+      if (f != nullptr) dump(f, r);
+    }
+    if (f != nullptr) std::fclose(f);
+    return 0;
+  }
+
+  char error[512] = "";
+  mjModel* m = mj_loadXML(OWCOMM_HUMANOID_MJCF, nullptr, error, sizeof(error));
+  if (m == nullptr) {
+    std::fprintf(stderr, "%s\n", error);
+    return 1;
+  }
+  mjData* d = mj_makeData(m);
+  const int key = mj_name2id(m, mjOBJ_KEY, "stand");
+  std::vector<double> q_key(m->key_qpos + key * m->nq, m->key_qpos + (key + 1) * m->nq);
+  mj_resetDataKeyframe(m, d, key);
+  mj_forward(m, d);
+  for (long k = 0; k < steps; ++k) profiledMujocoStep(m, d, q_key);
+  mj_deleteData(d);
+  mj_deleteModel(m);
+  return 0;
+}
