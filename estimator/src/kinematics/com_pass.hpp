@@ -24,6 +24,33 @@ inline Eigen::Matrix3d axisRotation(const Eigen::Vector3d& a, double angle) noex
   return R;
 }
 
+/// W_R_J · axisRotation(a, angle) into `out`. For the unit axes x, y, z (every joint of the
+/// project's humanoid) only the non-zero terms of the product are formed: the zero entries of the
+/// elementary rotation contribute exact zeros to Eigen's sums, so the result is the same to the
+/// bit (up to the sign of an exact zero) at a third of the multiplications; other axes take
+/// the general product.
+inline void rotateAboutAxis(const Eigen::Matrix3d& W_R_J, const Eigen::Vector3d& a, double angle,
+                            Eigen::Matrix3d& out) noexcept {
+  const int unit = a.x() == 1.0 && a.y() == 0.0 && a.z() == 0.0   ? 0
+                   : a.x() == 0.0 && a.y() == 1.0 && a.z() == 0.0 ? 1
+                   : a.x() == 0.0 && a.y() == 0.0 && a.z() == 1.0 ? 2
+                                                                  : -1;
+  if (unit < 0) {
+    out.noalias() = W_R_J * axisRotation(a, angle);
+    return;
+  }
+  const double s = std::sin(angle);
+  const double c = std::cos(angle);
+  // the axis entry of axisRotation: t·1·1 + c with t = 1 − c (not 1: the same rounding)
+  const double d = (1.0 - c) + c;
+  // columns (u, v) spanning the plane of rotation, in the right-handed order of the axis
+  const int u = (unit + 1) % 3;
+  const int v = (unit + 2) % 3;
+  out.col(unit) = W_R_J.col(unit) * d;
+  out.col(u) = W_R_J.col(u) * c + W_R_J.col(v) * s;
+  out.col(v) = W_R_J.col(u) * (-s) + W_R_J.col(v) * c;
+}
+
 /// Link poses in W (forward, parents first), then subtree Σ m·c (backward), CoM, and Jacobian
 /// columns ∂c/∂q_i = a_i × (Σ_sub m·c − m_sub p_i) / M (revolute), a_i m_sub / M (prismatic).
 template <Pass kPass>
@@ -61,7 +88,7 @@ inline void comPass(const RobotModel& model, KinematicsData& data, const Eigen::
         break;
       case JointType::kRevolute:
       case JointType::kContinuous:
-        W_R_L[k].noalias() = W_R_J * axisRotation(link.J_axis, q[link.q_index]);
+        rotateAboutAxis(W_R_J, link.J_axis, q[link.q_index], W_R_L[k]);
         if constexpr (kPass == Pass::kJacobian) data.W_axis[k].noalias() = W_R_P * link.P_axis;
         break;
       case JointType::kPrismatic: {
