@@ -133,7 +133,14 @@ const FkmOutput& Fkm::update(const Eigen::Ref<const Eigen::VectorXd>& q,
             w[i] * axis.cross(B_p_F - data_.W_p_L[static_cast<std::size_t>(j.link)]);
       }
     }
-    const Eigen::Matrix3d JJt = R * (J_rel_ * J_rel_.transpose()) * R.transpose();
+    // J Jᵀ (3×3, symmetric) as a sum of outer products over the joints, in joint order: the
+    // order Eigen's GEMM kernel accumulates in, without its packing and dispatch for a 3×3 result
+    Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+    for (Eigen::Index k = 0; k < J_rel_.cols(); ++k) {
+      const Eigen::Vector3d jk = J_rel_.col(k);
+      M.noalias() += jk * jk.transpose();
+    }
+    const Eigen::Matrix3d JJt = R * M * R.transpose();
     out_.covariance.setZero();
     out_.covariance.topLeftCorner<3, 3>() = config_.joint_angle_variance * JJt;
     out_.covariance.bottomRightCorner<3, 3>() = config_.joint_velocity_variance * JJt;
