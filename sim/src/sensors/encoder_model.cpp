@@ -50,8 +50,10 @@ EncoderModel::EncoderModel(const EncoderConfig& config, double sample_period, st
 }
 
 double EncoderModel::sample(double q_true) noexcept {
-  // noise, then the code nearest to the noisy angle
-  double q = q_true + noise_sigma_ * rng_.gaussian();
+  // noise, then the code nearest to the noisy angle (no draw without noise: the 12-bit preset
+  // is quantization only, and 0·N(0, 1) would add nothing but the cost of the draw)
+  double q = q_true;
+  if (noise_sigma_ != 0.0) q += noise_sigma_ * rng_.gaussian();
   if (lsb_ > 0.0) q = lsb_ * std::nearbyint(q / lsb_);
   // velocity as the drive computes it: backward difference of readings, optional low-pass
   if (has_previous_) {
