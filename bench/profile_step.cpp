@@ -118,6 +118,9 @@ int main(int argc, char** argv) {
       if (f != nullptr) dump(f, r);
     }
     if (f != nullptr) std::fclose(f);
+    std::printf("%ld harness steps; FKM base-frame passes reused: real %lld, commanded %lld\n",
+                steps, static_cast<long long>(h.realFkm().reusedPasses()),
+                static_cast<long long>(h.commandedFkm().reusedPasses()));
     return 0;
   }
 

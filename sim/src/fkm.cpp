@@ -35,6 +35,8 @@ Fkm::Fkm(const ow::RobotModel& model, std::span<const std::string> source_joint_
       data_(model),
       q_(Eigen::VectorXd::Zero(model.nq())),
       dq_(Eigen::VectorXd::Zero(model.nq())),
+      q_source_(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(source_joint_names.size()))),
+      dq_source_(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(source_joint_names.size()))),
       J_rel_(3, model.nq()) {
   feet_[0].link = requireLink(model, config.left_foot_link);
   feet_[1].link = requireLink(model, config.right_foot_link);
@@ -62,27 +64,41 @@ const FkmOutput& Fkm::update(const Eigen::Ref<const Eigen::VectorXd>& q,
                              const std::array<double, 2>& weights, BaseOrientationSource source,
                              const Eigen::Matrix3d& W_R_B_given,
                              const Eigen::Vector3d& W_omega_given) noexcept {
-  map_.toModel(q, q_);
-  map_.toModel(dq, dq_);
+  // The base-frame part depends on q and q̇ alone. When both equal the last update's to the bit
+  // (the commanded posture of a standing robot; a quantized encoder that has not moved by an
+  // LSB) it is reused as it is: the same inputs give the same doubles, so nothing changes but
+  // the cost. NaN never compares equal, so a NaN input is recomputed.
+  const bool same_joints =
+      has_pass_ && q.cwiseEqual(q_source_).all() && dq.cwiseEqual(dq_source_).all();
+  if (!same_joints) {
+    q_source_ = q;
+    dq_source_ = dq;
+    has_pass_ = true;
+    map_.toModel(q, q_);
+    map_.toModel(dq, dq_);
 
-  // kinematics in the base frame B: link poses, B_p_M, J_M and J_M q̇ (base at rest)
-  ow::computeComState(*model_, data_, Eigen::Matrix4d::Identity(), ow::CartesianVelocity::Zero(),
-                      q_, dq_);
+    // kinematics in the base frame B: link poses, B_p_M, J_M and J_M q̇ (base at rest)
+    ow::computeComState(*model_, data_, Eigen::Matrix4d::Identity(), ow::CartesianVelocity::Zero(),
+                        q_, dq_);
+
+    // each foot's origin velocity and angular velocity relative to B (Σ axis q̇, axis × r q̇)
+    for (Foot& foot : feet_) {
+      const Eigen::Vector3d& B_p_F = data_.W_p_L[static_cast<std::size_t>(foot.link)];
+      foot.B_v_rel.setZero();
+      foot.B_omega_rel.setZero();
+      for (const ChainJoint& j : foot.chain) {
+        const Eigen::Vector3d& axis = data_.W_axis[static_cast<std::size_t>(j.link)];
+        const Eigen::Vector3d col =
+            axis.cross(B_p_F - data_.W_p_L[static_cast<std::size_t>(j.link)]);
+        foot.B_v_rel += col * dq_[j.q_index];
+        foot.B_omega_rel += axis * dq_[j.q_index];
+      }
+    }
+  } else {
+    ++reused_passes_;
+  }
   const Eigen::Vector3d B_p_M = data_.W_p_M;
   const Eigen::Vector3d B_v_M = data_.W_v_M;
-
-  // each foot's origin velocity and angular velocity relative to B (Σ axis q̇, axis × r q̇)
-  for (Foot& foot : feet_) {
-    const Eigen::Vector3d& B_p_F = data_.W_p_L[static_cast<std::size_t>(foot.link)];
-    foot.B_v_rel.setZero();
-    foot.B_omega_rel.setZero();
-    for (const ChainJoint& j : foot.chain) {
-      const Eigen::Vector3d& axis = data_.W_axis[static_cast<std::size_t>(j.link)];
-      const Eigen::Vector3d col = axis.cross(B_p_F - data_.W_p_L[static_cast<std::size_t>(j.link)]);
-      foot.B_v_rel += col * dq_[j.q_index];
-      foot.B_omega_rel += axis * dq_[j.q_index];
-    }
-  }
 
   // base orientation and angular velocity
   const double w_sum = weights[0] + weights[1];

@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cstdint>
 #include <limits>
 #include <span>
 #include <string>
@@ -82,6 +83,9 @@ class Fkm {
   const ow::RobotModel& model() const noexcept { return *model_; }
   /// joint angles in model order of the last update (rad)
   const Eigen::VectorXd& modelQ() const noexcept { return q_; }
+  /// updates that reused the previous base-frame kinematics because q and q̇ were bit-identical
+  /// to the previous update's (the result is the same either way; this only counts the saving)
+  std::int64_t reusedPasses() const noexcept { return reused_passes_; }
 
  private:
   struct ChainJoint {
@@ -105,6 +109,10 @@ class Fkm {
   std::array<Foot, 2> feet_;
   int imu_link_ = -1;
   Eigen::VectorXd q_, dq_;
+  // q and q̇ of the last base-frame pass in source order, to reuse it when they repeat
+  Eigen::VectorXd q_source_, dq_source_;
+  bool has_pass_ = false;
+  std::int64_t reused_passes_ = 0;
   Eigen::Matrix<double, 3, Eigen::Dynamic> J_rel_;
   FkmOutput out_;
 };

@@ -172,6 +172,9 @@ class Harness {
   const World& world() const noexcept { return world_; }
   const ow::ComModule& comm() const noexcept { return *comm_; }
   const BalanceController& controller() const noexcept { return *controller_; }
+  /// the FKM of the real robot (encoders + IMU) and of the commanded robot (q_cmd)
+  const Fkm& realFkm() const noexcept { return *fkm_real_; }
+  const Fkm& commandedFkm() const noexcept { return *fkm_cmd_; }
   /// DCM time constant b (s) shared by truth, estimator and controller
   double dcmTimeConstant() const noexcept { return b_; }
   /// number of hinge joints (= actuators)
