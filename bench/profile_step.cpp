@@ -1,11 +1,12 @@
 // owcomm-profile-step: a fixed number of harness or bare-MuJoCo steps, for callgrind / perf, and a
 // dump of every record for checking that an optimization leaves the results unchanged.
 //
-//   owcomm-profile-step harness|mujoco [STEPS] [--push] [--dump FILE]
+//   owcomm-profile-step harness|mujoco [STEPS] [--push] [--true-dcm] [--dump FILE]
 //
 // `harness` runs Harness::step() (default config, seed 1; --push adds a 20 N s forward pelvis push
-// at 1 s), `mujoco` the loop of BM_MujocoStep (joint PD on the true state + mj_step). Both call
-// one noinline function per step (profiledHarnessStep / profiledMujocoStep), so
+// at 1 s, --true-dcm feeds the controller the true DCM instead of the estimate), `mujoco` the loop
+// of BM_MujocoStep (joint PD on the true state + mj_step). Both call one noinline function per step
+// (profiledHarnessStep / profiledMujocoStep), so
 //   valgrind --tool=callgrind --toggle-collect='*profiledHarnessStep*' owcomm-profile-step harness
 // counts the instructions of the steps only. --dump writes each record's doubles (truth, real
 // and commanded CoMM, raw kinematics, controller; all as doubles, the support polygon padded to its
@@ -90,16 +91,20 @@ void dump(std::FILE* f, const ow::sim::StepRecord& r) {
 
 int main(int argc, char** argv) {
   if (argc < 2 || (std::strcmp(argv[1], "harness") != 0 && std::strcmp(argv[1], "mujoco") != 0)) {
-    std::fprintf(stderr, "usage: %s harness|mujoco [STEPS] [--push] [--dump FILE]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s harness|mujoco [STEPS] [--push] [--true-dcm] [--dump FILE]\n",
+                 argv[0]);
     return 2;
   }
   const bool harness = std::strcmp(argv[1], "harness") == 0;
   long steps = 3000;
   bool push = false;
+  bool true_dcm = false;
   const char* dump_path = nullptr;
   for (int i = 2; i < argc; ++i) {
     if (std::strcmp(argv[i], "--push") == 0) {
       push = true;
+    } else if (std::strcmp(argv[i], "--true-dcm") == 0) {
+      true_dcm = true;
     } else if (std::strcmp(argv[i], "--dump") == 0 && i + 1 < argc) {
       dump_path = argv[++i];
     } else {
@@ -110,6 +115,7 @@ int main(int argc, char** argv) {
   if (harness) {
     ow::sim::HarnessConfig config =
         ow::sim::defaultHarnessConfig(OWCOMM_HUMANOID_MJCF, OWCOMM_HUMANOID_URDF);
+    if (true_dcm) config.dcm_source = ow::sim::DcmSource::kTrue;
     if (push) config.pushes = {ow::sim::Push::fromImpulse("pelvis", {20.0, 0.0, 0.0}, 1.0, 0.1)};
     ow::sim::Harness h(config);
     std::FILE* f = dump_path != nullptr ? std::fopen(dump_path, "wb") : nullptr;
