@@ -77,6 +77,10 @@ Harness::Harness(const HarnessConfig& config)
   ft_force_ = {sensorAdr(world_, "l_ankle_force"), sensorAdr(world_, "r_ankle_force")};
   ft_torque_ = {sensorAdr(world_, "l_ankle_torque"), sensorAdr(world_, "r_ankle_torque")};
 
+  cos_fall_tilt_ = std::cos(config_.fall_tilt);
+  // the IMU mounting M_q_I is fixed: its rotation once (W_R_B = W_R_I · (M_R_I)ᵀ each tick)
+  I_R_M_ = config_.comm.estimator.M_q_I.toEigen().normalized().toRotationMatrix().transpose();
+
   // DCM time constant shared by truth, estimator and controller
   const ow::ComEstimatorConfig& ec = config_.comm.estimator;
   b_ = std::sqrt(ec.nominal_com_height / ec.gravity);
@@ -210,8 +214,7 @@ const StepRecord& Harness::step() {
     imu_sample.orientation = ow::Quaternion(nan, nan, nan, nan);
   } else {
     const Eigen::Matrix3d W_R_I = imu.W_q_I.normalized().toRotationMatrix();
-    last_W_R_B_ =
-        W_R_I * config_.comm.estimator.M_q_I.toEigen().normalized().toRotationMatrix().transpose();
+    last_W_R_B_ = W_R_I * I_R_M_;
     last_W_omega_ = W_R_I * imu.I_omega;
   }
   const FkmOutput& real = fkm_real_->update(enc.q, enc.dq, weight, config_.real_base_orientation,
@@ -284,7 +287,7 @@ const StepRecord& Harness::step() {
   const Eigen::Vector4d& q = record_.truth.pelvis_quaternion;
   const double cos_tilt = 1.0 - 2.0 * (q[1] * q[1] + q[2] * q[2]);
   record_.fell = record_.fell || record_.truth.pelvis_position.z() < config_.fall_height ||
-                 cos_tilt < std::cos(config_.fall_tilt);
+                 cos_tilt < cos_fall_tilt_;
   first_tick_ = false;
   return record_;
 }

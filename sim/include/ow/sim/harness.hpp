@@ -184,6 +184,8 @@ class Harness {
   HarnessConfig config_;
   World world_;
   double b_ = 0.0;
+  double cos_fall_tilt_ = 1.0;                           // cos(config.fall_tilt), once
+  Eigen::Matrix3d I_R_M_ = Eigen::Matrix3d::Identity();  // (M_R_I)ᵀ of the IMU mounting, once
   int n_joints_ = 0;
   std::vector<std::string> joint_names_;
   std::vector<int> qpos_adr_;     // hinge i → qpos address
