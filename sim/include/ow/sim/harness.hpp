@@ -178,6 +178,9 @@ class Harness {
   const World& world() const noexcept { return world_; }
   const ow::ComModule& comm() const noexcept { return *comm_; }
   const BalanceController& controller() const noexcept { return *controller_; }
+  /// the FKM of the real robot (encoders + IMU) and of the commanded robot (q_cmd)
+  const Fkm& realFkm() const noexcept { return *fkm_real_; }
+  const Fkm& commandedFkm() const noexcept { return *fkm_cmd_; }
   /// DCM time constant b (s) shared by truth, estimator and controller
   double dcmTimeConstant() const noexcept { return b_; }
   /// number of hinge joints (= actuators)
@@ -187,6 +190,8 @@ class Harness {
   HarnessConfig config_;
   World world_;
   double b_ = 0.0;
+  double cos_fall_tilt_ = 1.0;                           // cos(config.fall_tilt), once
+  Eigen::Matrix3d I_R_M_ = Eigen::Matrix3d::Identity();  // (M_R_I)ᵀ of the IMU mounting, once
   int n_joints_ = 0;
   std::vector<std::string> joint_names_;
   std::vector<int> qpos_adr_;     // hinge i → qpos address
