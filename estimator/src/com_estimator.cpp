@@ -85,6 +85,10 @@ std::string ComEstimatorConfig::validate() const {
     return "ComEstimatorConfig.gate_probability must be in (0, 1), got " +
            std::to_string(gate_probability);
   }
+  if (!(gate_downweight_factor >= 1.0) || !finite(gate_downweight_factor)) {
+    return "ComEstimatorConfig.gate_downweight_factor must be a finite number >= 1, got " +
+           std::to_string(gate_downweight_factor);
+  }
   if (max_consecutive_rejections < 1) {
     return "ComEstimatorConfig.max_consecutive_rejections must be >= 1, got " +
            std::to_string(max_consecutive_rejections);
@@ -145,7 +149,8 @@ UpdateStatus ComEstimator::update(double stamp, const HomogeneousTransformation&
   return update(in);
 }
 
-void ComEstimator::resetTranslation(const ComInput& in, const Eigen::Vector3d& W_bias) noexcept {
+void ComEstimator::resetTranslation(const ComInput& in, const Eigen::Vector3d& W_bias,
+                                    const Eigen::Vector3d* W_velocity) noexcept {
   const ComEstimatorConfig& c = model_->config();
   const bool given_cov = in.kinematic_covariance.allFinite();
   for (int i = 0; i < 3; ++i) {
@@ -155,7 +160,8 @@ void ComEstimator::resetTranslation(const ComInput& in, const Eigen::Vector3d& W
     P0(1, 1) = given_cov ? in.kinematic_covariance(3 + i, 3 + i)
                          : c.kinematic_velocity_stddev * c.kinematic_velocity_stddev;
     P0(2, 2) = c.initial_accel_bias_stddev * c.initial_accel_bias_stddev;
-    axes_[i].reset(AxisKf::State(in.W_T_M(i, 3), in.W_v_M(i), W_bias(i)), P0);
+    const double v = W_velocity != nullptr ? (*W_velocity)(i) : in.W_v_M(i);
+    axes_[i].reset(AxisKf::State(in.W_T_M(i, 3), v, W_bias(i)), P0);
   }
 }
 
@@ -351,8 +357,9 @@ UpdateStatus ComEstimator::update(const ComInput& in) noexcept {
   double nis_pos = 0.0, nis_vel = 0.0;
   int dof_pos = 0, dof_vel = 0;
   bool singular = false;
+  std::array<AxisKf::MeasurementCovariance, 3> R_axis;
   for (int i = 0; i < 3; ++i) {
-    AxisKf::MeasurementCovariance Rk;
+    AxisKf::MeasurementCovariance& Rk = R_axis[static_cast<std::size_t>(i)];
     if (given_cov) {
       Rk << in.kinematic_covariance(i, i), in.kinematic_covariance(i, 3 + i),
           in.kinematic_covariance(3 + i, i), in.kinematic_covariance(3 + i, 3 + i);
@@ -379,13 +386,38 @@ UpdateStatus ComEstimator::update(const ComInput& in) noexcept {
   if (singular) {
     st.set(UpdateFlag::kNumericalFailure);
   } else {
+    // two tiers: beyond gate × gate_downweight_factor a group is rejected; between the gate and
+    // that, it is used with its noise inflated so that its NIS equals the gate (a Huber-type
+    // update: a model error the process noise does not cover pulls the state less, but is not
+    // ignored until the filter has to reset)
     const auto& gate = model_->gateThreshold();
-    const bool pos_gated = dof_pos > 0 && nis_pos > gate[dof_pos];
-    const bool vel_gated = dof_vel > 0 && nis_vel > gate[dof_vel];
+    const double factor = c.gate_downweight_factor;
+    const bool pos_gated = dof_pos > 0 && nis_pos > factor * gate[dof_pos];
+    const bool vel_gated = dof_vel > 0 && nis_vel > factor * gate[dof_vel];
+    const bool pos_soft = dof_pos > 0 && !pos_gated && nis_pos > gate[dof_pos];
+    const bool vel_soft = dof_vel > 0 && !vel_gated && nis_vel > gate[dof_vel];
     if (pos_gated) st.set(UpdateFlag::kPositionGated);
     if (vel_gated) st.set(UpdateFlag::kVelocityGated);
+    if (pos_soft) st.set(UpdateFlag::kPositionDownweighted);
+    if (vel_soft) st.set(UpdateFlag::kVelocityDownweighted);
     gated = pos_gated || vel_gated;
-    for (int i = 0; i < 3; ++i) {
+    if (pos_soft || vel_soft) {
+      // S' = s S per group: R' = s R + (s − 1) P (diagonal), the correlation kept
+      const double sp = pos_soft ? nis_pos / gate[dof_pos] : 1.0;
+      const double sv = vel_soft ? nis_vel / gate[dof_vel] : 1.0;
+      for (int i = 0; i < 3; ++i) {
+        const AxisKf::StateMatrix& P = axes_[i].covariance();
+        AxisKf::MeasurementCovariance Rs = R_axis[static_cast<std::size_t>(i)];
+        Rs(0, 0) = sp * Rs(0, 0) + (sp - 1.0) * P(0, 0);
+        Rs(1, 1) = sv * Rs(1, 1) + (sv - 1.0) * P(1, 1);
+        const double sc = std::sqrt(sp * sv);
+        Rs(0, 1) *= sc;
+        Rs(1, 0) *= sc;
+        const AxisKf::Measurement z(in.W_T_M(i, 3), in.W_v_M(i));
+        if (axes_[i].innovate(z, H, Rs, mask[i]) == KalmanUpdateResult::kSingular) singular = true;
+      }
+    }
+    for (int i = 0; i < 3 && !singular; ++i) {
       AxisKf::Mask m = mask[i];
       if (pos_gated) m[0] = false;
       if (vel_gated) m[1] = false;
@@ -404,12 +436,17 @@ UpdateStatus ComEstimator::update(const ComInput& in) noexcept {
     st.set(UpdateFlag::kNumericalFailure);
   }
 
-  // repeated rejections: re-initialize the translation from the kinematics (bias kept)
+  // repeated rejections: re-initialize the position from the kinematics, its covariance from
+  // the measurement noise (bias and velocity kept: one finite-difference velocity sample is far
+  // noisier than the IMU-propagated velocity, and resetting to it was measured to throw the
+  // estimate off by up to 1 m/s when the feet bounce)
   rejections_ = gated ? rejections_ + 1 : 0;
   if (rejections_ >= c.max_consecutive_rejections && in.W_T_M.topRightCorner<3, 1>().allFinite() &&
       in.W_v_M.head<3>().allFinite()) {
-    resetTranslation(
-        in, Eigen::Vector3d(axes_[0].state()(2), axes_[1].state()(2), axes_[2].state()(2)));
+    const Eigen::Vector3d W_velocity(axes_[0].state()(1), axes_[1].state()(1), axes_[2].state()(1));
+    resetTranslation(in,
+                     Eigen::Vector3d(axes_[0].state()(2), axes_[1].state()(2), axes_[2].state()(2)),
+                     &W_velocity);
     st.set(UpdateFlag::kReset);
     rejections_ = 0;
   }

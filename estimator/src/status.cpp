@@ -24,6 +24,8 @@ constexpr UpdateFlag kAllFlags[] = {
     UpdateFlag::kDcmHeightFallback,
     UpdateFlag::kNumericalFailure,
     UpdateFlag::kNotInitialized,
+    UpdateFlag::kPositionDownweighted,
+    UpdateFlag::kVelocityDownweighted,
 };
 }  // namespace
 
@@ -81,6 +83,10 @@ const char* toString(UpdateFlag f) noexcept {
       return "numerical_failure";
     case UpdateFlag::kNotInitialized:
       return "not_initialized";
+    case UpdateFlag::kPositionDownweighted:
+      return "position_downweighted";
+    case UpdateFlag::kVelocityDownweighted:
+      return "velocity_downweighted";
   }
   return "unknown";
 }

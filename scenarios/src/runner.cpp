@@ -202,6 +202,8 @@ ow::sim::HarnessConfig toHarnessConfig(const ScenarioSpec& spec, const fs::path&
       c.real_base_orientation = ow::sim::BaseOrientationSource::kFused;
       break;
   }
+  c.base_attitude.kinematic_orientation_stddev = spec.fkm.kinematic_orientation_stddev;
+  c.base_attitude.cop_edge_margin = spec.fkm.cop_edge_margin;
   const std::shared_ptr<const ow::RobotModel> exact = robotModelOf(mjcf);
   const std::shared_ptr<const ow::RobotModel> perturbed = mismatchedModel(spec, *exact);
   c.robot_model = perturbed ? perturbed : exact;

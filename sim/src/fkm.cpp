@@ -59,11 +59,20 @@ void Fkm::setFootAnchors(const Eigen::Vector3d& W_p_left, const Eigen::Matrix3d&
   feet_[1].W_R = W_R_right;
 }
 
+void Fkm::reanchorFoot(int i) noexcept {
+  if (i < 0 || i > 1 || !has_pass_) return;
+  Foot& f = feet_[static_cast<std::size_t>(i)];
+  const Eigen::Matrix3d R = out_.W_T_B.topLeftCorner<3, 3>();
+  f.W_p = out_.W_T_B.topRightCorner<3, 1>() + R * data_.W_p_L[static_cast<std::size_t>(f.link)];
+  f.W_R = R * data_.W_R_L[static_cast<std::size_t>(f.link)];
+}
+
 const FkmOutput& Fkm::update(const Eigen::Ref<const Eigen::VectorXd>& q,
                              const Eigen::Ref<const Eigen::VectorXd>& dq,
                              const std::array<double, 2>& weights, BaseOrientationSource source,
                              const Eigen::Matrix3d& W_R_B_given,
-                             const Eigen::Vector3d& W_omega_given) noexcept {
+                             const Eigen::Vector3d& W_omega_given,
+                             const std::array<FootPivot, 2>* pivots) noexcept {
   // The base-frame part depends on q and q̇ alone. When both equal the last update's to the bit
   // (the commanded posture of a standing robot; a quantized encoder that has not moved by an
   // LSB) it is reused as it is: the same inputs give the same doubles, so nothing changes but
@@ -124,8 +133,19 @@ const FkmOutput& Fkm::update(const Eigen::Ref<const Eigen::VectorXd>& q,
     if (w[i] == 0.0) continue;
     const Foot& f = feet_[static_cast<std::size_t>(i)];
     const Eigen::Vector3d& B_p_F = data_.W_p_L[static_cast<std::size_t>(f.link)];
-    W_p_B += w[i] * (f.W_p - R * B_p_F);
-    W_cd += w[i] * (omega.cross(R * (B_p_M - B_p_F)) + R * (B_v_M - f.B_v_rel));
+    // a foot rolling about a point of its sole (pivots[i].active): its orientation follows from
+    // the base orientation and the leg, W_R_F = R B_R_F, so its origin has swung about the pivot
+    // by the rotation from its anchored orientation, and it moves with ω_F × (p_F − p_pivot)
+    Eigen::Vector3d W_p_F = f.W_p;
+    Eigen::Vector3d W_v_F = Eigen::Vector3d::Zero();
+    if (pivots != nullptr && (*pivots)[static_cast<std::size_t>(i)].active) {
+      const Eigen::Matrix3d W_R_F = R * data_.W_R_L[static_cast<std::size_t>(f.link)];
+      const Eigen::Vector3d W_p_pivot = f.W_p + f.W_R * (*pivots)[static_cast<std::size_t>(i)].F_p;
+      W_p_F = W_p_pivot + (W_R_F * f.W_R.transpose()) * (f.W_p - W_p_pivot);
+      W_v_F = (omega + R * f.B_omega_rel).cross(W_p_F - W_p_pivot);
+    }
+    W_p_B += w[i] * (W_p_F - R * B_p_F);
+    W_cd += w[i] * (omega.cross(R * (B_p_M - B_p_F)) + R * (B_v_M - f.B_v_rel) + W_v_F);
   }
   const Eigen::Vector3d W_c = W_p_B + R * B_p_M;
 

@@ -27,6 +27,7 @@ SoleGeometry soleGeometry(const mjModel* m, const char* sole, const char* sensor
   out.y_min = gp[1] - gs[1] - sp[1];
   out.y_max = gp[1] + gs[1] - sp[1];
   out.sensor_height = sp[2] - (gp[2] - gs[2]);
+  out.F_p_S = Eigen::Vector3d(sp[0], sp[1], sp[2]);
   return out;
 }
 
@@ -249,11 +250,41 @@ const StepRecord& Harness::step() {
     last_W_R_B_ = W_R_I * I_R_M_;
     last_W_omega_ = W_R_I * imu.I_omega;
   }
-  // fused base attitude (kFused): gyro-propagated, corrected below by the flat stance foot
+  // fused base attitude (kFused): gyro-propagated, corrected below by the flat stance foot. A
+  // loaded foot whose CoP (ankle F/T) is within cop_edge_margin of its sole's edge may be rolling:
+  // its orientation does not correct the attitude, and the FKM swings it about that CoP
   const bool fused = config_.real_base_orientation == BaseOrientationSource::kFused;
+  std::array<FootPivot, 2> pivots{};
+  std::array<bool, 2> flat{false, false};
   if (fused) {
+    const std::array<const ForceTorqueReading*, 2> ft = {&ft_l, &ft_r};
+    for (std::size_t i = 0; i < 2; ++i) {
+      Eigen::Vector2d cop;
+      if (weight[i] <= 0.0 ||
+          !footCop(ft[i]->S_wrench, sole_.sensor_height, config_.stance_load_threshold, cop)) {
+        continue;
+      }
+      // a saturated ankle torque (the Axia80's ±20 N·m is 28 mm of CoP under 720 N) means the CoP
+      // lies beyond what the sensor can see: take the sole's edge on that side
+      const Wrench& S = ft[i]->S_wrench;
+      const bool sat_x = std::abs(S[3]) >= 0.99 * config_.force_torque.range[3];
+      const bool sat_y = std::abs(S[4]) >= 0.99 * config_.force_torque.range[4];
+      if (sat_x) cop.y() = cop.y() >= 0.5 * (sole_.y_min + sole_.y_max) ? sole_.y_max : sole_.y_min;
+      if (sat_y) cop.x() = cop.x() >= 0.5 * (sole_.x_min + sole_.x_max) ? sole_.x_max : sole_.x_min;
+      flat[i] = !sat_x && !sat_y && copMargin(sole_, cop) >= config_.base_attitude.cop_edge_margin;
+      pivots[i].active = !flat[i];
+      pivots[i].F_p = sole_.F_p_S + Eigen::Vector3d(cop.x(), cop.y(), -sole_.sensor_height);
+    }
+    // a foot that lands again after carrying no weight is anchored where the kinematics put it
+    // now (through the other foot), not where it stood before it lifted
+    for (std::size_t i = 0; i < 2; ++i) {
+      if (weight[i] > 0.0 && last_load_[i] <= 0.0 && attitude_->initialized()) {
+        fkm_real_->reanchorFoot(static_cast<int>(i));
+      }
+      last_load_[i] = weight[i];
+    }
     if (!attitude_->initialized()) {
-      // before the first FKM pass, anchor the attitude with the stance foot: run it once
+      // the first tick: the attitude starts from the stance foot's orientation
       fkm_real_->update(enc.q, enc.dq, weight, BaseOrientationSource::kStanceFoot);
       attitude_->reset(fkm_real_->output().W_R_B_stance);
     } else {
@@ -262,27 +293,22 @@ const StepRecord& Harness::step() {
   }
   const FkmOutput& real =
       fused ? fkm_real_->update(enc.q, enc.dq, weight, BaseOrientationSource::kGiven,
-                                attitude_->baseOrientation(), attitude_->baseAngularVelocity())
+                                attitude_->baseOrientation(), attitude_->baseAngularVelocity(),
+                                &pivots)
             : fkm_real_->update(enc.q, enc.dq, weight, config_.real_base_orientation, last_W_R_B_,
                                 last_W_omega_);
   if (fused) {
-    // the stance foot's orientation is used while that foot carries weight and its CoP is away
-    // from the sole's edges (it cannot roll yet); the IMU attitude whenever it is there
-    const int sfoot = real.stance_foot;
-    const ForceTorqueReading& ft_s = sfoot == 0 ? ft_l : ft_r;
-    Eigen::Vector2d cop;
-    const bool flat =
-        weight[static_cast<std::size_t>(sfoot)] > 0.0 &&
-        footCop(ft_s.S_wrench, sole_.sensor_height, config_.stance_load_threshold, cop) &&
-        copMargin(sole_, cop) >= config_.base_attitude.cop_edge_margin;
+    // the heavier stance foot's orientation corrects the attitude while it is flat; the IMU
+    // attitude whenever there is one
+    const bool stance_flat = flat[static_cast<std::size_t>(real.stance_foot)];
     Eigen::Quaterniond q_imu;
     const Eigen::Quaterniond* q_imu_ptr = nullptr;
     if (!imu_dropout) {
       q_imu = imu.W_q_I.normalized();
       q_imu_ptr = &q_imu;
     }
-    attitude_->correct(q_imu_ptr, flat ? &real.W_R_B_stance : nullptr);
-    record_.stance_foot_flat = flat;
+    attitude_->correct(q_imu_ptr, stance_flat ? &real.W_R_B_stance : nullptr);
+    record_.stance_foot_flat = stance_flat;
   }
   record_.raw_com = real.W_T_M.topRightCorner<3, 1>();
   record_.raw_com_velocity = real.W_v_M.head<3>();

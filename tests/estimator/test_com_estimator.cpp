@@ -6,6 +6,7 @@
 #include <limits>
 #include <string>
 
+#include "ow/estimator/chi_squared.hpp"
 #include "ow/estimator/com_estimator.hpp"
 #include "ow/estimator/com_module.hpp"
 #include "synthetic_lipm.hpp"
@@ -304,6 +305,42 @@ TEST_F(WarmEstimator, OutlierIsGatedThenRepeatedOutliersReset) {
       EXPECT_DOUBLE_EQ(est.estimate().pose.x(), 0.2);
     }
   }
+  EXPECT_TRUE(stateFinite(est));
+}
+
+// Between the gate and gate × gate_downweight_factor a position is used with its noise inflated
+// so that its NIS sits on the gate: the state moves toward it, by less than an ordinary update,
+// and by exactly what the Kalman gain of the inflated noise gives.
+TEST_F(WarmEstimator, ModerateOutlierIsDownweightedNotRejected) {
+  const ComEstimatorConfig& c = model.config();
+  const double gate1 = ow::chiSquaredQuantile(c.gate_probability, 1);
+  // innovation covariance of x before the tick: P(0,0) predicted + R
+  const double r = c.kinematic_position_stddev * c.kinematic_position_stddev;
+  // an x offset that puts the x innovation at 10× the gate in NIS (the other axes near zero)
+  const double s_guess = est.axisCovariance(0)(0, 0) + r;
+  const double dx = std::sqrt(10.0 * gate1 * s_guess);
+  ComInput in = standing(t());
+  const double x_before = est.estimate().pose.x();
+  in.W_T_M(0, 3) += dx;
+  const UpdateStatus st = est.update(in);
+  ++tick;
+  EXPECT_TRUE(st.has(UpdateFlag::kPositionDownweighted));
+  EXPECT_FALSE(st.has(UpdateFlag::kPositionGated));
+  EXPECT_FALSE(st.has(UpdateFlag::kReset));
+  const double moved = est.estimate().pose.x() - x_before;
+  // used: it moved toward the measurement, but by well under the full-weight share (gain of an
+  // inflated S ≈ 10 S is about a tenth of the ordinary one)
+  EXPECT_GT(moved, 0.0);
+  EXPECT_LT(moved, 0.5 * dx);
+  // 1 = the old hard gate: the same offset is rejected
+  ComEstimatorConfig hard = c;
+  hard.gate_downweight_factor = 1.0;
+  const ComEstimatorModel hard_model(hard);
+  ComEstimator hard_est(hard_model);
+  for (int k = 0; k < 500; ++k) hard_est.update(standing(k * 1e-3));
+  ComInput in2 = standing(0.5);
+  in2.W_T_M(0, 3) += dx;
+  EXPECT_TRUE(hard_est.update(in2).has(UpdateFlag::kPositionGated));
   EXPECT_TRUE(stateFinite(est));
 }
 

@@ -86,6 +86,10 @@ struct ComEstimatorConfig {
   // robustness
   /// probability of the χ² innovation gate (per measurement group)
   double gate_probability = 0.9999;
+  /// a kinematic group whose NIS is between the gate and gate × this factor is used with its
+  /// noise inflated to put it on the gate (kPositionDownweighted / kVelocityDownweighted); only
+  /// beyond the product is it rejected. 1 = reject everything beyond the gate
+  double gate_downweight_factor = 100.0;
   /// consecutive ticks with a gated kinematic measurement before the state is reset
   int max_consecutive_rejections = 100;
   /// quaternions with |‖q‖ − 1| below this are normalized, above it rejected

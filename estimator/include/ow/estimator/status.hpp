@@ -26,6 +26,8 @@ enum class UpdateFlag : std::uint32_t {
   kDcmHeightFallback = 1u << 15,  ///< CoM height above support ≤ 0: DCM used the nominal Δz
   kNumericalFailure = 1u << 16,   ///< a non-finite or singular result was discarded, state kept
   kNotInitialized = 1u << 17,     ///< no valid measurement yet: outputs are not meaningful
+  kPositionDownweighted = 1u << 18,  ///< kinematic position beyond the gate: used, noise inflated
+  kVelocityDownweighted = 1u << 19,  ///< kinematic velocity beyond the gate: used, noise inflated
 };
 
 /// Set of UpdateFlag returned by ComEstimator::update().

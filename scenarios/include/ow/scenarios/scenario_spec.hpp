@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "ow/estimator/com_estimator_config.hpp"
+#include "ow/sim/base_attitude.hpp"
 #include "ow/sim/controller.hpp"
 
 namespace ow::scenarios {
@@ -186,6 +187,10 @@ enum class BaseOrientation {
 /// Robot-side forward kinematics settings.
 struct FkmSpec {
   BaseOrientation base_orientation = BaseOrientation::kFused;
+  /// kFused: standard deviation of the stance foot's orientation as the attitude filter takes it
+  /// (rad) and how far inside the sole its CoP must be for the foot to count as flat (m)
+  double kinematic_orientation_stddev = ow::sim::BaseAttitudeConfig{}.kinematic_orientation_stddev;
+  double cop_edge_margin = ow::sim::BaseAttitudeConfig{}.cop_edge_margin;
 };
 
 /// What the robot-side model (the estimator's kinematics) gets wrong; the world is unchanged.

@@ -44,6 +44,8 @@ struct BaseAttitudeConfig {
 struct SoleGeometry {
   double x_min = -0.09, x_max = 0.13, y_min = -0.06, y_max = 0.06;
   double sensor_height = 0.04;
+  /// the sensor's position in the foot link frame (m; axes aligned with it)
+  Eigen::Vector3d F_p_S = Eigen::Vector3d(0.0, 0.0, -0.04);
 };
 
 /// CoP (x, y) in the sensor frame S of a foot from the wrench [f; τ] at the sensor (S frame,

@@ -43,6 +43,15 @@ enum class BaseOrientationSource {
   kFused,
 };
 
+/// A stance foot that may be rolling about a point of its sole (its CoP at an edge): the FKM then
+/// takes the foot's orientation from the base orientation and the leg instead of "flat where it
+/// started", and swings the foot's origin about that point.
+struct FootPivot {
+  bool active = false;
+  /// pivot point in the foot link's frame (m), e.g. the CoP on the sole
+  Eigen::Vector3d F_p = Eigen::Vector3d::Zero();
+};
+
 /// FKM result, all in W.
 struct FkmOutput {
   /// CoM pose: rotation W_R_B (the base orientation), position W_c (m)
@@ -79,12 +88,19 @@ class Fkm {
 
   /// Computes the CoM state from joint angles `q` (rad) and velocities `dq` (rad/s) in source
   /// order, the stance weights {left, right} (≥ 0, not both 0) and, for kGiven, the base
-  /// orientation W_R_B and angular velocity W_ω_B (rad/s); returns output().
+  /// orientation W_R_B and angular velocity W_ω_B (rad/s), and optionally which stance feet pivot
+  /// about a point of their sole (FootPivot; meaningful with a given orientation); returns
+  /// output().
   const FkmOutput& update(const Eigen::Ref<const Eigen::VectorXd>& q,
                           const Eigen::Ref<const Eigen::VectorXd>& dq,
                           const std::array<double, 2>& weights, BaseOrientationSource source,
                           const Eigen::Matrix3d& W_R_B = Eigen::Matrix3d::Identity(),
-                          const Eigen::Vector3d& W_omega_B = Eigen::Vector3d::Zero()) noexcept;
+                          const Eigen::Vector3d& W_omega_B = Eigen::Vector3d::Zero(),
+                          const std::array<FootPivot, 2>* pivots = nullptr) noexcept;
+
+  /// Re-anchors foot `i` (0 left, 1 right) where the last update's base pose and joints put it
+  /// (e.g. after it lifted and landed elsewhere); its orientation then is W_R_B B_R_F.
+  void reanchorFoot(int i) noexcept;
 
   const FkmOutput& output() const noexcept { return out_; }
   const ow::RobotModel& model() const noexcept { return *model_; }

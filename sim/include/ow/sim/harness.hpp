@@ -207,6 +207,7 @@ class Harness {
   std::unique_ptr<Fkm> fkm_real_, fkm_cmd_;
   std::unique_ptr<BaseAttitudeFilter> attitude_;
   SoleGeometry sole_;
+  std::array<double, 2> last_load_{1.0, 1.0};  // stance weights of the last tick (kFused)
   std::unique_ptr<ow::ComModule> comm_;
   std::unique_ptr<BalanceController> controller_;
   Eigen::VectorXd q_true_, q_cmd_, q_cmd_prev_, dq_cmd_;
