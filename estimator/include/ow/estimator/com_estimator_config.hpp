@@ -39,7 +39,7 @@ struct ComEstimatorConfig {
   /// CoM acceleration the rigid-body IMU model does not explain (limbs moving relative to the
   /// pelvis: 2ω×ṙ + r̈, and the residual of the lever-arm terms), as a white-noise density
   /// (m/s²/√Hz). Covered by process noise, not modelled (see com_estimator.cpp).
-  double unmodeled_accel_density = 0.02;
+  double unmodeled_accel_density = 0.01;
   /// standard deviation of the initial accelerometer bias (m/s²); BMI088 zero-g offset ±20 mg
   double initial_accel_bias_stddev = 0.2;
   /// standard deviation of the initial gyro bias (rad/s); BMI088 zero-rate offset ±1 °/s
