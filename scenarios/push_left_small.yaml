@@ -4,9 +4,9 @@ duration_s: 4.0
 pushes:
   - {body: pelvis, start_s: 1.0, duration_s: 0.1, impulse_ns: [0, 15, 0]}
 expect:
-  dcm_est_rmse_m: {max: 0.008}  # issue target; measured 3.9 mm
-  dcm_est_to_raw_rmse_ratio: {max: 0.333}  # >= 3x better than raw; measured 0.062
-  dcm_est_to_lpf_rmse_ratio: {max: 1.0}  # beats the low-pass baseline; measured 0.893
-  dcm_est_lag_s: {min: -0.020, max: 0.020}  # target |lag| <= 5 ms NOT met; measured -14.2 ms
-  lipm_dcm_jump_error_rel: {max: 0.10}  # issue target; measured 0.090
+  dcm_est_rmse_m: {max: 0.008}  # issue target; measured 2.9 mm
+  dcm_est_to_raw_rmse_ratio: {max: 0.333}  # >= 3x better than raw; measured 0.046
+  dcm_est_to_lpf_rmse_ratio: {max: 1.0}  # beats the low-pass baseline; measured 0.642
+  dcm_est_lag_s: {min: -0.015, max: 0.015}  # target |lag| <= 5 ms NOT met; measured -9.9 ms
+  lipm_dcm_jump_error_rel: {max: 0.10}  # issue target; measured 0.083
   fell: false

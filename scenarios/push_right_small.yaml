@@ -4,9 +4,9 @@ duration_s: 4.0
 pushes:
   - {body: pelvis, start_s: 1.0, duration_s: 0.1, impulse_ns: [0, -15, 0]}
 expect:
-  dcm_est_rmse_m: {max: 0.008}  # issue target; measured 3.7 mm
-  dcm_est_to_raw_rmse_ratio: {max: 0.333}  # >= 3x better than raw; measured 0.056
-  dcm_est_to_lpf_rmse_ratio: {max: 1.0}  # beats the low-pass baseline; measured 0.782
-  dcm_est_lag_s: {min: -0.020, max: 0.020}  # target |lag| <= 5 ms NOT met; measured -12.9 ms
-  lipm_dcm_jump_error_rel: {max: 0.10}  # issue target; measured 0.092
+  dcm_est_rmse_m: {max: 0.008}  # issue target; measured 2.7 mm
+  dcm_est_to_raw_rmse_ratio: {max: 0.333}  # >= 3x better than raw; measured 0.041
+  dcm_est_to_lpf_rmse_ratio: {max: 1.0}  # beats the low-pass baseline; measured 0.545
+  dcm_est_lag_s: {min: -0.010, max: 0.010}  # target |lag| <= 5 ms NOT met; measured -7.4 ms
+  lipm_dcm_jump_error_rel: {max: 0.10}  # issue target; measured 0.090
   fell: false
