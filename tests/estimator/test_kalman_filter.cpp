@@ -494,3 +494,50 @@ TEST(KalmanFilter, SteadyStateCovarianceSolvesDareThreeStates) {
 }
 
 }  // namespace
+
+namespace ow {
+namespace {
+
+// The unpivoted LDLᵀ the filters use against an independent solve (Eigen's partial-pivot LU) on
+// random symmetric positive-definite matrices of sizes 1–3, and its refusal of matrices that are
+// not positive definite.
+template <int N>
+void checkSmallLdlt(std::mt19937& rng) {
+  std::normal_distribution<double> n(0.0, 1.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    Eigen::Matrix<double, N, N> A;
+    for (int i = 0; i < N; ++i) {
+      for (int j = 0; j < N; ++j) A(i, j) = n(rng);
+    }
+    // SPD with condition numbers up to ~1e6 (the innovation covariances span mm² to (m/s)²)
+    Eigen::Matrix<double, N, N> S = A * A.transpose();
+    S.diagonal().array() += std::pow(10.0, -6.0 + 6.0 * (trial % 7) / 6.0);
+    Eigen::Matrix<double, N, 1> b;
+    for (int i = 0; i < N; ++i) b(i) = n(rng);
+    SmallLdlt<N> ldlt;
+    ldlt.compute(S);
+    ASSERT_TRUE(ldlt.ok()) << S;
+    const Eigen::Matrix<double, N, 1> x = ldlt.solve(b);
+    const Eigen::Matrix<double, N, 1> x_ref = S.partialPivLu().solve(b);
+    // relative to the size of the solution; 1e-9 leaves room for the conditioning above
+    EXPECT_LT((x - x_ref).norm(), 1e-9 * (1.0 + x_ref.norm())) << S;
+  }
+  Eigen::Matrix<double, N, N> indefinite = Eigen::Matrix<double, N, N>::Identity();
+  indefinite(N - 1, N - 1) = -1.0;
+  SmallLdlt<N> bad;
+  bad.compute(indefinite);
+  EXPECT_FALSE(bad.ok());
+  indefinite(N - 1, N - 1) = std::numeric_limits<double>::quiet_NaN();
+  bad.compute(indefinite);
+  EXPECT_FALSE(bad.ok());
+}
+
+TEST(SmallLdlt, SolvesLikeAnIndependentLuAndRefusesIndefiniteMatrices) {
+  std::mt19937 rng(7);
+  checkSmallLdlt<1>(rng);
+  checkSmallLdlt<2>(rng);
+  checkSmallLdlt<3>(rng);
+}
+
+}  // namespace
+}  // namespace ow

@@ -143,3 +143,34 @@ TEST(BaseAttitude, FusedAnchoringBeatsImuAttitudeAndStanceFootOnPushes) {
 
 }  // namespace
 }  // namespace ow::sim
+
+namespace ow::sim {
+namespace {
+
+// The FKM reuses its base-frame pass when q and q̇ repeat bit for bit (docs/harness.md): the
+// output must be what a fresh computation gives, and a changed input must be recomputed.
+TEST(Fkm, ReusedPassGivesTheSameOutputAndAChangeRecomputes) {
+  Harness h(config());
+  const ow::RobotModel robot = ow::loadUrdfFile(OWCOMM_HUMANOID_URDF);
+  const std::vector<std::string> names = hingeJointNames(h.world().model());
+  Fkm reusing(robot, names), fresh(robot, names);
+  const int n = static_cast<int>(names.size());
+  Eigen::VectorXd q = Eigen::VectorXd::LinSpaced(n, -0.3, 0.3),
+                  dq = Eigen::VectorXd::Constant(n, 0.1);
+  const std::array<double, 2> w{300.0, 200.0};
+  const FkmOutput first = reusing.update(q, dq, w, BaseOrientationSource::kStanceFoot);
+  const FkmOutput second = reusing.update(q, dq, w, BaseOrientationSource::kStanceFoot);
+  EXPECT_EQ(reusing.reusedPasses(), 1);
+  EXPECT_EQ(first.W_T_M, second.W_T_M);
+  EXPECT_EQ(first.W_v_M, second.W_v_M);
+  q[3] += 1e-3;
+  const FkmOutput changed = reusing.update(q, dq, w, BaseOrientationSource::kStanceFoot);
+  EXPECT_EQ(reusing.reusedPasses(), 1);
+  const FkmOutput& expected = fresh.update(q, dq, w, BaseOrientationSource::kStanceFoot);
+  EXPECT_EQ(changed.W_T_M, expected.W_T_M);
+  EXPECT_EQ(changed.W_v_M, expected.W_v_M);
+  EXPECT_NE(changed.W_T_M, first.W_T_M);
+}
+
+}  // namespace
+}  // namespace ow::sim

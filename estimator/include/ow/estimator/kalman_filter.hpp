@@ -3,6 +3,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
+#include <cmath>
 
 #include <array>
 
@@ -14,6 +15,54 @@ enum class KalmanUpdateResult {
   kGated,     ///< the normalized innovation squared exceeded the gate; nothing changed
   kSingular,  ///< the innovation covariance was not positive definite; nothing changed
   kEmpty,     ///< every measurement component was masked out; nothing changed
+};
+
+/// LDLᵀ factorization without pivoting of a small fixed-size symmetric matrix, for the innovation
+/// covariance S = H P Hᵀ + R (positive definite whenever R is, so no pivoting is needed). Fully
+/// unrolled for the sizes the filters use, where Eigen::LDLT's pivoting and transpositions cost
+/// more than the factorization itself. ok() is false unless every pivot D is positive and finite.
+template <int N>
+class SmallLdlt {
+ public:
+  using Matrix = Eigen::Matrix<double, N, N>;
+  using Vector = Eigen::Matrix<double, N, 1>;
+
+  void compute(const Matrix& S) noexcept {
+    ok_ = true;
+    L_.setIdentity();
+    for (int j = 0; j < N; ++j) {
+      double d = S(j, j);
+      for (int k = 0; k < j; ++k) d -= L_(j, k) * L_(j, k) * D_(k);
+      D_(j) = d;
+      if (!(d > 0.0) || !std::isfinite(d)) {
+        ok_ = false;
+        return;
+      }
+      for (int i = j + 1; i < N; ++i) {
+        double v = S(i, j);
+        for (int k = 0; k < j; ++k) v -= L_(i, k) * L_(j, k) * D_(k);
+        L_(i, j) = v / d;
+      }
+    }
+  }
+  bool ok() const noexcept { return ok_; }
+  /// x with S x = b
+  Vector solve(const Vector& b) const noexcept {
+    Vector x = b;
+    for (int i = 0; i < N; ++i) {
+      for (int k = 0; k < i; ++k) x(i) -= L_(i, k) * x(k);
+    }
+    for (int i = 0; i < N; ++i) x(i) /= D_(i);
+    for (int i = N - 1; i >= 0; --i) {
+      for (int k = i + 1; k < N; ++k) x(i) -= L_(k, i) * x(k);
+    }
+    return x;
+  }
+
+ private:
+  Matrix L_ = Matrix::Identity();
+  Vector D_ = Vector::Ones();
+  bool ok_ = false;
 };
 
 /// Linear Kalman filter with compile-time sizes: NX states, NU inputs, NZ measurements.
@@ -90,10 +139,7 @@ class KalmanFilter {
     symmetrize(S_);
     ldlt_.compute(S_);
     innovate_mask_ = mask;
-    if (ldlt_.info() != Eigen::Success || !ldlt_.isPositive() ||
-        !(ldlt_.vectorD().array() > 0.0).all()) {
-      return KalmanUpdateResult::kSingular;
-    }
+    if (!ldlt_.ok()) return KalmanUpdateResult::kSingular;
     nis_ = y_.dot(ldlt_.solve(y_));
     return KalmanUpdateResult::kAccepted;
   }
@@ -235,7 +281,7 @@ class KalmanFilter {
   MeasurementCovariance S_;
   Gain K_;
   Measurement y_post_;
-  Eigen::LDLT<MeasurementCovariance> ldlt_;
+  SmallLdlt<NZ> ldlt_;
   double nis_ = 0.0;
   int dof_ = 0;
 };
