@@ -12,6 +12,7 @@
 #include <memory>
 #include <vector>
 
+#include "bare_mujoco_step.hpp"
 #include "ow/sim/harness.hpp"
 
 namespace {
@@ -43,14 +44,7 @@ void BM_MujocoStep(benchmark::State& state) {
   Clock::duration paused{};
   const auto start = Clock::now();
   for (auto _ : state) {
-    for (int a = 0; a < m->nu; ++a) {
-      const int j = m->actuator_trnid[2 * a];
-      const int qa = m->jnt_qposadr[j], va = m->jnt_dofadr[j];
-      const bool arm = a >= 13;
-      d->ctrl[a] =
-          (arm ? 100.0 : 3000.0) * (q_key[qa] - d->qpos[qa]) - (arm ? 2.0 : 50.0) * d->qvel[va];
-    }
-    mj_step(m, d);
+    ow::bench::bareMujocoStep(m, d, q_key);
     if (++k == kResetPeriod) {
       state.PauseTiming();
       const auto t0 = Clock::now();

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "bare_mujoco_step.hpp"
 #include "ow/sim/harness.hpp"
 
 namespace {
@@ -29,14 +30,7 @@ namespace {
 
 [[gnu::noinline]] void profiledMujocoStep(const mjModel* m, mjData* d,
                                           const std::vector<double>& q_key) {
-  for (int a = 0; a < m->nu; ++a) {
-    const int j = m->actuator_trnid[2 * a];
-    const int qa = m->jnt_qposadr[j], va = m->jnt_dofadr[j];
-    const bool arm = a >= 13;
-    d->ctrl[a] =
-        (arm ? 100.0 : 3000.0) * (q_key[qa] - d->qpos[qa]) - (arm ? 2.0 : 50.0) * d->qvel[va];
-  }
-  mj_step(m, d);
+  ow::bench::bareMujocoStep(m, d, q_key);
 }
 
 template <class T>
