@@ -157,8 +157,9 @@ void ComEstimator::resetTranslation(const ComInput& in, const Eigen::Vector3d& W
     AxisKf::StateMatrix P0 = AxisKf::StateMatrix::Zero();
     P0(0, 0) = given_cov ? in.kinematic_covariance(i, i)
                          : c.kinematic_position_stddev * c.kinematic_position_stddev;
-    P0(1, 1) = given_cov ? in.kinematic_covariance(3 + i, 3 + i)
-                         : c.kinematic_velocity_stddev * c.kinematic_velocity_stddev;
+    P0(1, 1) = W_velocity != nullptr ? axes_[i].covariance()(1, 1)
+               : given_cov           ? in.kinematic_covariance(3 + i, 3 + i)
+                                     : c.kinematic_velocity_stddev * c.kinematic_velocity_stddev;
     P0(2, 2) = c.initial_accel_bias_stddev * c.initial_accel_bias_stddev;
     const double v = W_velocity != nullptr ? (*W_velocity)(i) : in.W_v_M(i);
     axes_[i].reset(AxisKf::State(in.W_T_M(i, 3), v, W_bias(i)), P0);
@@ -416,6 +417,7 @@ UpdateStatus ComEstimator::update(const ComInput& in) noexcept {
         const AxisKf::Measurement z(in.W_T_M(i, 3), in.W_v_M(i));
         if (axes_[i].innovate(z, H, Rs, mask[i]) == KalmanUpdateResult::kSingular) singular = true;
       }
+      if (singular) st.set(UpdateFlag::kNumericalFailure);
     }
     for (int i = 0; i < 3 && !singular; ++i) {
       AxisKf::Mask m = mask[i];
@@ -436,10 +438,10 @@ UpdateStatus ComEstimator::update(const ComInput& in) noexcept {
     st.set(UpdateFlag::kNumericalFailure);
   }
 
-  // repeated rejections: re-initialize the position from the kinematics, its covariance from
-  // the measurement noise (bias and velocity kept: one finite-difference velocity sample is far
-  // noisier than the IMU-propagated velocity, and resetting to it was measured to throw the
-  // estimate off by up to 1 m/s when the feet bounce)
+  // repeated rejections: re-initialize the position from the kinematics, its variance from the
+  // measurement noise (bias, velocity and the velocity's variance kept: one finite-difference
+  // velocity sample is far noisier than the IMU-propagated velocity; resetting to it threw the
+  // estimate off by up to 1 m/s when the feet bounce, measured in push_forward_large)
   rejections_ = gated ? rejections_ + 1 : 0;
   if (rejections_ >= c.max_consecutive_rejections && in.W_T_M.topRightCorner<3, 1>().allFinite() &&
       in.W_v_M.head<3>().allFinite()) {

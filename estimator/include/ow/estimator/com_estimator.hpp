@@ -125,7 +125,8 @@ class ComEstimator {
  private:
   bool initialize(const ComInput& in, const Eigen::Quaterniond* q_imu,
                   const Eigen::Quaterniond* q_kin, UpdateStatus& st) noexcept;
-  // position from the kinematics; velocity from W_velocity if given, else the kinematics
+  // position from the kinematics; velocity (and its variance) kept from the current state if
+  // W_velocity is given, else from the kinematics
   void resetTranslation(const ComInput& in, const Eigen::Vector3d& W_bias,
                         const Eigen::Vector3d* W_velocity = nullptr) noexcept;
   void computeOutputs(const Eigen::Vector3d& I_f, const Eigen::Vector3d& I_omega,
