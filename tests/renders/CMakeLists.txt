@@ -10,7 +10,14 @@ target_link_libraries(owcomm-test-renders PRIVATE ow::renders mujoco::mujoco GTe
 target_compile_definitions(owcomm-test-renders PRIVATE
   OWCOMM_HUMANOID_MJCF="${OWCOMM_HUMANOID_MJCF}"
   OWCOMM_REPORT_CHECK_SCRIPT="${PROJECT_SOURCE_DIR}/renders/tools/check-report-in-chromium.sh")
-gtest_discover_tests(owcomm-test-renders DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 60)
+# under OWCOMM_SANITIZE, LeakSanitizer ignores what libOSMesa itself keeps (cmake/lsan-osmesa.supp)
+set(owcomm_render_test_env "")
+if(OWCOMM_SANITIZE)
+  set(owcomm_render_test_env ENVIRONMENT
+      "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/cmake/lsan-osmesa.supp")
+endif()
+gtest_discover_tests(owcomm-test-renders DISCOVERY_TIMEOUT 30
+                     PROPERTIES TIMEOUT 60 ${owcomm_render_test_env})
 
 # owcomm run --render / owcomm render DIR / sweep report, end to end through the owcomm binary
 if(TARGET owcomm AND TARGET owcomm_scenarios)
@@ -19,5 +26,6 @@ if(TARGET owcomm AND TARGET owcomm_scenarios)
   target_compile_definitions(owcomm-test-run-render PRIVATE
     OWCOMM_BINARY="$<TARGET_FILE:owcomm>" OWCOMM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(owcomm-test-run-render owcomm)
-  gtest_discover_tests(owcomm-test-run-render DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
+  gtest_discover_tests(owcomm-test-run-render DISCOVERY_TIMEOUT 30
+                       PROPERTIES TIMEOUT 120 ${owcomm_render_test_env})
 endif()
