@@ -22,9 +22,12 @@ gtest_discover_tests(owcomm-test-renders DISCOVERY_TIMEOUT 30
 # owcomm run --render / owcomm render DIR / sweep report, end to end through the owcomm binary
 if(TARGET owcomm AND TARGET owcomm_scenarios)
   add_executable(owcomm-test-run-render test_run_render.cpp)
-  target_link_libraries(owcomm-test-run-render PRIVATE GTest::gtest_main ow::warnings)
+  # render_test_util.hpp (scratch folders, shell commands) includes MuJoCo's header and names
+# the project humanoid
+target_link_libraries(owcomm-test-run-render PRIVATE GTest::gtest_main mujoco::mujoco ow::warnings)
   target_compile_definitions(owcomm-test-run-render PRIVATE
-    OWCOMM_BINARY="$<TARGET_FILE:owcomm>" OWCOMM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    OWCOMM_BINARY="$<TARGET_FILE:owcomm>" OWCOMM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    OWCOMM_HUMANOID_MJCF="${OWCOMM_HUMANOID_MJCF}")
   add_dependencies(owcomm-test-run-render owcomm)
   gtest_discover_tests(owcomm-test-run-render DISCOVERY_TIMEOUT 30
                        PROPERTIES TIMEOUT 120 ${owcomm_render_test_env})

@@ -15,28 +15,13 @@
 #include <string>
 #include <vector>
 
+#include "render_test_util.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
-
-/// A fresh folder under the system temp folder, removed when the object dies.
-class Scratch {
- public:
-  explicit Scratch(const std::string& name)
-      : path_(fs::temp_directory_path() /
-              ("owcomm-run-render-" + name + "-" + std::to_string(::getpid()))) {
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~Scratch() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
+using ow::renders::test::runCommand;
+using ow::renders::test::ScratchDir;
 
 std::string readFile(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -62,26 +47,14 @@ Result owcomm(const fs::path& scratch, const std::string& args, const std::strin
   return r;
 }
 
-/// Standard output of a shell command.
-std::string shell(const std::string& command) {
-  std::string out;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return out;
-  char buffer[4096];
-  std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0) out.append(buffer, n);
-  ::pclose(pipe);
-  return out;
-}
-
 bool haveFfmpeg() {
-  return shell("ffprobe -version 2>/dev/null").find("ffprobe") != std::string::npos &&
-         shell("ffmpeg -version 2>/dev/null").find("ffmpeg") != std::string::npos;
+  return runCommand("ffprobe -version 2>/dev/null").find("ffprobe") != std::string::npos &&
+         runCommand("ffmpeg -version 2>/dev/null").find("ffmpeg") != std::string::npos;
 }
 
 /// Frames ffprobe counts by decoding the whole stream.
 int countFrames(const fs::path& video) {
-  const std::string n = shell(
+  const std::string n = runCommand(
       "ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames "
       "-of csv=p=0 '" +
       video.string() + "'");
@@ -90,9 +63,9 @@ int countFrames(const fs::path& video) {
 
 /// Frame k decoded to RGB24 (rows top to bottom); empty when ffmpeg fails.
 std::vector<std::uint8_t> decodeFrame(const fs::path& video, int k) {
-  const std::string raw =
-      shell("ffmpeg -v error -i '" + video.string() + "' -vf 'select=eq(n\\," + std::to_string(k) +
-            ")' -vsync 0 -frames:v 1 -f rawvideo -pix_fmt rgb24 - 2>/dev/null");
+  const std::string raw = runCommand(
+      "ffmpeg -v error -i '" + video.string() + "' -vf 'select=eq(n\\," + std::to_string(k) +
+      ")' -vsync 0 -frames:v 1 -f rawvideo -pix_fmt rgb24 - 2>/dev/null");
   return {raw.begin(), raw.end()};
 }
 
@@ -136,7 +109,7 @@ const std::string kShort = " --set duration_s=1 --set pushes[0].start_s=0.4";
 
 TEST(RunRender, PushScenarioWritesVideoOfDurationTimesFpsFramesAndReport) {
   if (!haveFfmpeg()) GTEST_SKIP() << "ffmpeg/ffprobe not on PATH (Debian package ffmpeg)";
-  Scratch s("push");
+  ScratchDir s("push");
   const fs::path dir = s.path() / "run";
   constexpr int kWidth = 640, kHeight = 480;
   constexpr double kFps = 10.0, kDuration = 1.0;
@@ -176,7 +149,7 @@ TEST(RunRender, PushScenarioWritesVideoOfDurationTimesFpsFramesAndReport) {
 }
 
 TEST(RunRender, WithoutOsmesaClearErrorExitCode5AndEverythingElseWritten) {
-  Scratch s("noosmesa");
+  ScratchDir s("noosmesa");
   const fs::path dir = s.path() / "run";
   const Result r = owcomm(s.path(),
                           "run " + kScenario + " --out '" + dir.string() + "'" + kShort +
@@ -201,7 +174,7 @@ TEST(RunRender, WithoutOsmesaClearErrorExitCode5AndEverythingElseWritten) {
 
 TEST(RunRender, RenderDirRendersAFinishedRunAndRefreshesItsReport) {
   if (!haveFfmpeg()) GTEST_SKIP() << "ffmpeg/ffprobe not on PATH (Debian package ffmpeg)";
-  Scratch s("later");
+  ScratchDir s("later");
   const fs::path dir = s.path() / "run";
   Result r = owcomm(s.path(), "run " + kScenario + " --out '" + dir.string() + "'" + kShort);
   ASSERT_TRUE(ranToEnd(r.code)) << r.code << ": " << r.err;
@@ -223,7 +196,7 @@ TEST(RunRender, RenderDirRendersAFinishedRunAndRefreshesItsReport) {
 }
 
 TEST(RunRender, SweepOutGetsReport) {
-  Scratch s("sweep");
+  ScratchDir s("sweep");
   const fs::path jsonl = s.path() / "points.jsonl";
   const Result r =
       owcomm(s.path(), "sweep " + kScenario + kShort + " --grid seed=[1,2] --jobs 2 --out '" +

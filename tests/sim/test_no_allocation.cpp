@@ -37,7 +37,9 @@ namespace ow::sim {
 namespace {
 
 TEST(NoAllocation, SensorStepsAllocateNothing) {
-  if (!OW_TEST_COUNT_MALLOC) GTEST_SKIP() << "malloc cannot be interposed in this build";
+  if (!OW_TEST_COUNT_MALLOC)
+    GTEST_SKIP() << "malloc cannot be interposed in this build (AddressSanitizer owns it, or the C "
+                    "library is not glibc): allocation counting is off";
   ImuConfig imu_config = imu_presets::bmi088();
   imu_config.latency_steps = 5;
   ImuModel imu(imu_config, 1e-3, 1);
