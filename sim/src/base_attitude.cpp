@@ -23,6 +23,22 @@ double copMargin(const SoleGeometry& sole, const Eigen::Vector2d& p) noexcept {
   return std::min({p.x() - sole.x_min, sole.x_max - p.x(), p.y() - sole.y_min, sole.y_max - p.y()});
 }
 
+FootContact footContact(const Eigen::Matrix<double, 6, 1>& S_wrench, const SoleGeometry& sole,
+                        const Eigen::Matrix<double, 6, 1>& range, double min_normal_force,
+                        double edge_margin) noexcept {
+  FootContact out;
+  Eigen::Vector2d cop;
+  if (!footCop(S_wrench, sole.sensor_height, min_normal_force, cop)) return out;
+  out.loaded = true;
+  const bool sat_x = std::abs(S_wrench[3]) >= 0.99 * range[3];
+  const bool sat_y = std::abs(S_wrench[4]) >= 0.99 * range[4];
+  if (sat_x) cop.y() = cop.y() >= 0.5 * (sole.y_min + sole.y_max) ? sole.y_max : sole.y_min;
+  if (sat_y) cop.x() = cop.x() >= 0.5 * (sole.x_min + sole.x_max) ? sole.x_max : sole.x_min;
+  out.flat = !sat_x && !sat_y && copMargin(sole, cop) >= edge_margin;
+  out.F_p_cop = sole.F_p_S + Eigen::Vector3d(cop.x(), cop.y(), -sole.sensor_height);
+  return out;
+}
+
 BaseAttitudeFilter::BaseAttitudeFilter(const BaseAttitudeConfig& config,
                                        const Eigen::Matrix3d& B_R_I) noexcept
     : config_(config), B_R_I_(B_R_I) {

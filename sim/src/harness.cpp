@@ -259,21 +259,14 @@ const StepRecord& Harness::step() {
   if (fused) {
     const std::array<const ForceTorqueReading*, 2> ft = {&ft_l, &ft_r};
     for (std::size_t i = 0; i < 2; ++i) {
-      Eigen::Vector2d cop;
-      if (weight[i] <= 0.0 ||
-          !footCop(ft[i]->S_wrench, sole_.sensor_height, config_.stance_load_threshold, cop)) {
-        continue;
-      }
-      // a saturated ankle torque (the Axia80's ±20 N·m is 28 mm of CoP under 720 N) means the CoP
-      // lies beyond what the sensor can see: take the sole's edge on that side
-      const Wrench& S = ft[i]->S_wrench;
-      const bool sat_x = std::abs(S[3]) >= 0.99 * config_.force_torque.range[3];
-      const bool sat_y = std::abs(S[4]) >= 0.99 * config_.force_torque.range[4];
-      if (sat_x) cop.y() = cop.y() >= 0.5 * (sole_.y_min + sole_.y_max) ? sole_.y_max : sole_.y_min;
-      if (sat_y) cop.x() = cop.x() >= 0.5 * (sole_.x_min + sole_.x_max) ? sole_.x_max : sole_.x_min;
-      flat[i] = !sat_x && !sat_y && copMargin(sole_, cop) >= config_.base_attitude.cop_edge_margin;
-      pivots[i].active = !flat[i];
-      pivots[i].F_p = sole_.F_p_S + Eigen::Vector3d(cop.x(), cop.y(), -sole_.sensor_height);
+      if (weight[i] <= 0.0) continue;
+      const FootContact fc =
+          footContact(ft[i]->S_wrench, sole_, config_.force_torque.range,
+                      config_.stance_load_threshold, config_.base_attitude.cop_edge_margin);
+      if (!fc.loaded) continue;
+      flat[i] = fc.flat;
+      pivots[i].active = !fc.flat;
+      pivots[i].F_p = fc.F_p_cop;
     }
     // a foot that lands again after carrying no weight is anchored where the kinematics put it
     // now (through the other foot), not where it stood before it lifted

@@ -38,6 +38,39 @@ TEST(FootCop, ClosedFormOfAWrench) {
   EXPECT_LT(copMargin(sole, Eigen::Vector2d(0.0, 0.07)), 0.0);
 }
 
+TEST(FootCop, ContactFlatInsideRollingAtAnEdgeOrWhenTheTorqueSaturates) {
+  SoleGeometry sole;  // x ∈ [−0.09, 0.13], y ∈ [−0.06, 0.06] in S, sensor 0.04 above the sole
+  Eigen::Matrix<double, 6, 1> range;
+  range << 500.0, 500.0, 900.0, 20.0, 20.0, 20.0;  // the Axia80-M20's
+  // the leg's wrench on a light foot with the ground force F at p (S frame): f = −F, τ = p × f
+  auto wrench = [](double fz, double x, double y) {
+    const Eigen::Vector3d f(0.0, 0.0, -fz), p(x, y, -0.04);
+    Eigen::Matrix<double, 6, 1> w;
+    w << f, p.cross(f);
+    return w;
+  };
+  // 300 N at (0.02, 0.01): 40 mm from the nearest edge, torques 3 and 6 N m
+  FootContact c = footContact(wrench(300.0, 0.02, 0.01), sole, range, 30.0, 0.01);
+  EXPECT_TRUE(c.loaded);
+  EXPECT_TRUE(c.flat);
+  EXPECT_NEAR(c.F_p_cop.x(), 0.02 + sole.F_p_S.x(), 1e-12);
+  EXPECT_NEAR(c.F_p_cop.z(), sole.F_p_S.z() - 0.04, 1e-12);
+  // 5 mm from the +y edge: inside the sole but within the 10 mm margin
+  c = footContact(wrench(300.0, 0.0, 0.055), sole, range, 30.0, 0.01);
+  EXPECT_TRUE(c.loaded);
+  EXPECT_FALSE(c.flat);
+  // 720 N at y = 0.06: τ_x = 43 N m, clipped to the 20 N m range as the sensor reports it; the
+  // CoP the clipped wrench gives (28 mm) is inside the margin test, the saturation is not
+  Eigen::Matrix<double, 6, 1> w = wrench(720.0, 0.0, 0.06);
+  w[3] = std::copysign(20.0, w[3]);
+  c = footContact(w, sole, range, 30.0, 0.01);
+  EXPECT_TRUE(c.loaded);
+  EXPECT_FALSE(c.flat);
+  EXPECT_NEAR(c.F_p_cop.y(), sole.y_max + sole.F_p_S.y(), 1e-12);  // taken on that edge
+  // too light for a CoP
+  EXPECT_FALSE(footContact(wrench(10.0, 0.0, 0.0), sole, range, 30.0, 0.01).loaded);
+}
+
 TEST(FootCop, FromAnkleSensorsMatchesMujocoContactCop) {
   // MuJoCo's own ankle force/torque sensors (noise-free) through footCop, combined over both
   // feet, against the ground-truth CoP from the contact forces; standing and through a push

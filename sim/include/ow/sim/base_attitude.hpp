@@ -57,6 +57,25 @@ bool footCop(const Eigen::Matrix<double, 6, 1>& S_wrench, double sensor_height,
 /// Distance (m) of `S_cop` inside the sole rectangle (negative outside).
 double copMargin(const SoleGeometry& sole, const Eigen::Vector2d& S_cop) noexcept;
 
+/// What an ankle F/T reading says about its foot's contact.
+struct FootContact {
+  /// |f_z| ≥ the minimum normal force, so there is a CoP
+  bool loaded = false;
+  /// the CoP is at least the edge margin inside the sole and no ankle torque is saturated: the
+  /// foot cannot be rolling
+  bool flat = false;
+  /// the CoP in the foot link frame (m), on the sole; a saturated torque puts it on that edge
+  Eigen::Vector3d F_p_cop = Eigen::Vector3d::Zero();
+};
+
+/// Classifies a foot from its sensor wrench [f; τ] (S frame), the sensor's range per axis (a
+/// torque at ≥ 99 % of it is saturated: the CoP lies beyond what the sensor can see, e.g. the
+/// Axia80's ±20 N·m is 28 mm of CoP under 720 N, so the sole's edge on that side is taken), the
+/// minimum normal force for a CoP and the edge margin (m).
+FootContact footContact(const Eigen::Matrix<double, 6, 1>& S_wrench, const SoleGeometry& sole,
+                        const Eigen::Matrix<double, 6, 1>& range, double min_normal_force,
+                        double edge_margin) noexcept;
+
 /// Gyro-propagated base attitude corrected by a flat stance foot and the IMU attitude. Works on
 /// the IMU frame I (W_R_I) like the CoMM's orientation filter; B_R_I is the IMU mounting in the
 /// base. No allocation; every method is noexcept.
