@@ -204,6 +204,8 @@ ow::sim::HarnessConfig toHarnessConfig(const ScenarioSpec& spec, const fs::path&
   }
   c.base_attitude.kinematic_orientation_stddev = spec.fkm.kinematic_orientation_stddev;
   c.base_attitude.cop_edge_margin = spec.fkm.cop_edge_margin;
+  c.base_attitude.sole_compliance = spec.fkm.sole_compliance;
+  c.base_attitude.sole_time_constant = spec.fkm.sole_time_constant_s;
   const std::shared_ptr<const ow::RobotModel> exact = robotModelOf(mjcf);
   const std::shared_ptr<const ow::RobotModel> perturbed = mismatchedModel(spec, *exact);
   c.robot_model = perturbed ? perturbed : exact;

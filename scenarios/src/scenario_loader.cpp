@@ -648,6 +648,28 @@ SweepSpec readSweep(Reader& r, const Node& node, const std::string& path) {
   return s;
 }
 
+void readFkm(Reader& r, const Node& node, const std::string& path, FkmSpec& f) {
+  r.forEach(node, path,
+            {"base_orientation", "kinematic_orientation_stddev", "cop_edge_margin",
+             "sole_compliance_roll", "sole_compliance_pitch", "sole_time_constant_s"},
+            [&](const std::string& key, const Node& v, const std::string& p) {
+              if (key == "base_orientation") {
+                f.base_orientation =
+                    static_cast<BaseOrientation>(r.choice(v, p, {"stance_foot", "imu", "fused"}));
+              } else if (key == "kinematic_orientation_stddev") {
+                f.kinematic_orientation_stddev = r.number(v, p, Range::openClosed(0.0, 1.0));
+              } else if (key == "cop_edge_margin") {
+                f.cop_edge_margin = r.number(v, p, Range::closed(0.0, 0.1));
+              } else if (key == "sole_compliance_roll") {
+                f.sole_compliance.x() = r.number(v, p, Range::closed(0.0, 0.1));
+              } else if (key == "sole_compliance_pitch") {
+                f.sole_compliance.y() = r.number(v, p, Range::closed(0.0, 0.1));
+              } else {
+                f.sole_time_constant_s = r.number(v, p, Range::closed(0.0, 10.0));
+              }
+            });
+}
+
 // ---------------------------------------------------------------------------------------------
 // the whole document
 
@@ -659,74 +681,62 @@ ScenarioSpec readScenario(Reader& r, const Node& root, const std::string& defaul
     r.ctx().fail(root, "", "a map of scenario keys", describe(root));
   }
   bool has_control_period = false, has_mismatch_seed = false;
-  r.forEach(
-      root, "", {"name",          "description", "model",
-                 "duration_s",    "timestep_s",  "control_period_s",
-                 "settle_s",      "max_lag_s",   "initial",
-                 "controller",    "pushes",      "sensors",
-                 "estimator",     "fkm",         "model_mismatch",
-                 "lpf_cutoff_hz", "lpf_order",   "seed",
-                 "expect",        "sweep"},
-      [&](const std::string& k, const Node& v, const std::string& p) {
-        if (k == "name") {
-          s.name = r.text(v, p);
-        } else if (k == "description") {
-          if (!v.IsScalar()) r.ctx().fail(v, p, "a string", describe(v));
-          s.description = v.Scalar();
-        } else if (k == "model") {
-          s.model = r.text(v, p);
-          s.model_location = r.ctx().where(v, p, false);
-        } else if (k == "duration_s") {
-          s.duration_s = r.number(v, p, Range::openClosed(0.0, 600.0));
-        } else if (k == "timestep_s") {
-          s.timestep_s = r.number(v, p, Range::closed(1e-4, 0.01));
-        } else if (k == "control_period_s") {
-          s.control_period_s = r.number(v, p, Range::closed(1e-4, 0.1));
-          has_control_period = true;
-        } else if (k == "settle_s") {
-          s.settle_s = r.number(v, p, Range::atLeast(0.0));
-        } else if (k == "max_lag_s") {
-          s.max_lag_s = r.number(v, p, Range::openClosed(0.0, 1.0));
-        } else if (k == "initial") {
-          readInitial(r, v, p, s.initial);
-        } else if (k == "controller") {
-          readController(r, v, p, s.controller);
-        } else if (k == "pushes") {
-          if (v.IsNull()) return;
-          if (!v.IsSequence()) r.ctx().fail(v, p, "a sequence of pushes", describe(v));
-          for (std::size_t i = 0; i < v.size(); ++i)
-            s.pushes.push_back(readPush(r, v[i], item(p, i)));
-        } else if (k == "sensors") {
-          readSensors(r, v, p, s.sensors);
-        } else if (k == "estimator") {
-          readEstimator(r, v, p, s.estimator);
-        } else if (k == "fkm") {
-          r.forEach(
-              v, p, {"base_orientation", "kinematic_orientation_stddev", "cop_edge_margin"},
-              [&](const std::string& key, const Node& w, const std::string& q) {
-                if (key == "base_orientation") {
-                  s.fkm.base_orientation =
-                      static_cast<BaseOrientation>(r.choice(w, q, {"stance_foot", "imu", "fused"}));
-                } else if (key == "kinematic_orientation_stddev") {
-                  s.fkm.kinematic_orientation_stddev = r.number(w, q, Range::openClosed(0.0, 1.0));
-                } else {
-                  s.fkm.cop_edge_margin = r.number(w, q, Range::closed(0.0, 0.1));
-                }
-              });
-        } else if (k == "model_mismatch") {
-          readMismatch(r, v, p, s.model_mismatch, has_mismatch_seed);
-        } else if (k == "lpf_cutoff_hz") {
-          s.lpf_cutoff_hz = r.number(v, p, Range::positive());
-        } else if (k == "lpf_order") {
-          s.lpf_order = static_cast<int>(r.integer(v, p, 2, 2));
-        } else if (k == "seed") {
-          s.seed = r.seed(v, p);
-        } else if (k == "expect") {
-          readExpect(r, v, p, s.expect);
-        } else {
-          s.sweep = readSweep(r, v, p);
-        }
-      });
+  r.forEach(root, "", {"name",          "description", "model",
+                       "duration_s",    "timestep_s",  "control_period_s",
+                       "settle_s",      "max_lag_s",   "initial",
+                       "controller",    "pushes",      "sensors",
+                       "estimator",     "fkm",         "model_mismatch",
+                       "lpf_cutoff_hz", "lpf_order",   "seed",
+                       "expect",        "sweep"},
+            [&](const std::string& k, const Node& v, const std::string& p) {
+              if (k == "name") {
+                s.name = r.text(v, p);
+              } else if (k == "description") {
+                if (!v.IsScalar()) r.ctx().fail(v, p, "a string", describe(v));
+                s.description = v.Scalar();
+              } else if (k == "model") {
+                s.model = r.text(v, p);
+                s.model_location = r.ctx().where(v, p, false);
+              } else if (k == "duration_s") {
+                s.duration_s = r.number(v, p, Range::openClosed(0.0, 600.0));
+              } else if (k == "timestep_s") {
+                s.timestep_s = r.number(v, p, Range::closed(1e-4, 0.01));
+              } else if (k == "control_period_s") {
+                s.control_period_s = r.number(v, p, Range::closed(1e-4, 0.1));
+                has_control_period = true;
+              } else if (k == "settle_s") {
+                s.settle_s = r.number(v, p, Range::atLeast(0.0));
+              } else if (k == "max_lag_s") {
+                s.max_lag_s = r.number(v, p, Range::openClosed(0.0, 1.0));
+              } else if (k == "initial") {
+                readInitial(r, v, p, s.initial);
+              } else if (k == "controller") {
+                readController(r, v, p, s.controller);
+              } else if (k == "pushes") {
+                if (v.IsNull()) return;
+                if (!v.IsSequence()) r.ctx().fail(v, p, "a sequence of pushes", describe(v));
+                for (std::size_t i = 0; i < v.size(); ++i)
+                  s.pushes.push_back(readPush(r, v[i], item(p, i)));
+              } else if (k == "sensors") {
+                readSensors(r, v, p, s.sensors);
+              } else if (k == "estimator") {
+                readEstimator(r, v, p, s.estimator);
+              } else if (k == "fkm") {
+                readFkm(r, v, p, s.fkm);
+              } else if (k == "model_mismatch") {
+                readMismatch(r, v, p, s.model_mismatch, has_mismatch_seed);
+              } else if (k == "lpf_cutoff_hz") {
+                s.lpf_cutoff_hz = r.number(v, p, Range::positive());
+              } else if (k == "lpf_order") {
+                s.lpf_order = static_cast<int>(r.integer(v, p, 2, 2));
+              } else if (k == "seed") {
+                s.seed = r.seed(v, p);
+              } else if (k == "expect") {
+                readExpect(r, v, p, s.expect);
+              } else {
+                s.sweep = readSweep(r, v, p);
+              }
+            });
   if (s.model_location.empty()) s.model_location = r.ctx().file();
   if (!has_control_period) s.control_period_s = s.timestep_s;
   if (!has_mismatch_seed) s.model_mismatch.seed = s.seed;

@@ -25,7 +25,7 @@ double copMargin(const SoleGeometry& sole, const Eigen::Vector2d& p) noexcept {
 
 FootContact footContact(const Eigen::Matrix<double, 6, 1>& S_wrench, const SoleGeometry& sole,
                         const Eigen::Matrix<double, 6, 1>& range, double min_normal_force,
-                        double edge_margin) noexcept {
+                        double edge_margin, const Eigen::Vector2d& sole_compliance) noexcept {
   FootContact out;
   Eigen::Vector2d cop;
   if (!footCop(S_wrench, sole.sensor_height, min_normal_force, cop)) return out;
@@ -36,6 +36,12 @@ FootContact footContact(const Eigen::Matrix<double, 6, 1>& S_wrench, const SoleG
   if (sat_y) cop.x() = cop.x() >= 0.5 * (sole.x_min + sole.x_max) ? sole.x_max : sole.x_min;
   out.flat = !sat_x && !sat_y && copMargin(sole, cop) >= edge_margin;
   out.F_p_cop = sole.F_p_S + Eigen::Vector3d(cop.x(), cop.y(), -sole.sensor_height);
+  // load off the centre sinks that side of a compliant sole: positive pitch (about y) puts the
+  // toe down, positive roll (about x) the right edge (−y) down
+  const double f_n = std::abs(S_wrench[2]);
+  out.F_tilt =
+      Eigen::Vector3d(-sole_compliance.x() * f_n * (cop.y() - 0.5 * (sole.y_min + sole.y_max)),
+                      sole_compliance.y() * f_n * (cop.x() - 0.5 * (sole.x_min + sole.x_max)), 0.0);
   return out;
 }
 

@@ -119,6 +119,7 @@ const FkmOutput& Fkm::update(const Eigen::Ref<const Eigen::VectorXd>& q,
   const Foot& sf = feet_[static_cast<std::size_t>(stance)];
   out_.stance_foot = stance;
   out_.W_R_B_stance = sf.W_R * data_.W_R_L[static_cast<std::size_t>(sf.link)].transpose();
+  out_.W_R_F_stance = sf.W_R;
   Eigen::Matrix3d R = W_R_B_given;
   Eigen::Vector3d omega = W_omega_given;
   if (source == BaseOrientationSource::kStanceFoot) {

@@ -258,11 +258,23 @@ const StepRecord& Harness::step() {
   std::array<bool, 2> flat{false, false};
   if (fused) {
     const std::array<const ForceTorqueReading*, 2> ft = {&ft_l, &ft_r};
+    const double sole_beta = dt / (dt + config_.base_attitude.sole_time_constant);
     for (std::size_t i = 0; i < 2; ++i) {
-      if (weight[i] <= 0.0) continue;
-      const FootContact fc =
-          footContact(ft[i]->S_wrench, sole_, config_.force_torque.range,
-                      config_.stance_load_threshold, config_.base_attitude.cop_edge_margin);
+      if (weight[i] <= 0.0) {
+        sole_tilt_[i] *= 1.0 - sole_beta;
+        continue;
+      }
+      const FootContact fc = footContact(
+          ft[i]->S_wrench, sole_, config_.force_torque.range, config_.stance_load_threshold,
+          config_.base_attitude.cop_edge_margin, config_.base_attitude.sole_compliance);
+      // the sole settles into its static tilt with its time constant (zero load: back to flat);
+      // a foot on its edge is pivoting, not compressing its sole: its tilt restarts from the
+      // static value once it is flat again
+      if (fc.flat) {
+        sole_tilt_[i] += sole_beta * (fc.F_tilt - sole_tilt_[i]);
+      } else {
+        sole_tilt_[i] = fc.F_tilt;
+      }
       if (!fc.loaded) continue;
       flat[i] = fc.flat;
       pivots[i].active = !fc.flat;
@@ -300,7 +312,16 @@ const StepRecord& Harness::step() {
       q_imu = imu.W_q_I.normalized();
       q_imu_ptr = &q_imu;
     }
-    attitude_->correct(q_imu_ptr, stance_flat ? &real.W_R_B_stance : nullptr);
+    // the flat foot's orientation is its anchored one tilted by the sole's compliance
+    const Eigen::Vector3d& F_tilt = sole_tilt_[static_cast<std::size_t>(real.stance_foot)];
+    const double tilt_angle = F_tilt.norm();
+    Eigen::Matrix3d W_R_B_stance = real.W_R_B_stance;
+    if (tilt_angle > 0.0) {
+      const Eigen::Matrix3d F_R_tilt =
+          Eigen::AngleAxisd(tilt_angle, F_tilt / tilt_angle).toRotationMatrix();
+      W_R_B_stance = real.W_R_F_stance * F_R_tilt * real.W_R_F_stance.transpose() * W_R_B_stance;
+    }
+    attitude_->correct(q_imu_ptr, stance_flat ? &W_R_B_stance : nullptr);
     record_.stance_foot_flat = stance_flat;
   }
   record_.raw_com = real.W_T_M.topRightCorner<3, 1>();

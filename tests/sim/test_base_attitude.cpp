@@ -4,6 +4,7 @@
 // sources (the IMU attitude and the stance foot) on the same pushes.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -69,6 +70,15 @@ TEST(FootCop, ContactFlatInsideRollingAtAnEdgeOrWhenTheTorqueSaturates) {
   EXPECT_NEAR(c.F_p_cop.y(), sole.y_max + sole.F_p_S.y(), 1e-12);  // taken on that edge
   // too light for a CoP
   EXPECT_FALSE(footContact(wrench(10.0, 0.0, 0.0), sole, range, 30.0, 0.01).loaded);
+  // the sole's compliance tilts the foot by c·M, M the load's moment about the sole's centre
+  // (0.02, 0) in S: 300 N at (0.05, −0.02) is 30 mm ahead of it (toe down: +pitch) and 20 mm to
+  // the right (right edge down: +roll)
+  c = footContact(wrench(300.0, 0.05, -0.02), sole, range, 30.0, 0.01, Eigen::Vector2d(2e-4, 1e-4));
+  EXPECT_NEAR(c.F_tilt.x(), 2e-4 * 300.0 * 0.02, 1e-12);
+  EXPECT_NEAR(c.F_tilt.y(), 1e-4 * 300.0 * 0.03, 1e-12);
+  EXPECT_EQ(c.F_tilt.z(), 0.0);
+  EXPECT_EQ(footContact(wrench(300.0, 0.05, -0.02), sole, range, 30.0, 0.01).F_tilt,
+            Eigen::Vector3d::Zero());  // rigid by default
 }
 
 TEST(FootCop, FromAnkleSensorsMatchesMujocoContactCop) {
@@ -125,26 +135,97 @@ TEST(FootCop, FromAnkleSensorsMatchesMujocoContactCop) {
   EXPECT_LT(worst, 3e-2);
 }
 
+TEST(FootCop, SoleTiltFromComplianceMatchesMujoco) {
+  // the default sole compliance (identified on this model's MuJoCo contact) through footContact
+  // and the sole's time constant, fed with MuJoCo's own ankle sensors (noise-free, unsaturated),
+  // against the feet's true tilt from their orientation at t = 0; forward and sideways pushes
+  HarnessConfig c = config();
+  c.duration = 3.0;
+  c.pushes = {Push::fromImpulse("pelvis", {15.0, 0.0, 0.0}, 1.0, 0.1),
+              Push::fromImpulse("pelvis", {0.0, 15.0, 0.0}, 2.0, 0.1)};
+  Harness h(c);
+  const mjModel* m = h.world().model();
+  const char* force[2] = {"l_ankle_force", "r_ankle_force"};
+  const char* torque[2] = {"l_ankle_torque", "r_ankle_torque"};
+  const char* body[2] = {"l_foot", "r_foot"};
+  const BaseAttitudeConfig ba;
+  const double beta = m->opt.timestep / (m->opt.timestep + ba.sole_time_constant);
+  Eigen::Matrix<double, 6, 1> unsaturated = Eigen::Matrix<double, 6, 1>::Constant(1e9);
+  std::array<Eigen::Matrix3d, 2> R0;
+  std::array<Eigen::Vector3d, 2> tilt{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  Eigen::Vector2d err_model = Eigen::Vector2d::Zero(), err_flat = Eigen::Vector2d::Zero();
+  int n = 0;
+  for (int k = 0; k < 3000; ++k) {
+    const StepRecord& r = h.step();
+    const mjData* d = h.world().data();
+    for (int i = 0; i < 2; ++i) {
+      const int b = mj_name2id(m, mjOBJ_BODY, body[i]);
+      const Eigen::Matrix3d R =
+          Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>>(d->xmat + 9 * b);
+      if (k == 0) R0[i] = R;
+      const int fa = m->sensor_adr[mj_name2id(m, mjOBJ_SENSOR, force[i])];
+      const int ta = m->sensor_adr[mj_name2id(m, mjOBJ_SENSOR, torque[i])];
+      Eigen::Matrix<double, 6, 1> w;
+      w << Eigen::Map<const Eigen::Vector3d>(d->sensordata + fa),
+          Eigen::Map<const Eigen::Vector3d>(d->sensordata + ta);
+      const FootContact fc =
+          footContact(w, SoleGeometry{}, unsaturated, 30.0, ba.cop_edge_margin, ba.sole_compliance);
+      // the same first-order settling as the harness, restarted while the foot is not flat
+      tilt[i] = fc.flat ? Eigen::Vector3d(tilt[i] + beta * (fc.F_tilt - tilt[i])) : fc.F_tilt;
+      if (r.t < 0.5 || !fc.loaded || !fc.flat) continue;
+      const Eigen::AngleAxisd aa(R0[i].transpose() * R);  // the tilt in the foot's frame
+      const Eigen::Vector3d truth = aa.angle() * aa.axis();
+      err_model += (truth - tilt[i]).head<2>().cwiseAbs2();
+      err_flat += truth.head<2>().cwiseAbs2();
+      ++n;
+    }
+  }
+  ASSERT_GT(n, 1000);
+  err_model = (err_model / n).cwiseSqrt();
+  err_flat = (err_flat / n).cwiseSqrt();
+  std::printf(
+      "sole tilt RMS (roll, pitch): flat-foot assumption %.3f, %.3f mrad; compliance "
+      "model %.3f, %.3f mrad\n",
+      1e3 * err_flat.x(), 1e3 * err_flat.y(), 1e3 * err_model.x(), 1e3 * err_model.y());
+  // the linear model leaves 0.15–0.20 of the pitch tilt and 0.31–0.38 of the roll tilt (the
+  // narrow sole's edges lift early: roll is less linear) in the identification runs and here; a
+  // compliance off by 2× leaves at least half, a wrong sign more than all of it
+  EXPECT_LT(err_model.x(), 0.45 * err_flat.x());
+  EXPECT_LT(err_model.y(), 0.3 * err_flat.y());
+}
+
 /// Horizontal RMS error (m) of the real FKM's anchored CoM against MuJoCo's over a 3 s run with a
 /// 0.1 s pelvis push of `impulse` at 1 s; `flat_share` gets the fraction of ticks the fused
-/// attitude used the stance foot.
+/// attitude used the stance foot; `sole_compliance` replaces the default one; `attitude_rms` gets
+/// the fused base attitude's RMS error (rad) against MuJoCo's pelvis orientation.
 double anchoredComRms(BaseOrientationSource source, const Eigen::Vector3d& impulse,
-                      double* flat_share = nullptr) {
+                      double* flat_share = nullptr,
+                      const Eigen::Vector2d* sole_compliance = nullptr,
+                      double* attitude_rms = nullptr) {
   HarnessConfig c = config();
   c.duration = 3.0;
   c.real_base_orientation = source;
+  if (sole_compliance != nullptr) c.base_attitude.sole_compliance = *sole_compliance;
   c.dcm_source = DcmSource::kTrue;  // the same closed loop for every source
   c.pushes = {Push::fromImpulse("pelvis", impulse, 1.0, 0.1)};
   Harness h(c);
-  double sum = 0.0;
+  double sum = 0.0, sum_attitude = 0.0;
   int n = 0, flat = 0;
   h.run([&](const StepRecord& r) {
     if (r.t < 0.5) return;
     sum += (r.raw_com - r.truth.com).head<2>().squaredNorm();
     flat += r.stance_foot_flat ? 1 : 0;
+    if (h.baseAttitude() != nullptr) {
+      const Eigen::Vector4d& q = r.truth.pelvis_quaternion;  // w, x, y, z
+      const Eigen::Matrix3d W_R_B_true =
+          Eigen::Quaterniond(q[0], q[1], q[2], q[3]).toRotationMatrix();
+      const Eigen::AngleAxisd e(h.baseAttitude()->baseOrientation() * W_R_B_true.transpose());
+      sum_attitude += e.angle() * e.angle();
+    }
     ++n;
   });
   if (flat_share) *flat_share = static_cast<double>(flat) / n;
+  if (attitude_rms) *attitude_rms = std::sqrt(sum_attitude / n);
   return std::sqrt(sum / n);
 }
 
@@ -170,6 +251,35 @@ TEST(BaseAttitude, FusedAnchoringBeatsImuAttitudeAndStanceFootOnPushes) {
       EXPECT_GT(flat, 0.5) << J.transpose();
     } else {
       EXPECT_LT(flat, 0.9) << J.transpose();
+    }
+  }
+}
+
+TEST(BaseAttitude, SoleComplianceImprovesTheFusedAttitude) {
+  // the flat stance foot corrects the attitude through its orientation tilted by the sole's
+  // compliance, not the anchored one: the fused attitude against MuJoCo's pelvis orientation with
+  // the default compliance and with a rigid sole, default sensors, forward and sideways pushes
+  const Eigen::Vector2d rigid = Eigen::Vector2d::Zero();
+  for (const Eigen::Vector3d& J :
+       {Eigen::Vector3d(15.0, 0.0, 0.0), Eigen::Vector3d(0.0, 15.0, 0.0)}) {
+    double attitude_compliant = 0.0, attitude_rigid = 0.0;
+    const double com_compliant =
+        anchoredComRms(BaseOrientationSource::kFused, J, nullptr, nullptr, &attitude_compliant);
+    const double com_rigid =
+        anchoredComRms(BaseOrientationSource::kFused, J, nullptr, &rigid, &attitude_rigid);
+    std::printf(
+        "push %s 15 N s: base attitude RMS with sole compliance %.3f mrad, rigid %.3f mrad; "
+        "anchored CoM RMS %.2f vs %.2f mm\n",
+        J.x() > 0 ? "forward" : "sideways", 1e3 * attitude_compliant, 1e3 * attitude_rigid,
+        1e3 * com_compliant, 1e3 * com_rigid);
+    EXPECT_LT(attitude_compliant, attitude_rigid) << J.transpose();
+    // the CoM gains too where the attitude error dominates it (sideways: measured 0.73 vs
+    // 1.25 mm); forward the feet's creep in MuJoCo's soft friction (≈ 0.5 mm, which no foot
+    // model here sees) dominates and the two stay within 10 % (measured 0.64 vs 0.60 mm)
+    if (J.y() > 0) {
+      EXPECT_LT(com_compliant, com_rigid) << J.transpose();
+    } else {
+      EXPECT_LT(com_compliant, 1.1 * com_rigid) << J.transpose();
     }
   }
 }

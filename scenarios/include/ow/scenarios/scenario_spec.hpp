@@ -191,6 +191,10 @@ struct FkmSpec {
   /// (rad) and how far inside the sole its CoP must be for the foot to count as flat (m)
   double kinematic_orientation_stddev = ow::sim::BaseAttitudeConfig{}.kinematic_orientation_stddev;
   double cop_edge_margin = ow::sim::BaseAttitudeConfig{}.cop_edge_margin;
+  /// kFused: sole compliance about the foot's x and y axes (rad/(N·m)) and the time constant (s)
+  /// its tilt settles with
+  Eigen::Vector2d sole_compliance = ow::sim::BaseAttitudeConfig{}.sole_compliance;
+  double sole_time_constant_s = ow::sim::BaseAttitudeConfig{}.sole_time_constant;
 };
 
 /// What the robot-side model (the estimator's kinematics) gets wrong; the world is unchanged.

@@ -37,6 +37,19 @@ struct BaseAttitudeConfig {
   double gate_probability = 0.9999;
   /// a foot counts as flat while its CoP is at least this far inside the sole (m)
   double cop_edge_margin = 0.01;
+  /// sole compliance (rad per N·m) about the foot's x (roll) and y (pitch) axes: a flat foot
+  /// loaded off its sole's centre tilts by c·M, M the ground reaction's moment about the centre
+  /// (soft contact here, the rubber sole on a real robot). The stance foot's orientation that
+  /// corrects the attitude is the anchored one tilted by this much, not the anchored one. Default:
+  /// identified for models/owcomm_humanoid.xml's MuJoCo contact by a least-squares fit of foot
+  /// tilt on moment over four push scenarios (the test FootCop.SoleTiltFromComplianceMatchesMujoco
+  /// checks it); the ratio roll/pitch ≈ (length/width)², as for a bed of springs. 0 = rigid
+  Eigen::Vector2d sole_compliance = Eigen::Vector2d(2.7e-4, 7.5e-5);
+  /// the sole is viscoelastic: its tilt follows c·M through a first-order lag of this time
+  /// constant (s); identified with the compliance (residual tilt 0.16 → 0.09 mrad in pitch, 0.37 →
+  /// 0.16 mrad in roll against a static model), and MuJoCo's contact time constant (solref) is
+  /// 0.02 s too
+  double sole_time_constant = 0.02;
 };
 
 /// Per-foot sole rectangle in the F/T sensor frame S (x forward, y left, z up), and the sensor's
@@ -66,15 +79,21 @@ struct FootContact {
   bool flat = false;
   /// the CoP in the foot link frame (m), on the sole; a saturated torque puts it on that edge
   Eigen::Vector3d F_p_cop = Eigen::Vector3d::Zero();
+  /// the foot's tilt from the sole's compliance (rotation vector in the foot frame, rad):
+  /// [−c_x F_n (y − y_c), c_y F_n (x − x_c), 0] with F_n the normal load and (x_c, y_c) the sole's
+  /// centre; zero unless loaded
+  Eigen::Vector3d F_tilt = Eigen::Vector3d::Zero();
 };
 
 /// Classifies a foot from its sensor wrench [f; τ] (S frame), the sensor's range per axis (a
 /// torque at ≥ 99 % of it is saturated: the CoP lies beyond what the sensor can see, e.g. the
 /// Axia80's ±20 N·m is 28 mm of CoP under 720 N, so the sole's edge on that side is taken), the
-/// minimum normal force for a CoP and the edge margin (m).
+/// minimum normal force for a CoP, the edge margin (m) and the sole compliance (rad/(N·m), see
+/// BaseAttitudeConfig::sole_compliance).
 FootContact footContact(const Eigen::Matrix<double, 6, 1>& S_wrench, const SoleGeometry& sole,
                         const Eigen::Matrix<double, 6, 1>& range, double min_normal_force,
-                        double edge_margin) noexcept;
+                        double edge_margin,
+                        const Eigen::Vector2d& sole_compliance = Eigen::Vector2d::Zero()) noexcept;
 
 /// Gyro-propagated base attitude corrected by a flat stance foot and the IMU attitude. Works on
 /// the IMU frame I (W_R_I) like the CoMM's orientation filter; B_R_I is the IMU mounting in the

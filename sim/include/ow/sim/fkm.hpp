@@ -68,6 +68,8 @@ struct FkmOutput {
   /// used), and which foot that is (0 left, 1 right)
   Eigen::Matrix3d W_R_B_stance = Eigen::Matrix3d::Identity();
   int stance_foot = 0;
+  /// that foot's anchored orientation W_R_F (W_R_B_stance = W_R_F · B_R_Fᵀ)
+  Eigen::Matrix3d W_R_F_stance = Eigen::Matrix3d::Identity();
   /// covariance of [W_c; W_ċ] from the encoder noise through the relative CoM Jacobian; NaN when
   /// the config gives no variances
   Eigen::Matrix<double, 6, 6> covariance =

@@ -181,6 +181,8 @@ class Harness {
   /// the FKM of the real robot (encoders + IMU) and of the commanded robot (q_cmd)
   const Fkm& realFkm() const noexcept { return *fkm_real_; }
   const Fkm& commandedFkm() const noexcept { return *fkm_cmd_; }
+  /// the fused base attitude of the real robot's FKM (null unless real_base_orientation = kFused)
+  const BaseAttitudeFilter* baseAttitude() const noexcept { return attitude_.get(); }
   /// DCM time constant b (s) shared by truth, estimator and controller
   double dcmTimeConstant() const noexcept { return b_; }
   /// number of hinge joints (= actuators)
@@ -208,6 +210,8 @@ class Harness {
   std::unique_ptr<BaseAttitudeFilter> attitude_;
   SoleGeometry sole_;
   std::array<double, 2> last_load_{1.0, 1.0};  // stance weights of the last tick (kFused)
+  // each sole's tilt from its compliance, through its time constant (kFused; foot frame, rad)
+  std::array<Eigen::Vector3d, 2> sole_tilt_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   std::unique_ptr<ow::ComModule> comm_;
   std::unique_ptr<BalanceController> controller_;
   Eigen::VectorXd q_true_, q_cmd_, q_cmd_prev_, dq_cmd_;
