@@ -61,6 +61,7 @@ void BaseAttitudeFilter::reset(const Eigen::Matrix3d& W_R_B) noexcept {
   filter_.reset(Eigen::Quaterniond(W_R_B * B_R_I_).normalized(),
                 config_.kinematic_orientation_stddev);
   initialized_ = true;
+  kinematic_rejections_ = 0;
 }
 
 void BaseAttitudeFilter::predict(const Eigen::Vector3d& I_omega, double dt) noexcept {
@@ -76,7 +77,26 @@ ow::OrientationCorrection BaseAttitudeFilter::correct(
     q_kin = Eigen::Quaterniond(*kinematic_W_R_B * B_R_I_).normalized();
     kin = &q_kin;
   }
-  return filter_.correct(imu_W_q_I, kin);
+  const Eigen::Quaterniond before = filter_.orientation();
+  const ow::OrientationCorrection used = filter_.correct(imu_W_q_I, kin);
+  // a rejected foot counts against the filter only while the IMU attitude sides with the foot
+  // (two sources against one) and the filter is beyond the IMU's own standard deviation from
+  // it. A foot whose anchor is off (landed on its toe, crept) is the foot's fault, and the gate
+  // is right to keep rejecting it: the IMU then agrees with the filter
+  bool outvoted = false;
+  if (kin != nullptr && !used.kinematic_used && imu_W_q_I != nullptr) {
+    const double filter_to_imu = before.angularDistance(*imu_W_q_I);
+    outvoted = filter_to_imu > config_.imu_orientation_stddev &&
+               q_kin.angularDistance(*imu_W_q_I) < filter_to_imu;
+  }
+  if (!outvoted) {
+    kinematic_rejections_ = 0;
+  } else if (++kinematic_rejections_ >= config_.max_kinematic_rejections) {
+    filter_.reset(q_kin, config_.kinematic_orientation_stddev);
+    kinematic_rejections_ = 0;
+    ++restarts_;
+  }
+  return used;
 }
 
 Eigen::Matrix3d BaseAttitudeFilter::baseOrientation() const noexcept {

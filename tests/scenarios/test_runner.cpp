@@ -129,6 +129,20 @@ TEST(Runner, ShippedPushPassesAndADegradedEstimatorFailsItsExpectations) {
   EXPECT_TRUE(rmse_failed) << formatRunReport(bad);
 }
 
+// The MPU-6050's ±20 °/s zero-rate offset with seed 2: the fused attitude's gyro bias went wrong
+// in the first 50 ms (the robot settling onto its feet), the stance foot's orientation fell
+// outside the χ² gate for good, and the kinematic CoM drifted 0.1 m in 4 s (81 mm RMS). The
+// attitude now restarts from the foot when the IMU sides with the foot against it.
+TEST(Runner, MpuGyroOffsetDoesNotLockTheAttitudeOut) {
+  const fs::path file = kRepo / "scenarios" / "sensors_mpu6050.yaml";
+  for (const char* seed : {"seed=2", "seed=1"}) {
+    const RunResult r = runScenario(loadScenarioFile(file, {seed}), options());
+    const double rmse = r.summary.metrics.at("dcm_est_rmse_m");
+    // the other seeds measure 2.4–3.3 mm; a lock-out gives centimetres
+    EXPECT_LT(rmse, 0.008) << seed;
+  }
+}
+
 // Physics ordering on the same sensor stream: the raw DCM (finite-differenced 12-bit encoders) is
 // far noisier than either filter; the estimate beats raw by more than 3x.
 TEST(Runner, EstimateBeatsRawByThreeTimes) {

@@ -50,6 +50,14 @@ struct BaseAttitudeConfig {
   /// 0.16 mrad in roll against a static model), and MuJoCo's contact time constant (solref) is
   /// 0.02 s too
   double sole_time_constant = 0.02;
+  /// after this many consecutive ticks with a flat stance foot whose orientation the gate
+  /// rejected while the IMU attitude was closer to the foot's than to the filter's and the
+  /// filter more than imu_orientation_stddev from the IMU's, the attitude
+  /// restarts from that foot (zero gyro bias, initial variances): a wrong bias estimate otherwise
+  /// walks the attitude out of the gate for good (seen with the MPU-6050's ±20 °/s zero-rate
+  /// offset). Without the IMU's vote a foot anchored wrongly (landed on its toe) would restart it
+  /// wrongly
+  int max_kinematic_rejections = 100;
 };
 
 /// Per-foot sole rectangle in the F/T sensor frame S (x forward, y left, z up), and the sensor's
@@ -110,7 +118,8 @@ class BaseAttitudeFilter {
   void predict(const Eigen::Vector3d& I_omega, double dt) noexcept;
 
   /// Corrects with the IMU attitude W_q_I (null: none this tick) and the stance foot's kinematic
-  /// base orientation W_R_B (null: no foot flat). Returns what was used.
+  /// base orientation W_R_B (null: no foot flat). Returns what was used; restarts from W_R_B
+  /// after max_kinematic_rejections gated ones in a row that the IMU attitude sided with.
   ow::OrientationCorrection correct(const Eigen::Quaterniond* imu_W_q_I,
                                     const Eigen::Matrix3d* kinematic_W_R_B) noexcept;
 
@@ -121,6 +130,8 @@ class BaseAttitudeFilter {
   /// estimated gyro bias (rad/s, in I) and orientation standard deviation (rad)
   const Eigen::Vector3d& gyroBias() const noexcept { return filter_.gyroBias(); }
   double orientationStddev() const noexcept;
+  /// restarts from the stance foot after repeated gate rejections, since construction
+  int restarts() const noexcept { return restarts_; }
 
  private:
   BaseAttitudeConfig config_;
@@ -128,6 +139,8 @@ class BaseAttitudeFilter {
   ow::OrientationFilter filter_;
   Eigen::Vector3d last_gyro_ = Eigen::Vector3d::Zero();
   bool initialized_ = false;
+  int kinematic_rejections_ = 0;
+  int restarts_ = 0;
 };
 
 }  // namespace ow::sim
