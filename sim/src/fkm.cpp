@@ -2,6 +2,8 @@
 
 #include <mujoco/mujoco.h>
 
+#include <cmath>
+
 #include <stdexcept>
 
 namespace ow::sim {
@@ -65,6 +67,16 @@ void Fkm::reanchorFoot(int i) noexcept {
   const Eigen::Matrix3d R = out_.W_T_B.topLeftCorner<3, 3>();
   f.W_p = out_.W_T_B.topRightCorner<3, 1>() + R * data_.W_p_L[static_cast<std::size_t>(f.link)];
   f.W_R = R * data_.W_R_L[static_cast<std::size_t>(f.link)];
+}
+
+void Fkm::levelFoot(int i) noexcept {
+  if (i < 0 || i > 1) return;
+  // the smallest rotation that takes the sole's normal to the vertical (about a horizontal axis)
+  Eigen::Matrix3d& R = feet_[static_cast<std::size_t>(i)].W_R;
+  const Eigen::Vector3d n = R.col(2);
+  const Eigen::Vector3d axis = n.cross(Eigen::Vector3d::UnitZ());
+  const double s = axis.norm();
+  if (s > 0.0) R = Eigen::AngleAxisd(std::atan2(s, n.z()), axis / s).toRotationMatrix() * R;
 }
 
 const FkmOutput& Fkm::update(const Eigen::Ref<const Eigen::VectorXd>& q,

@@ -285,6 +285,10 @@ const StepRecord& Harness::step() {
     for (std::size_t i = 0; i < 2; ++i) {
       if (weight[i] > 0.0 && last_load_[i] <= 0.0 && attitude_->initialized()) {
         fkm_real_->reanchorFoot(static_cast<int>(i));
+        level_pending_[i] = true;
+      } else if (level_pending_[i] && flat[i]) {
+        fkm_real_->levelFoot(static_cast<int>(i));
+        level_pending_[i] = false;
       }
       last_load_[i] = weight[i];
     }

@@ -324,6 +324,40 @@ TEST(BaseAttitude, SoleComplianceImprovesTheFusedAttitude) {
 namespace ow::sim {
 namespace {
 
+// A foot re-anchored with a tilt (it landed on its toe) and then levelled keeps its heading and
+// its anchored position and loses the tilt: the CoM through that foot moves only by the tilt
+// taken out of the leg's orientation.
+TEST(Fkm, LevelFootKeepsHeadingAndPositionAndDropsTheTilt) {
+  Harness h(config());
+  const ow::RobotModel robot = ow::loadUrdfFile(OWCOMM_HUMANOID_URDF);
+  const std::vector<std::string> names = hingeJointNames(h.world().model());
+  Fkm fkm(robot, names);
+  const Eigen::Matrix3d yaw = Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3d tilted =
+      yaw * Eigen::AngleAxisd(0.05, Eigen::Vector3d(0.6, 0.8, 0.0)).toRotationMatrix();
+  const Eigen::Vector3d p(0.1, -0.2, 0.08);
+  fkm.setFootAnchors(p, tilted, p + Eigen::Vector3d(0.0, -0.2, 0.0), yaw);
+  const Eigen::VectorXd q = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(names.size()));
+  const std::array<double, 2> left_only{500.0, 0.0};  // the left foot is the stance foot
+  const FkmOutput before = fkm.update(q, q, left_only, BaseOrientationSource::kStanceFoot);
+  EXPECT_TRUE(before.W_R_F_stance.isApprox(tilted, 1e-12));
+  fkm.levelFoot(0);
+  const FkmOutput after = fkm.update(q, q, left_only, BaseOrientationSource::kStanceFoot);
+  EXPECT_TRUE(after.W_R_F_stance.isApprox(yaw, 1e-12));  // 0.4 rad heading kept, tilt gone
+  // the anchored origin stays: the base is the foot's anchor less R·B_p_F either way
+  const Eigen::Vector3d B_p_F_before =
+      before.W_T_B.topLeftCorner<3, 3>().transpose() * (p - before.W_T_B.topRightCorner<3, 1>());
+  const Eigen::Vector3d B_p_F_after =
+      after.W_T_B.topLeftCorner<3, 3>().transpose() * (p - after.W_T_B.topRightCorner<3, 1>());
+  EXPECT_TRUE(B_p_F_after.isApprox(B_p_F_before, 1e-12));
+  const Eigen::Matrix3d R = after.W_T_B.topLeftCorner<3, 3>();
+  const Eigen::Matrix3d B_R_F = R.transpose() * after.W_R_F_stance;
+  EXPECT_TRUE(B_R_F.isApprox(before.W_T_B.topLeftCorner<3, 3>().transpose() * tilted, 1e-12));
+  // the base orientation follows the levelled foot: it turned by exactly the tilt removed
+  const Eigen::AngleAxisd turn(R * before.W_T_B.topLeftCorner<3, 3>().transpose());
+  EXPECT_NEAR(turn.angle(), 0.05, 1e-12);
+}
+
 // The FKM reuses its base-frame pass when q and q̇ repeat bit for bit (docs/harness.md): the
 // output must be what a fresh computation gives, and a changed input must be recomputed.
 TEST(Fkm, ReusedPassGivesTheSameOutputAndAChangeRecomputes) {

@@ -104,6 +104,12 @@ class Fkm {
   /// (e.g. after it lifted and landed elsewhere); its orientation then is W_R_B B_R_F.
   void reanchorFoot(int i) noexcept;
 
+  /// Levels foot `i`'s anchored orientation by the smallest rotation that makes its sole
+  /// horizontal (heading about the vertical kept), its anchored position unchanged: for a foot that
+  /// lies flat on the (level) ground again after landing with the tilt it was re-anchored with (on
+  /// its toe, say).
+  void levelFoot(int i) noexcept;
+
   const FkmOutput& output() const noexcept { return out_; }
   const ow::RobotModel& model() const noexcept { return *model_; }
   /// joint angles in model order of the last update (rad)
