@@ -134,6 +134,8 @@ const FkmOutput& Fkm::update(const Eigen::Ref<const Eigen::VectorXd>& q,
   out_.W_R_F_stance = sf.W_R;
   Eigen::Matrix3d R = W_R_B_given;
   Eigen::Vector3d omega = W_omega_given;
+  // the base's rate in B if the stance foot does not rotate (the legs' rates only)
+  out_.B_omega_B_stance = -sf.B_omega_rel;
   if (source == BaseOrientationSource::kStanceFoot) {
     R = out_.W_R_B_stance;
     omega = -(R * sf.B_omega_rel);  // the stance foot does not rotate

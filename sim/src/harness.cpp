@@ -297,7 +297,14 @@ const StepRecord& Harness::step() {
       fkm_real_->update(enc.q, enc.dq, weight, BaseOrientationSource::kStanceFoot);
       attitude_->reset(fkm_real_->output().W_R_B_stance);
     } else {
-      attitude_->predict(imu_dropout ? Eigen::Vector3d::Constant(std::nan("")) : imu.I_omega, dt);
+      // without a gyro sample the legs give the rate, the stance foot taken at rest (last tick's
+      // FKM; the bias added back, since predict removes it): holding the last gyro sample
+      // through a 50 ms dropout during a push had turned the attitude by 13 mrad
+      const Eigen::Vector3d I_omega =
+          imu_dropout ? Eigen::Vector3d(I_R_M_ * fkm_real_->output().B_omega_B_stance +
+                                        attitude_->gyroBias())
+                      : imu.I_omega;
+      attitude_->predict(I_omega, dt);
     }
   }
   const FkmOutput& real =

@@ -4,6 +4,7 @@
 // sources (the IMU attitude and the stance foot) on the same pushes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <vector>
@@ -261,6 +262,36 @@ TEST(BaseAttitude, RestartsFromTheStanceFootWhenTheGateLocksItOut) {
   EXPECT_LT(recovering, 0.1);
   std::printf("attitude error after 3 s: %.3f rad without restarts, %.4f rad with (%d restarts)\n",
               locked, recovering, restarts);
+}
+
+TEST(BaseAttitude, ImuDropoutPropagatesWithTheLegsRate) {
+  // the IMU drops out for 50 ms at the start of a 20 N s forward push, while the pelvis pitches
+  // and no foot is flat: the attitude runs on the legs' rate (stance foot at rest) instead of the
+  // last gyro sample, which it held before (13 mrad of pitch error at the end of the dropout)
+  HarnessConfig c = config();
+  c.duration = 1.2;
+  c.pushes = {Push::fromImpulse("pelvis", {20.0, 0.0, 0.0}, 1.0, 0.1)};
+  SensorFault dropout;
+  dropout.type = SensorFault::Type::kImuDropout;
+  dropout.start = 1.03;
+  dropout.duration = 0.05;
+  c.faults = {dropout};
+  Harness h(c);
+  double worst = 0.0;
+  h.run([&](const StepRecord& r) {
+    if (r.t < 1.03 || r.t > 1.1) return;
+    const Eigen::Vector4d& q = r.truth.pelvis_quaternion;  // w, x, y, z
+    const Eigen::Matrix3d W_R_B_true =
+        Eigen::Quaterniond(q[0], q[1], q[2], q[3]).toRotationMatrix();
+    worst = std::max(
+        worst,
+        Eigen::AngleAxisd(h.baseAttitude()->baseOrientation() * W_R_B_true.transpose()).angle());
+  });
+  std::printf("attitude error through a 50 ms IMU dropout in a push: worst %.2f mrad\n",
+              1e3 * worst);
+  // the legs' rate integrates the 12-bit encoders' angles (LSB 1.5 mrad) and ignores the soles'
+  // rolling (measured 4.2 mrad); the held gyro sample gave 13 mrad: require at most half that
+  EXPECT_LT(worst, 6.5e-3);
 }
 
 TEST(BaseAttitude, FusedAnchoringBeatsImuAttitudeAndStanceFootOnPushes) {

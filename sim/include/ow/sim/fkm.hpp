@@ -70,6 +70,8 @@ struct FkmOutput {
   int stance_foot = 0;
   /// that foot's anchored orientation W_R_F (W_R_B_stance = W_R_F · B_R_Fᵀ)
   Eigen::Matrix3d W_R_F_stance = Eigen::Matrix3d::Identity();
+  /// the base's angular velocity (in B, rad/s) with that foot at rest: from the leg joints' rates
+  Eigen::Vector3d B_omega_B_stance = Eigen::Vector3d::Zero();
   /// covariance of [W_c; W_ċ] from the encoder noise through the relative CoM Jacobian; NaN when
   /// the config gives no variances
   Eigen::Matrix<double, 6, 6> covariance =
