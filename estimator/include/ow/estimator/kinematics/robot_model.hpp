@@ -37,43 +37,50 @@ struct JointLimits {
 
 /// One link of the tree together with the joint that connects it to its parent (none for the
 /// root). Links are stored in topological order: a parent always comes before its children.
+///
+/// The members every kinematics pass reads come first, so that they share the first 200 bytes
+/// (4 cache lines instead of the 6 that the names, limits and inertia between them spread them
+/// over: fewer D1 misses per FKM update, the links being cold after each physics step); the
+/// names, limits and inertia tensor follow.
 struct Link {
-  /// URDF link name
-  std::string name;
   /// index of the parent link in RobotModel::links, -1 for the root
   int parent = -1;
 
   // --- the joint from the parent to this link (unused for the root) ---
-  /// URDF joint name ("" for the root)
-  std::string joint_name;
   /// joint type (kFixed for the root)
   JointType joint_type = JointType::kFixed;
   /// index of this joint's coordinate in q, -1 for fixed joints and the root
   int q_index = -1;
-  /// rotation of the joint frame J in the parent link frame P (URDF origin rpy)
-  Eigen::Matrix3d P_R_J = Eigen::Matrix3d::Identity();
   /// false if P_R_J is exactly the identity (rpy = 0), which lets the algorithms skip a product
   bool has_origin_rotation = false;
+  /// rotation of the joint frame J in the parent link frame P (URDF origin rpy)
+  Eigen::Matrix3d P_R_J = Eigen::Matrix3d::Identity();
   /// position of the joint frame origin in the parent link frame P (m, URDF origin xyz)
   Eigen::Vector3d P_p_J = Eigen::Vector3d::Zero();
   /// unit joint axis in the joint frame J (= child link frame L)
   Eigen::Vector3d J_axis = Eigen::Vector3d::UnitX();
   /// the same axis expressed in the parent link frame P (P_R_J · J_axis)
   Eigen::Vector3d P_axis = Eigen::Vector3d::UnitX();
-  /// limits as declared in URDF
-  JointLimits limits;
 
   // --- inertial ---
   /// link mass (kg); 0 for a link without <inertial>
   double mass = 0.0;
   /// position of the link CoM in the link frame L (m, URDF inertial origin xyz)
   Eigen::Vector3d L_p_C = Eigen::Vector3d::Zero();
+  /// total mass of the subtree rooted at this link (kg), this link included
+  double subtree_mass = 0.0;
+
+  // --- not read by the per-tick passes ---
+  /// URDF link name
+  std::string name;
+  /// URDF joint name ("" for the root)
+  std::string joint_name;
+  /// limits as declared in URDF
+  JointLimits limits;
   /// rotational inertia about the link CoM, expressed in L (kg·m², inertial origin rpy applied)
   Eigen::Matrix3d L_I_C = Eigen::Matrix3d::Zero();
   /// true if the URDF link has an <inertial> element
   bool has_inertial = false;
-  /// total mass of the subtree rooted at this link (kg), this link included
-  double subtree_mass = 0.0;
 };
 
 /// Immutable robot description: a kinematic tree whose root link is the floating base.
