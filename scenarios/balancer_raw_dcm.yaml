@@ -5,8 +5,8 @@ controller: {dcm_source: raw}
 pushes:
   - {body: pelvis, start_s: 1.0, duration_s: 0.1, impulse_ns: [30, 0, 0]}
 expect:
-  dcm_est_rmse_m: {max: 0.0100}  # regression gate; measured 8.3 mm
-  dcm_est_to_raw_rmse_ratio: {max: 0.333}  # >= 3x better than raw; measured 0.108
-  dcm_est_to_lpf_rmse_ratio: {max: 1.0}  # beats the low-pass baseline; measured 0.841
-  lipm_dcm_jump_error_rel: {max: 0.18}  # target 0.10 NOT met (whole-body angular momentum, docs/scenarios.md); measured 0.147
+  dcm_est_rmse_m: {max: 0.0071}  # regression gate; measured 5.9 mm
+  dcm_est_to_raw_rmse_ratio: {max: 0.333}  # >= 3x better than raw; measured 0.070
+  dcm_est_to_lpf_rmse_ratio: {max: 1.0}  # beats the low-pass baseline; measured 0.750
+  lipm_dcm_jump_error_rel: {max: 0.18}  # target 0.10 NOT met (whole-body angular momentum, docs/scenarios.md); measured 0.142
   fell: false
