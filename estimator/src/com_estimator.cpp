@@ -64,6 +64,7 @@ std::string ComEstimatorConfig::validate() const {
            positive("imu_orientation_stddev", imu_orientation_stddev),
            positive("angular_accel_cutoff_hz", angular_accel_cutoff_hz),
            nonNegative("relative_motion_cutoff_hz", relative_motion_cutoff_hz),
+           nonNegative("accel_input_cutoff_hz", accel_input_cutoff_hz),
            positive("kinematics_only_accel_density", kinematics_only_accel_density),
            positive("nominal_com_height", nominal_com_height),
            positive("gravity", gravity),
@@ -194,6 +195,7 @@ bool ComEstimator::initialize(const ComInput& in, const Eigen::Quaterniond* q_im
   last_r_ = in.W_r_IM;
   rel_v1_.setZero();
   rel_v2_.setZero();
+  accel_lp_started_ = false;  // the first update starts the input low-pass at its sample
   last_stamp_ = in.stamp;
   rejections_ = 0;
   initialized_ = true;
@@ -335,6 +337,17 @@ UpdateStatus ComEstimator::update(const ComInput& in) noexcept {
     }
     // a = W_R_I f + g + ω̇×r + ω×(ω×r); the bias term −b is in F
     a_in = W_R_I * f + Eigen::Vector3d(0.0, 0.0, -c.gravity) + lever_acc;
+    if (c.accel_input_cutoff_hz > 0.0) {
+      if (!accel_lp_started_) {
+        accel_lp1_ = a_in;
+        accel_lp2_ = a_in;
+        accel_lp_started_ = true;
+      }
+      const double beta = dt / (dt + 1.0 / (2.0 * kPi * c.accel_input_cutoff_hz));
+      accel_lp1_ += beta * (a_in - accel_lp1_);
+      accel_lp2_ += beta * (accel_lp1_ - accel_lp2_);
+      a_in = accel_lp2_;
+    }
     const double q_a = c.accel_noise_density * c.accel_noise_density +
                        c.unmodeled_accel_density * c.unmodeled_accel_density;
     const double q_b = c.accel_bias_random_walk * c.accel_bias_random_walk;

@@ -533,6 +533,7 @@ void readEstimator(Reader& r, const Node& node, const std::string& path, Estimat
       {"imu_orientation_stddev", {&c.imu_orientation_stddev, Range::openClosed(0.0, 3.2)}},
       {"angular_accel_cutoff_hz", {&c.angular_accel_cutoff_hz, Range::openClosed(0.0, 1e4)}},
       {"relative_motion_cutoff_hz", {&c.relative_motion_cutoff_hz, Range::closed(0.0, 1e4)}},
+      {"accel_input_cutoff_hz", {&c.accel_input_cutoff_hz, Range::closed(0.0, 1e4)}},
       {"kinematics_only_accel_density",
        {&c.kinematics_only_accel_density, Range::openClosed(0.0, 1e3)}},
       {"nominal_com_height", {&c.nominal_com_height, Range::openClosed(0.0, 10.0)}},

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -80,25 +81,40 @@ TEST(ComEstimatorLipm, DcmFollowsClosedFormWithKnownCop) {
   s.duration = 1.0;
   s = s.ideal();
   const auto run = ow::synthetic::simulate(s);
-  const ComEstimatorModel model(configFor(s));
-  ComEstimator est(model);
   const double omega = std::sqrt(s.gravity / s.com_height);
   const Eigen::Vector2d xi0 = s.initial_com;  // at rest: ξ₀ = x₀
-  double worst_closed = 0.0, worst_dynamics = 0.0;
-  for (const auto& smp : run) {
-    est.update(smp.input);
-    const Eigen::Vector2d xi_closed = s.fixed_cop + (xi0 - s.fixed_cop) * std::exp(omega * smp.t);
-    const Eigen::Vector2d zeta = est.estimate().dcm.head<2>();
-    const Eigen::Vector2d zeta_dot = est.estimate().dcm_velocity.head<2>();
-    const double scale = (xi_closed - s.fixed_cop).norm();
-    worst_closed = std::max(worst_closed, (zeta - xi_closed).norm() / scale);
-    worst_dynamics = std::max(worst_dynamics,
-                              (zeta_dot - omega * (zeta - s.fixed_cop)).norm() / (omega * scale));
-  }
-  // ideal sensors: what remains is the one-step hold of the IMU acceleration over 1 ms
-  // (relative O(ωT) ≈ 3e-3 per step, averaged out by the exact kinematic position): 1e-3
-  EXPECT_LT(worst_closed, 1e-3);
-  EXPECT_LT(worst_dynamics, 1e-3);
+  auto worst = [&](double accel_input_cutoff_hz, double& worst_closed, double& worst_dynamics) {
+    ComEstimatorConfig c = configFor(s);
+    c.accel_input_cutoff_hz = accel_input_cutoff_hz;
+    const ComEstimatorModel model(c);
+    ComEstimator est(model);
+    worst_closed = worst_dynamics = 0.0;
+    for (const auto& smp : run) {
+      est.update(smp.input);
+      const Eigen::Vector2d xi_closed = s.fixed_cop + (xi0 - s.fixed_cop) * std::exp(omega * smp.t);
+      const Eigen::Vector2d zeta = est.estimate().dcm.head<2>();
+      const Eigen::Vector2d zeta_dot = est.estimate().dcm_velocity.head<2>();
+      const double scale = (xi_closed - s.fixed_cop).norm();
+      worst_closed = std::max(worst_closed, (zeta - xi_closed).norm() / scale);
+      worst_dynamics = std::max(worst_dynamics,
+                                (zeta_dot - omega * (zeta - s.fixed_cop)).norm() / (omega * scale));
+    }
+  };
+  double closed = 0.0, dynamics = 0.0;
+  // the filter's equations, without the input low-pass: what remains with ideal sensors is the
+  // one-step hold of the IMU acceleration over 1 ms (relative O(ωT) ≈ 3e-3 per step, averaged
+  // out by the exact kinematic position): 1e-3
+  worst(0.0, closed, dynamics);
+  EXPECT_LT(closed, 1e-3);
+  EXPECT_LT(dynamics, 1e-3);
+  // the default 30 Hz two-pole input low-pass delays the acceleration by 2/(2π·30 Hz) = 10.6 ms:
+  // the DCM velocity's acceleration part is then off by up to ωτ ≈ 3.6e-2 relative, the DCM
+  // itself (held by the exact kinematic position) by far less
+  worst(ComEstimatorConfig{}.accel_input_cutoff_hz, closed, dynamics);
+  std::printf("LIPM with the default input low-pass: DCM %.2e, DCM dynamics %.2e relative\n",
+              closed, dynamics);
+  EXPECT_LT(closed, 1e-2);
+  EXPECT_LT(dynamics, 3.6e-2);
 }
 
 // The same check must fail when the DCM sign is the seed's misprint (x − bẋ): a negative control

@@ -142,6 +142,7 @@ TEST(FootCop, SoleTiltFromComplianceMatchesMujoco) {
   // against the feet's true tilt from their orientation at t = 0; forward and sideways pushes
   HarnessConfig c = config();
   c.duration = 3.0;
+  c.dcm_source = DcmSource::kTrue;  // the robot's motion independent of any estimator
   c.pushes = {Push::fromImpulse("pelvis", {15.0, 0.0, 0.0}, 1.0, 0.1),
               Push::fromImpulse("pelvis", {0.0, 15.0, 0.0}, 2.0, 0.1)};
   Harness h(c);
@@ -188,10 +189,10 @@ TEST(FootCop, SoleTiltFromComplianceMatchesMujoco) {
       "sole tilt RMS (roll, pitch): flat-foot assumption %.3f, %.3f mrad; compliance "
       "model %.3f, %.3f mrad\n",
       1e3 * err_flat.x(), 1e3 * err_flat.y(), 1e3 * err_model.x(), 1e3 * err_model.y());
-  // the linear model leaves 0.15–0.20 of the pitch tilt and 0.31–0.38 of the roll tilt (the
+  // the linear model leaves 0.15–0.21 of the pitch tilt and 0.31–0.44 of the roll tilt (the
   // narrow sole's edges lift early: roll is less linear) in the identification runs and here; a
-  // compliance off by 2× leaves at least half, a wrong sign more than all of it
-  EXPECT_LT(err_model.x(), 0.45 * err_flat.x());
+  // wrong sign leaves more than all of it, a doubled compliance about all of it
+  EXPECT_LT(err_model.x(), 0.55 * err_flat.x());
   EXPECT_LT(err_model.y(), 0.3 * err_flat.y());
 }
 

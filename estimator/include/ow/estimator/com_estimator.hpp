@@ -151,6 +151,10 @@ class ComEstimator {
   Eigen::Vector3d last_r_ = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   Eigen::Vector3d rel_v1_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d rel_v2_ = Eigen::Vector3d::Zero();
+  // two-pole low-pass on the IMU-derived CoM acceleration (config.accel_input_cutoff_hz)
+  Eigen::Vector3d accel_lp1_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d accel_lp2_ = Eigen::Vector3d::Zero();
+  bool accel_lp_started_ = false;
 };
 
 }  // namespace ow

@@ -67,6 +67,11 @@ struct ComEstimatorConfig {
   /// non-rigid part of the differentiated lever arm, ṙ − ω×r, when the input carries W_r_IM);
   /// its derivative is added to the IMU acceleration. 0 = not modelled (process noise only)
   double relative_motion_cutoff_hz = 20.0;
+  /// cut-off (Hz) of the two-pole low-pass on the CoM acceleration the IMU gives the filter (all
+  /// terms above, in W). An IMU on the pelvis also feels the pelvis's structural vibration
+  /// against the limbs (30–100 Hz, tens of µm: no encoder resolves it), which the CoM does not
+  /// share; unfiltered, it is most of the estimate's velocity error standing still. 0 = off
+  double accel_input_cutoff_hz = 30.0;
   /// cut-off (Hz) of the first-order low-pass on the differentiated angular velocity (ω̇)
   double angular_accel_cutoff_hz = 15.0;
   /// use the IMU (false: kinematics only, constant-velocity model, e.g. the commanded robot)
