@@ -339,8 +339,8 @@ TEST(BaseAttitude, SoleComplianceImprovesTheFusedAttitude) {
         J.x() > 0 ? "forward" : "sideways", 1e3 * attitude_compliant, 1e3 * attitude_rigid,
         1e3 * com_compliant, 1e3 * com_rigid);
     EXPECT_LT(attitude_compliant, attitude_rigid) << J.transpose();
-    // the CoM gains too where the attitude error dominates it (sideways: measured 0.73 vs
-    // 1.25 mm); forward the feet's creep in MuJoCo's soft friction (≈ 0.5 mm, which no foot
+    // the CoM gains too where the attitude error dominates it (sideways: measured 0.75 vs
+    // 1.01 mm); forward the feet's creep in MuJoCo's soft friction (≈ 0.5 mm, which no foot
     // model here sees) dominates and the two stay within 10 % (measured 0.64 vs 0.60 mm)
     if (J.y() > 0) {
       EXPECT_LT(com_compliant, com_rigid) << J.transpose();
