@@ -323,11 +323,12 @@ const StepRecord& Harness::step() {
       q_imu = imu.W_q_I.normalized();
       q_imu_ptr = &q_imu;
     }
-    // the flat foot's orientation is its anchored one tilted by the sole's compliance
+    // the flat foot's orientation is its anchored one tilted by the sole's compliance (built
+    // only when a flat foot is there to correct the attitude)
+    Eigen::Matrix3d W_R_B_stance = real.W_R_B_stance;
     const Eigen::Vector3d& F_tilt = sole_tilt_[static_cast<std::size_t>(real.stance_foot)];
     const double tilt_angle = F_tilt.norm();
-    Eigen::Matrix3d W_R_B_stance = real.W_R_B_stance;
-    if (tilt_angle > 0.0) {
+    if (stance_flat && tilt_angle > 0.0) {
       const Eigen::Matrix3d F_R_tilt =
           Eigen::AngleAxisd(tilt_angle, F_tilt / tilt_angle).toRotationMatrix();
       W_R_B_stance = real.W_R_F_stance * F_R_tilt * real.W_R_F_stance.transpose() * W_R_B_stance;
