@@ -17,6 +17,11 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
+/// gain of a first-order low-pass of cut-off `hz` sampled every dt (backward Euler)
+double lowPassGain(double dt, double hz) noexcept {
+  return dt / (dt + 1.0 / (2.0 * kPi * hz));
+}
+
 bool finite(double v) {
   return std::isfinite(v);
 }
@@ -193,9 +198,8 @@ bool ComEstimator::initialize(const ComInput& in, const Eigen::Quaterniond* q_im
   omega_dot_W_.setZero();
   last_velocity_ = v;
   last_r_ = in.W_r_IM;
-  rel_v1_.setZero();
-  rel_v2_.setZero();
-  accel_lp_started_ = false;  // the first update starts the input low-pass at its sample
+  relative_velocity_.reset(Eigen::Vector3d::Zero());
+  accel_input_started_ = false;  // the first update starts the input low-pass at its sample
   last_stamp_ = in.stamp;
   rejections_ = 0;
   initialized_ = true;
@@ -307,7 +311,7 @@ UpdateStatus ComEstimator::update(const ComInput& in) noexcept {
 
   // angular velocity in W and its low-passed derivative (for ω̇ × r)
   const Eigen::Vector3d omega_W = W_R_I * (gyro - orientation_.gyroBias());
-  const double alpha = dt / (dt + 1.0 / (2.0 * kPi * c.angular_accel_cutoff_hz));
+  const double alpha = lowPassGain(dt, c.angular_accel_cutoff_hz);
   omega_dot_W_ += alpha * ((omega_W - last_omega_W_) / dt - omega_dot_W_);
   last_omega_W_ = omega_W;
 
@@ -327,26 +331,20 @@ UpdateStatus ComEstimator::update(const ComInput& in) noexcept {
     if (c.relative_motion_cutoff_hz > 0.0 && in.W_r_IM.allFinite()) {
       if (last_r_.allFinite()) {
         const Eigen::Vector3d v_rel = (in.W_r_IM - last_r_) / dt - omega_W.cross(in.W_r_IM);
-        const double beta = dt / (dt + 1.0 / (2.0 * kPi * c.relative_motion_cutoff_hz));
-        const Eigen::Vector3d before = rel_v2_;
-        rel_v1_ += beta * (v_rel - rel_v1_);
-        rel_v2_ += beta * (rel_v1_ - rel_v2_);
-        lever_acc += (rel_v2_ - before) / dt;
+        const Eigen::Vector3d before = relative_velocity_.out;
+        const double gain = lowPassGain(dt, c.relative_motion_cutoff_hz);
+        lever_acc += (relative_velocity_.step(v_rel, gain) - before) / dt;
       }
       last_r_ = in.W_r_IM;
     }
     // a = W_R_I f + g + ω̇×r + ω×(ω×r); the bias term −b is in F
     a_in = W_R_I * f + Eigen::Vector3d(0.0, 0.0, -c.gravity) + lever_acc;
     if (c.accel_input_cutoff_hz > 0.0) {
-      if (!accel_lp_started_) {
-        accel_lp1_ = a_in;
-        accel_lp2_ = a_in;
-        accel_lp_started_ = true;
+      if (!accel_input_started_) {
+        accel_input_.reset(a_in);
+        accel_input_started_ = true;
       }
-      const double beta = dt / (dt + 1.0 / (2.0 * kPi * c.accel_input_cutoff_hz));
-      accel_lp1_ += beta * (a_in - accel_lp1_);
-      accel_lp2_ += beta * (accel_lp1_ - accel_lp2_);
-      a_in = accel_lp2_;
+      a_in = accel_input_.step(a_in, lowPassGain(dt, c.accel_input_cutoff_hz));
     }
     const double q_a = c.accel_noise_density * c.accel_noise_density +
                        c.unmodeled_accel_density * c.unmodeled_accel_density;

@@ -147,14 +147,23 @@ class ComEstimator {
   Eigen::Vector3d last_omega_W_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d omega_dot_W_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d last_velocity_ = Eigen::Vector3d::Zero();
+  // two first-order low-pass stages of the same gain in cascade, per component
+  struct TwoPoleLowPass {
+    Eigen::Vector3d first = Eigen::Vector3d::Zero();
+    Eigen::Vector3d out = Eigen::Vector3d::Zero();
+    void reset(const Eigen::Vector3d& x) noexcept { first = out = x; }
+    const Eigen::Vector3d& step(const Eigen::Vector3d& x, double gain) noexcept {
+      first += gain * (x - first);
+      out += gain * (first - out);
+      return out;
+    }
+  };
   // relative motion of the CoM w.r.t. the IMU: last lever arm, two-pole filtered ṙ − ω×r
   Eigen::Vector3d last_r_ = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
-  Eigen::Vector3d rel_v1_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3d rel_v2_ = Eigen::Vector3d::Zero();
+  TwoPoleLowPass relative_velocity_;
   // two-pole low-pass on the IMU-derived CoM acceleration (config.accel_input_cutoff_hz)
-  Eigen::Vector3d accel_lp1_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3d accel_lp2_ = Eigen::Vector3d::Zero();
-  bool accel_lp_started_ = false;
+  TwoPoleLowPass accel_input_;
+  bool accel_input_started_ = false;
 };
 
 }  // namespace ow
