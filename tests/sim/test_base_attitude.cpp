@@ -19,6 +19,13 @@ HarnessConfig config() {
   return defaultHarnessConfig(OWCOMM_HUMANOID_MJCF, OWCOMM_HUMANOID_URDF);
 }
 
+/// Angle (rad) between the harness's fused base attitude and MuJoCo's pelvis orientation.
+double attitudeError(const Harness& h, const StepRecord& r) {
+  const Eigen::Vector4d& q = r.truth.pelvis_quaternion;  // w, x, y, z
+  const Eigen::Matrix3d W_R_B_true = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).toRotationMatrix();
+  return Eigen::AngleAxisd(h.baseAttitude()->baseOrientation() * W_R_B_true.transpose()).angle();
+}
+
 TEST(FootCop, ClosedFormOfAWrench) {
   // a 600 N load at (0.03, −0.02) in S on a sole 0.04 m below the sensor, plus a 20 N shear in x:
   // the wrench the leg exerts on a light foot is f = −F_ground, τ = (p − s) × f
@@ -217,13 +224,7 @@ double anchoredComRms(BaseOrientationSource source, const Eigen::Vector3d& impul
     if (r.t < 0.5) return;
     sum += (r.raw_com - r.truth.com).head<2>().squaredNorm();
     flat += r.stance_foot_flat ? 1 : 0;
-    if (h.baseAttitude() != nullptr) {
-      const Eigen::Vector4d& q = r.truth.pelvis_quaternion;  // w, x, y, z
-      const Eigen::Matrix3d W_R_B_true =
-          Eigen::Quaterniond(q[0], q[1], q[2], q[3]).toRotationMatrix();
-      const Eigen::AngleAxisd e(h.baseAttitude()->baseOrientation() * W_R_B_true.transpose());
-      sum_attitude += e.angle() * e.angle();
-    }
+    if (h.baseAttitude() != nullptr) sum_attitude += std::pow(attitudeError(h, r), 2);
     ++n;
   });
   if (flat_share) *flat_share = static_cast<double>(flat) / n;
@@ -281,17 +282,12 @@ TEST(BaseAttitude, ImuDropoutPropagatesWithTheLegsRate) {
   double worst = 0.0;
   h.run([&](const StepRecord& r) {
     if (r.t < 1.03 || r.t > 1.1) return;
-    const Eigen::Vector4d& q = r.truth.pelvis_quaternion;  // w, x, y, z
-    const Eigen::Matrix3d W_R_B_true =
-        Eigen::Quaterniond(q[0], q[1], q[2], q[3]).toRotationMatrix();
-    worst = std::max(
-        worst,
-        Eigen::AngleAxisd(h.baseAttitude()->baseOrientation() * W_R_B_true.transpose()).angle());
+    worst = std::max(worst, attitudeError(h, r));
   });
   std::printf("attitude error through a 50 ms IMU dropout in a push: worst %.2f mrad\n",
               1e3 * worst);
   // the legs' rate integrates the 12-bit encoders' angles (LSB 1.5 mrad) and ignores the soles'
-  // rolling (measured 4.2 mrad); the held gyro sample gave 13 mrad: require at most half that
+  // rolling (measured 5.2 mrad); the held gyro sample gave 13 mrad: require at most half that
   EXPECT_LT(worst, 6.5e-3);
 }
 
