@@ -2,20 +2,25 @@
 // dump of every record for checking that an optimization leaves the results unchanged.
 //
 //   owcomm-profile-step harness|mujoco [STEPS] [--push] [--true-dcm] [--dump FILE]
+//   owcomm-profile-step interleaved [STEPS]
 //
 // `harness` runs Harness::step() (default config, seed 1; --push adds a 20 N s forward pelvis push
 // at 1 s, --true-dcm feeds the controller the true DCM instead of the estimate), `mujoco` the loop
 // of BM_MujocoStep (joint PD on the true state + mj_step). Both call one noinline function per step
 // (profiledHarnessStep / profiledMujocoStep), so
 //   valgrind --tool=callgrind --toggle-collect='*profiledHarnessStep*' owcomm-profile-step harness
-// counts the instructions of the steps only. --dump writes each record's doubles (truth, real
+// counts the instructions of the steps only; each mode prints its wall time per step (the
+// --dump writing included when given). --dump writes each record's doubles (truth, real
 // and commanded CoMM, raw kinematics, controller; all as doubles, the support polygon padded to its
 // capacity, so every record has the same size; native endianness).
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -31,6 +36,12 @@ namespace {
 [[gnu::noinline]] void profiledMujocoStep(const mjModel* m, mjData* d,
                                           const std::vector<double>& q_key) {
   ow::bench::bareMujocoStep(m, d, q_key);
+}
+
+using Clock = std::chrono::steady_clock;
+
+double nsPerStep(Clock::duration elapsed, long steps) {
+  return std::chrono::duration<double, std::nano>(elapsed).count() / static_cast<double>(steps);
 }
 
 template <class T>
@@ -83,10 +94,66 @@ void dump(std::FILE* f, const ow::sim::StepRecord& r) {
 
 }  // namespace
 
+// Blocks of 200 harness steps and 200 bare-MuJoCo steps, alternating, both restarted every 5000
+// steps like the benchmark; prints the median and quartiles of the per-pair time ratio. A change
+// of the host's speed (a shared virtual machine's CPU) lands on both halves of a pair, so the
+// ratio is steadier than that of two separately timed runs.
+int interleaved(long steps) {
+  const ow::sim::HarnessConfig config =
+      ow::sim::defaultHarnessConfig(OWCOMM_HUMANOID_MJCF, OWCOMM_HUMANOID_URDF);
+  auto h = std::make_unique<ow::sim::Harness>(config);
+  char error[512] = "";
+  mjModel* m = mj_loadXML(OWCOMM_HUMANOID_MJCF, nullptr, error, sizeof(error));
+  if (m == nullptr) {
+    std::fprintf(stderr, "%s\n", error);
+    return 1;
+  }
+  mjData* d = mj_makeData(m);
+  const int key = mj_name2id(m, mjOBJ_KEY, "stand");
+  std::vector<double> q_key(m->key_qpos + key * m->nq, m->key_qpos + (key + 1) * m->nq);
+  mj_resetDataKeyframe(m, d, key);
+  mj_forward(m, d);
+  constexpr long kBlock = 200;
+  constexpr long kReset = 5000;
+  std::vector<double> ratio, harness_ns, mujoco_ns;
+  for (long done = 0; done < steps; done += kBlock) {
+    if (done > 0 && done % kReset == 0) {
+      h = std::make_unique<ow::sim::Harness>(config);
+      mj_resetDataKeyframe(m, d, key);
+      mj_forward(m, d);
+    }
+    const auto t0 = Clock::now();
+    for (long k = 0; k < kBlock; ++k) profiledHarnessStep(*h);
+    const auto t1 = Clock::now();
+    for (long k = 0; k < kBlock; ++k) profiledMujocoStep(m, d, q_key);
+    const auto t2 = Clock::now();
+    harness_ns.push_back(nsPerStep(t1 - t0, kBlock));
+    mujoco_ns.push_back(nsPerStep(t2 - t1, kBlock));
+    ratio.push_back(harness_ns.back() / mujoco_ns.back());
+  }
+  auto quantile = [](std::vector<double> v, double p) {
+    std::sort(v.begin(), v.end());
+    return v[static_cast<std::size_t>(p * static_cast<double>(v.size() - 1) + 0.5)];
+  };
+  std::printf(
+      "%zu block pairs of %ld steps: harness %.0f ns, bare MuJoCo %.0f ns per step (medians); "
+      "ratio median %.4f, quartiles %.4f %.4f\n",
+      ratio.size(), kBlock, quantile(harness_ns, 0.5), quantile(mujoco_ns, 0.5),
+      quantile(ratio, 0.5), quantile(ratio, 0.25), quantile(ratio, 0.75));
+  mj_deleteData(d);
+  mj_deleteModel(m);
+  return 0;
+}
+
 int main(int argc, char** argv) {
+  if (argc >= 2 && std::strcmp(argv[1], "interleaved") == 0) {
+    return interleaved(argc >= 3 ? std::strtol(argv[2], nullptr, 10) : 100000);
+  }
   if (argc < 2 || (std::strcmp(argv[1], "harness") != 0 && std::strcmp(argv[1], "mujoco") != 0)) {
-    std::fprintf(stderr, "usage: %s harness|mujoco [STEPS] [--push] [--true-dcm] [--dump FILE]\n",
-                 argv[0]);
+    std::fprintf(stderr,
+                 "usage: %s harness|mujoco [STEPS] [--push] [--true-dcm] [--dump FILE]\n"
+                 "       %s interleaved [STEPS]\n",
+                 argv[0], argv[0]);
     return 2;
   }
   const bool harness = std::strcmp(argv[1], "harness") == 0;
@@ -113,14 +180,18 @@ int main(int argc, char** argv) {
     if (push) config.pushes = {ow::sim::Push::fromImpulse("pelvis", {20.0, 0.0, 0.0}, 1.0, 0.1)};
     ow::sim::Harness h(config);
     std::FILE* f = dump_path != nullptr ? std::fopen(dump_path, "wb") : nullptr;
+    const auto start = Clock::now();
     for (long k = 0; k < steps; ++k) {
       const ow::sim::StepRecord& r = profiledHarnessStep(h);
       if (f != nullptr) dump(f, r);
     }
+    const double ns = nsPerStep(Clock::now() - start, steps);
     if (f != nullptr) std::fclose(f);
-    std::printf("%ld harness steps; FKM base-frame passes reused: real %lld, commanded %lld\n",
-                steps, static_cast<long long>(h.realFkm().reusedPasses()),
-                static_cast<long long>(h.commandedFkm().reusedPasses()));
+    std::printf(
+        "%ld harness steps, %.0f ns per step; FKM base-frame passes reused: real %lld, commanded "
+        "%lld\n",
+        steps, ns, static_cast<long long>(h.realFkm().reusedPasses()),
+        static_cast<long long>(h.commandedFkm().reusedPasses()));
     return 0;
   }
 
@@ -135,7 +206,10 @@ int main(int argc, char** argv) {
   std::vector<double> q_key(m->key_qpos + key * m->nq, m->key_qpos + (key + 1) * m->nq);
   mj_resetDataKeyframe(m, d, key);
   mj_forward(m, d);
+  const auto start = Clock::now();
   for (long k = 0; k < steps; ++k) profiledMujocoStep(m, d, q_key);
+  std::printf("%ld bare MuJoCo steps, %.0f ns per step\n", steps,
+              nsPerStep(Clock::now() - start, steps));
   mj_deleteData(d);
   mj_deleteModel(m);
   return 0;
