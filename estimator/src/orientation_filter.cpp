@@ -7,19 +7,31 @@ namespace ow {
 Eigen::Vector3d rotationVector(const Eigen::Quaterniond& q_in) noexcept {
   // shortest rotation: w ≥ 0
   Eigen::Quaterniond q = q_in.w() < 0.0 ? Eigen::Quaterniond(-q_in.coeffs()) : q_in;
-  const double s = q.vec().norm();
-  // near the identity 2·atan2(s, w)/s = (2/w)(1 − s²/(3w²) + …): relative error s²/3 < 4e-13
-  if (s < 1e-6) return (2.0 / q.w()) * q.vec();
+  const double s2 = q.vec().squaredNorm();
+  // small angles (every correction of a tracking filter): 2·atan2(s, w)/s = (2/w)·atan(x)/x
+  // with x = s/w, whose series 1 − x²/3 + x⁴/5 − x⁶/7 + x⁸/9 stops short by x¹⁰/11 < 1e-16
+  // relative for x² < 1e-3 (angles below 3.6°)
+  const double w2 = q.w() * q.w();
+  if (s2 < 1e-3 * w2) {
+    const double inv_w = 1.0 / q.w();
+    const double x2 = s2 * inv_w * inv_w;
+    const double series =
+        1.0 - x2 * (1.0 / 3.0 - x2 * (1.0 / 5.0 - x2 * (1.0 / 7.0 - x2 * (1.0 / 9.0))));
+    return (2.0 * series * inv_w) * q.vec();
+  }
+  const double s = std::sqrt(s2);
   const double angle = 2.0 * std::atan2(s, q.w());
   return q.vec() * (angle / s);
 }
 
 Eigen::Quaterniond quaternionFromRotationVector(const Eigen::Vector3d& v) noexcept {
   const double angle2 = v.squaredNorm();
-  if (angle2 < 1e-8) {
-    // |v| < 1e-4: cos(a/2) = 1 − a²/8 + a⁴/384, sin(a/2)/a = 1/2 − a²/48 + …; error < 1e-18
-    const double w = 1.0 - angle2 / 8.0;
-    const double k = 0.5 - angle2 / 48.0;
+  if (angle2 < 1e-4) {
+    // |v| < 0.01 rad (a gyro step, a correction): cos(a/2) = 1 − a²/8 + a⁴/384 − a⁶/46080 and
+    // sin(a/2)/a = 1/2 − a²/48 + a⁴/3840 − a⁶/645120; the first terms left out are below 1e-23
+    const double a2 = angle2;
+    const double w = 1.0 - a2 * (1.0 / 8.0 - a2 * (1.0 / 384.0 - a2 * (1.0 / 46080.0)));
+    const double k = 0.5 - a2 * (1.0 / 48.0 - a2 * (1.0 / 3840.0 - a2 * (1.0 / 645120.0)));
     return Eigen::Quaterniond(w, k * v.x(), k * v.y(), k * v.z());
   }
   const double angle = std::sqrt(angle2);
@@ -28,6 +40,15 @@ Eigen::Quaterniond quaternionFromRotationVector(const Eigen::Vector3d& v) noexce
   const double s = std::sin(half);
   return Eigen::Quaterniond(std::cos(half), s * axis.x(), s * axis.y(), s * axis.z());
 }
+
+namespace {
+
+// q / |q| with one division (Eigen's normalize() divides each coefficient)
+void normalize(Eigen::Quaterniond& q) noexcept {
+  q.coeffs() *= 1.0 / std::sqrt(q.coeffs().squaredNorm());
+}
+
+}  // namespace
 
 void OrientationFilter::configure(const OrientationNoise& noise, double gate3) noexcept {
   noise_ = noise;
@@ -46,14 +67,14 @@ void OrientationFilter::reset(const Eigen::Quaterniond& W_q_I, double sigma_thet
 void OrientationFilter::predict(const Eigen::Vector3d& I_omega_measured, double dt) noexcept {
   // nominal state: W_R_I ← W_R_I exp((ω_m − b) dt)
   q_ = q_ * quaternionFromRotationVector((I_omega_measured - bias_) * dt);
-  q_.normalize();
+  normalize(q_);
   // error state per axis: δθ̇ = −δb − n_g, δḃ = n_b (prediction 2.1, 2.2; the mean stays 0)
   const double qg = noise_.gyro_noise_density * noise_.gyro_noise_density;
   const double qb = noise_.gyro_bias_random_walk * noise_.gyro_bias_random_walk;
   Kf::StateMatrix F;
   F << 1.0, -dt, 0.0, 1.0;
   Kf::StateMatrix Q;
-  Q << qg * dt + qb * dt * dt * dt / 3.0, -qb * dt * dt / 2.0, -qb * dt * dt / 2.0, qb * dt;
+  Q << qg * dt + qb * dt * dt * dt * (1.0 / 3.0), -qb * dt * dt / 2.0, -qb * dt * dt / 2.0, qb * dt;
   kf_.predict(F, Kf::InputMatrix::Zero(), Kf::Input::Zero(), Q);
 }
 
@@ -112,7 +133,7 @@ OrientationCorrection OrientationFilter::correct(
   const Eigen::Vector3d dbias_W = K(1) * z;
   bias_ += q_.conjugate() * dbias_W;
   q_ = quaternionFromRotationVector(dtheta) * q_;
-  q_.normalize();
+  normalize(q_);
   kf_.mutableState().setZero();
   return out;
 }

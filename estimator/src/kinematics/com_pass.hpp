@@ -6,6 +6,7 @@
 
 #include "ow/estimator/kinematics/kinematics_data.hpp"
 #include "ow/estimator/kinematics/robot_model.hpp"
+#include "ow/estimator/sin_cos.hpp"
 
 namespace ow::kin_detail {
 
@@ -14,8 +15,8 @@ enum class Pass { kPoses, kCom, kJacobian };
 
 /// Rotation by `angle` (rad) about the unit axis `a` (Rodrigues), elementary axes fast.
 inline Eigen::Matrix3d axisRotation(const Eigen::Vector3d& a, double angle) noexcept {
-  const double s = std::sin(angle);
-  const double c = std::cos(angle);
+  double s, c;
+  sinCos(angle, s, c);
   const double t = 1.0 - c;
   Eigen::Matrix3d R;
   R << t * a.x() * a.x() + c, t * a.x() * a.y() - s * a.z(), t * a.x() * a.z() + s * a.y(),
@@ -39,8 +40,8 @@ inline void rotateAboutAxis(const Eigen::Matrix3d& W_R_J, const Eigen::Vector3d&
     out.noalias() = W_R_J * axisRotation(a, angle);
     return;
   }
-  const double s = std::sin(angle);
-  const double c = std::cos(angle);
+  double s, c;
+  sinCos(angle, s, c);
   // the axis entry of axisRotation: t·1·1 + c with t = 1 − c (not 1: the same rounding)
   const double d = (1.0 - c) + c;
   // columns (u, v) spanning the plane of rotation, in the right-handed order of the axis

@@ -38,10 +38,11 @@ class SmallLdlt {
         ok_ = false;
         return;
       }
+      D_inv_(j) = 1.0 / d;
       for (int i = j + 1; i < N; ++i) {
         double v = S(i, j);
         for (int k = 0; k < j; ++k) v -= L_(i, k) * L_(j, k) * D_(k);
-        L_(i, j) = v / d;
+        L_(i, j) = v * D_inv_(j);
       }
     }
   }
@@ -52,7 +53,7 @@ class SmallLdlt {
     for (int i = 0; i < N; ++i) {
       for (int k = 0; k < i; ++k) x(i) -= L_(i, k) * x(k);
     }
-    for (int i = 0; i < N; ++i) x(i) /= D_(i);
+    for (int i = 0; i < N; ++i) x(i) *= D_inv_(i);  // the pivots' reciprocals: no division
     for (int i = N - 1; i >= 0; --i) {
       for (int k = i + 1; k < N; ++k) x(i) -= L_(k, i) * x(k);
     }
@@ -62,6 +63,7 @@ class SmallLdlt {
  private:
   Matrix L_ = Matrix::Identity();
   Vector D_ = Vector::Ones();
+  Vector D_inv_ = Vector::Ones();
   bool ok_ = false;
 };
 
@@ -107,6 +109,7 @@ class KalmanFilter {
     y_post_.setZero();
     nis_ = 0.0;
     dof_ = 0;
+    leading_ = false;
   }
 
   /// Prediction x̂ₖ|ₖ₋₁ = F x̂ₖ₋₁|ₖ₋₁ + B u (2.1, corrected) and Pₖ|ₖ₋₁ = F P Fᵀ + Q (2.2).
@@ -130,12 +133,20 @@ class KalmanFilter {
     dof_ = 0;
     for (bool m : mask) dof_ += m ? 1 : 0;
     if (dof_ == 0) return KalmanUpdateResult::kEmpty;
-    // innovation (2.3)
-    y_ = zm_ - Hm_ * x_;
-    // innovation covariance (2.4)
-    HP_.noalias() = Hm_.lazyProduct(P_);
-    S_.noalias() = HP_.lazyProduct(Hm_.transpose());
-    S_ += Rm_;
+    leading_ = dof_ == NZ && selectsLeadingStates(H);
+    if (leading_) {
+      // H = [I 0]: H x̂, H P and H P Hᵀ are the leading entries of x̂ and P
+      y_ = zm_ - x_.template head<NZ>();
+      HP_ = P_.template topRows<NZ>();
+      S_ = P_.template topLeftCorner<NZ, NZ>() + Rm_;
+    } else {
+      // innovation (2.3)
+      y_ = zm_ - Hm_ * x_;
+      // innovation covariance (2.4)
+      HP_.noalias() = Hm_.lazyProduct(P_);
+      S_.noalias() = HP_.lazyProduct(Hm_.transpose());
+      S_ += Rm_;
+    }
     symmetrize(S_);
     ldlt_.compute(S_);
     innovate_mask_ = mask;
@@ -175,6 +186,7 @@ class KalmanFilter {
       }
       ldlt_.compute(S_);
       innovate_mask_ = mask;
+      leading_ = false;
     }
     // gain (2.5): K = P Hᵀ S⁻¹  ⇔  Kᵀ = S⁻¹ H P  (S and P symmetric), one LDLT solve per
     // column (vector solves stay unrolled for fixed sizes; a matrix right-hand side would take
@@ -186,11 +198,25 @@ class KalmanFilter {
     // state update (2.6)
     x_ += K_ * y_;
     // covariance update (2.7), Joseph form (I−KH) P (I−KH)ᵀ + K R Kᵀ
+    const Gain KR = K_.lazyProduct(Rm_);
+    if (leading_) {
+      // H = [I 0], so K H = [K 0]: with A = I − K H, A P = P − K (H P) and
+      // A P Aᵀ + K R Kᵀ = A P + (K R − (A P)(:, 0:NZ)) Kᵀ, the same expression with H's zeros
+      // and ones multiplied out (half the products of the general path)
+      StateMatrix AP = P_;
+      AP.noalias() -= K_.lazyProduct(HP_);
+      const Gain G = KR - AP.template leftCols<NZ>();
+      P_ = AP;
+      P_.noalias() += G.lazyProduct(K_.transpose());
+      symmetrize(P_);
+      // post-fit residual (2.8)
+      y_post_ = zm_ - x_.template head<NZ>();
+      return;
+    }
     StateMatrix I_KH = StateMatrix::Identity();
     I_KH.noalias() -= K_.lazyProduct(Hm_);
     const StateMatrix AP = I_KH.lazyProduct(P_);
     P_.noalias() = AP.lazyProduct(I_KH.transpose());
-    const Gain KR = K_.lazyProduct(Rm_);
     P_.noalias() += KR.lazyProduct(K_.transpose());
     symmetrize(P_);
     // post-fit residual (2.8)
@@ -253,6 +279,20 @@ class KalmanFilter {
   }
 
  private:
+  /// true if H = [I 0]: measurement component i is state i (both of the project's filters)
+  static bool selectsLeadingStates(const MeasurementMatrix& H) noexcept {
+    if constexpr (NZ > NX) {
+      return false;
+    } else {
+      for (int i = 0; i < NZ; ++i) {
+        for (int k = 0; k < NX; ++k) {
+          if (H(i, k) != (i == k ? 1.0 : 0.0)) return false;
+        }
+      }
+      return true;
+    }
+  }
+
   void applyMask(const Measurement& z, const MeasurementMatrix& H, const MeasurementCovariance& R,
                  const Mask& mask) noexcept {
     zm_ = z;
@@ -277,6 +317,8 @@ class KalmanFilter {
   MeasurementCovariance Rm_ = MeasurementCovariance::Identity();
   Eigen::Matrix<double, NZ, NX> HP_ = Eigen::Matrix<double, NZ, NX>::Zero();
   Mask innovate_mask_{};
+  // the last innovate() had every component and H = [I 0] (its structure is used in correct())
+  bool leading_ = false;
   Measurement y_;
   MeasurementCovariance S_;
   Gain K_;
