@@ -1,5 +1,6 @@
 #include "ow/estimator/com_estimator.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -26,6 +27,13 @@ bool finite(double v) {
   return std::isfinite(v);
 }
 
+// true if every entry is finite: 0·x is 0 for a finite x and NaN for an infinite or NaN one, so
+// the sum of the products is exactly 0 iff all entries are finite (no branch per entry)
+template <typename Derived>
+bool allFinite(const Eigen::DenseBase<Derived>& x) noexcept {
+  return (x.derived().array() * 0.0).sum() == 0.0;
+}
+
 std::string positive(const char* name, double v) {
   if (finite(v) && v > 0.0) return {};
   return std::string("ComEstimatorConfig.") + name + " must be a finite number > 0, got " +
@@ -38,15 +46,28 @@ std::string nonNegative(const char* name, double v) {
          std::to_string(v);
 }
 
-// Maps a small global rotation error δθ (W) to ZYX Euler angle errors: δθ = E(rpy) δrpy.
-Eigen::Matrix3d eulerRateMatrix(const Eigen::Vector3d& rpy) {
-  const double cp = std::cos(rpy.y()), sp = std::sin(rpy.y());
-  const double cy = std::cos(rpy.z()), sy = std::sin(rpy.z());
-  Eigen::Matrix3d E;
-  E << cy * cp, -sy, 0.0,  //
-      sy * cp, cy, 0.0,    //
-      -sp, 0.0, 1.0;
-  return E;
+// Maps a small global rotation error δθ (W) to ZYX Euler angle errors, δrpy = E⁻¹ δθ, where
+// δθ = E δrpy with E = [cψ cθ, −sψ, 0; sψ cθ, cψ, 0; −sθ, 0, 1]. E⁻¹ in closed form, the sines and
+// cosines read off R = Rz(ψ) Ry(θ) Rx(φ) (R00 = cψ cθ, R10 = sψ cθ, R20 = −sθ); like the angles
+// it is singular at cos θ = 0 (the yaw then from `rpy`, the entries through 1/cos θ infinite).
+Eigen::Matrix3d eulerRateInverse(const Eigen::Matrix3d& R, const Eigen::Vector3d& rpy) {
+  const double cp = std::sqrt(R(0, 0) * R(0, 0) + R(1, 0) * R(1, 0));
+  const double sp = std::clamp(-R(2, 0), -1.0, 1.0);
+  const double inv_cp = 1.0 / cp;
+  double cy, sy;
+  if (cp > 1e-12) {
+    cy = R(0, 0) * inv_cp;
+    sy = R(1, 0) * inv_cp;
+  } else {
+    cy = std::cos(rpy.z());
+    sy = std::sin(rpy.z());
+  }
+  const double tp = sp * inv_cp;
+  Eigen::Matrix3d E_inv;
+  E_inv << cy * inv_cp, sy * inv_cp, 0.0,  //
+      -sy, cy, 0.0,                        //
+      cy * tp, sy * tp, 1.0;
+  return E_inv;
 }
 
 }  // namespace
@@ -231,7 +252,7 @@ UpdateStatus ComEstimator::update(const ComInput& in) noexcept {
     } else {
       if (std::abs(n - 1.0) > 1e-9) st.set(UpdateFlag::kImuOrientationNormalized);
       q_imu_value = imu.orientation.toEigen();
-      q_imu_value.coeffs() /= n;
+      q_imu_value.coeffs() *= 1.0 / n;
       q_imu = &q_imu_value;
     }
   }
@@ -311,8 +332,30 @@ UpdateStatus ComEstimator::update(const ComInput& in) noexcept {
 
   // angular velocity in W and its low-passed derivative (for ω̇ × r)
   const Eigen::Vector3d omega_W = W_R_I * (gyro - orientation_.gyroBias());
-  const double alpha = lowPassGain(dt, c.angular_accel_cutoff_hz);
-  omega_dot_W_ += alpha * ((omega_W - last_omega_W_) / dt - omega_dot_W_);
+  // everything that depends on dt alone, computed again only when dt changes (to the bit)
+  if (dt != step_.dt) {
+    step_.dt = dt;
+    step_.rate = 1.0 / dt;
+    step_.angular_accel_gain = lowPassGain(dt, c.angular_accel_cutoff_hz);
+    step_.relative_motion_gain =
+        c.relative_motion_cutoff_hz > 0.0 ? lowPassGain(dt, c.relative_motion_cutoff_hz) : 0.0;
+    step_.accel_input_gain =
+        c.accel_input_cutoff_hz > 0.0 ? lowPassGain(dt, c.accel_input_cutoff_hz) : 0.0;
+    if (c.use_imu) {
+      const double q_a = c.accel_noise_density * c.accel_noise_density +
+                         c.unmodeled_accel_density * c.unmodeled_accel_density;
+      const double q_b = c.accel_bias_random_walk * c.accel_bias_random_walk;
+      discretizeComAxis(dt, q_a, q_b, process_);
+    } else {
+      // kinematics only: constant velocity driven by white acceleration, bias decoupled
+      const double q_a = c.kinematics_only_accel_density * c.kinematics_only_accel_density;
+      discretizeComAxis(dt, q_a, 0.0, process_);
+      process_.F.col(2).head<2>().setZero();
+    }
+  }
+  const double alpha = step_.angular_accel_gain;
+  const double rate = step_.rate;  // 1/dt: the rates below are differences times it
+  omega_dot_W_ += alpha * ((omega_W - last_omega_W_) * rate - omega_dot_W_);
   last_omega_W_ = omega_W;
 
   // translation, one filter per axis (the bias lives in W, so the axes decouple):
@@ -330,10 +373,9 @@ UpdateStatus ComEstimator::update(const ComInput& in) noexcept {
     // impulsive), differentiated by the filter's input
     if (c.relative_motion_cutoff_hz > 0.0 && in.W_r_IM.allFinite()) {
       if (last_r_.allFinite()) {
-        const Eigen::Vector3d v_rel = (in.W_r_IM - last_r_) / dt - omega_W.cross(in.W_r_IM);
+        const Eigen::Vector3d v_rel = (in.W_r_IM - last_r_) * rate - omega_W.cross(in.W_r_IM);
         const Eigen::Vector3d before = relative_velocity_.out;
-        const double gain = lowPassGain(dt, c.relative_motion_cutoff_hz);
-        lever_acc += (relative_velocity_.step(v_rel, gain) - before) / dt;
+        lever_acc += (relative_velocity_.step(v_rel, step_.relative_motion_gain) - before) * rate;
       }
       last_r_ = in.W_r_IM;
     }
@@ -344,17 +386,8 @@ UpdateStatus ComEstimator::update(const ComInput& in) noexcept {
         accel_input_.reset(a_in);
         accel_input_started_ = true;
       }
-      a_in = accel_input_.step(a_in, lowPassGain(dt, c.accel_input_cutoff_hz));
+      a_in = accel_input_.step(a_in, step_.accel_input_gain);
     }
-    const double q_a = c.accel_noise_density * c.accel_noise_density +
-                       c.unmodeled_accel_density * c.unmodeled_accel_density;
-    const double q_b = c.accel_bias_random_walk * c.accel_bias_random_walk;
-    discretizeComAxis(dt, q_a, q_b, process_);
-  } else {
-    // kinematics only: constant velocity driven by white acceleration, bias decoupled
-    const double q_a = c.kinematics_only_accel_density * c.kinematics_only_accel_density;
-    discretizeComAxis(dt, q_a, 0.0, process_);
-    process_.F.col(2).head<2>().setZero();
   }
   for (int i = 0; i < 3; ++i) {
     axes_[i].predict(process_.F, process_.B, AxisKf::Input(a_in(i)), process_.Q);
@@ -365,7 +398,7 @@ UpdateStatus ComEstimator::update(const ComInput& in) noexcept {
   AxisKf::MeasurementMatrix H = AxisKf::MeasurementMatrix::Zero();
   H(0, 0) = 1.0;
   H(1, 1) = 1.0;
-  const bool given_cov = in.kinematic_covariance.allFinite();
+  const bool given_cov = allFinite(in.kinematic_covariance);
   double nis_pos = 0.0, nis_vel = 0.0;
   int dof_pos = 0, dof_vel = 0;
   bool singular = false;
@@ -439,9 +472,9 @@ UpdateStatus ComEstimator::update(const ComInput& in) noexcept {
   }
 
   // never let a non-finite value into the state
-  bool finite_state = orientation_.orientation().coeffs().allFinite();
+  bool finite_state = allFinite(orientation_.orientation().coeffs());
   for (const AxisKf& a : axes_) {
-    finite_state = finite_state && a.state().allFinite() && a.covariance().allFinite();
+    finite_state = finite_state && allFinite(a.state()) && allFinite(a.covariance());
   }
   if (!finite_state) {
     for (int i = 0; i < 3; ++i) axes_[i].reset(x_saved[i], P_saved[i]);
@@ -468,7 +501,7 @@ UpdateStatus ComEstimator::update(const ComInput& in) noexcept {
   const Eigen::Vector3d velocity = out_.twist.head<3>();
   if (!c.use_imu) {
     // kinematics only: acceleration from the filtered velocity
-    out_.acceleration = (velocity - last_velocity_) / dt;
+    out_.acceleration = (velocity - last_velocity_) * step_.rate;
     out_.dcm_velocity = velocity + out_.dcm_time_constant * out_.acceleration;
   }
   last_velocity_ = velocity;
@@ -497,7 +530,7 @@ void ComEstimator::computeOutputs(const Eigen::Vector3d& I_f, const Eigen::Vecto
       Quaternion::fromEigen(orientation_.orientation() * model_->M_q_I().conjugate());
   out_.pose_covariance.setZero();
   for (int i = 0; i < 3; ++i) out_.pose_covariance(i, i) = axes_[i].covariance()(0, 0);
-  const Eigen::Matrix3d E_inv = eulerRateMatrix(rpy).inverse();
+  const Eigen::Matrix3d E_inv = eulerRateInverse(W_R_M, rpy);
   out_.pose_covariance.bottomRightCorner<3, 3>() =
       orientation_.orientationVariance() * E_inv * E_inv.transpose();
 

@@ -135,7 +135,16 @@ class ComEstimator {
   const ComEstimatorModel* model_;
   std::array<AxisKf, 3> axes_;
   OrientationFilter orientation_;
+  // what depends on the tick's dt alone: the process matrices and the low-pass gains, for the
+  // dt they were computed at (0: not yet)
   ComAxisProcessMatrices process_{};
+  struct StepConstants {
+    double dt = 0.0;
+    double rate = 0.0;  // 1/dt
+    double angular_accel_gain = 0.0;
+    double relative_motion_gain = 0.0;
+    double accel_input_gain = 0.0;
+  } step_;
   ComEstimate out_;
   bool initialized_ = false;
   double last_stamp_ = 0.0;
