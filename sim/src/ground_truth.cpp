@@ -29,25 +29,24 @@ int requireId(const mjModel* m, int type, const char* name, const char* what) {
 
 void rootMomentum(const mjModel* m, const mjData* d, int root, Eigen::Vector3d& com_velocity,
                   Eigen::Vector3d& angular_momentum) noexcept {
-  // cvel[b] = [ω; v] of body b at the point subtree_com[body_rootid[b]] (the root's CoM c), so
-  // body b's CoM moves at v + ω × (xipos − c); momentum and angular momentum about c are sums
-  const Eigen::Map<const Eigen::Vector3d> c(d->subtree_com + 3 * root);
+  // cvel[b] = [ω; v] of body b at the point subtree_com[body_rootid[b]] (the root's CoM c), and
+  // cinert[b] its inertia about that point (mj_comPos): [I_c (xx, yy, zz, xy, xz, yz); m·d; m]
+  // with d = xipos − c. Its momentum there: angular I_c ω + (m d) × v, linear m v − (m d) × ω
   Eigen::Vector3d p = Eigen::Vector3d::Zero();  // linear momentum
   Eigen::Vector3d h = Eigen::Vector3d::Zero();  // angular momentum about c
   double mass = 0.0;
   for (int b = 1; b < m->nbody; ++b) {
     if (m->body_rootid[b] != root) continue;
-    const double mb = m->body_mass[b];
+    const mjtNum* I = d->cinert + 10 * b;
     const Eigen::Map<const Eigen::Vector3d> w(d->cvel + 6 * b);
-    const Eigen::Map<const Eigen::Vector3d> v_c(d->cvel + 6 * b + 3);
-    const Eigen::Vector3d r = Eigen::Map<const Eigen::Vector3d>(d->xipos + 3 * b) - c;
-    const Eigen::Vector3d v = v_c + w.cross(r);
-    // rotational part: R diag(I) Rᵀ ω with R = ximat (row-major)
-    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R(d->ximat + 9 * b);
-    const Eigen::Map<const Eigen::Vector3d> inertia(m->body_inertia + 3 * b);
-    h += R * inertia.cwiseProduct(R.transpose() * w) + mb * r.cross(v);
-    p += mb * v;
-    mass += mb;
+    const Eigen::Map<const Eigen::Vector3d> v(d->cvel + 6 * b + 3);
+    const Eigen::Map<const Eigen::Vector3d> md(I + 6);
+    h += Eigen::Vector3d(I[0] * w.x() + I[3] * w.y() + I[4] * w.z(),
+                         I[3] * w.x() + I[1] * w.y() + I[5] * w.z(),
+                         I[4] * w.x() + I[5] * w.y() + I[2] * w.z()) +
+         md.cross(v);
+    p += I[9] * v - md.cross(w);
+    mass += I[9];
   }
   com_velocity = mass > 0.0 ? Eigen::Vector3d(p / mass) : Eigen::Vector3d::Zero();
   angular_momentum = h;
@@ -55,9 +54,17 @@ void rootMomentum(const mjModel* m, const mjData* d, int root, Eigen::Vector3d& 
 
 void convexHull(Eigen::Vector2d* points, int n, SupportPolygon& hull) noexcept {
   n = std::min(n, SupportPolygon::kCapacity);
-  std::sort(points, points + n, [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-  });
+  // lexicographic order by insertion (a handful of points: std::sort's setup costs more)
+  for (int i = 1; i < n; ++i) {
+    const Eigen::Vector2d p = points[i];
+    int j = i;
+    for (; j > 0 &&
+           (p.x() < points[j - 1].x() || (p.x() == points[j - 1].x() && p.y() < points[j - 1].y()));
+         --j) {
+      points[j] = points[j - 1];
+    }
+    points[j] = p;
+  }
   // drop exact duplicates (several contacts at one point)
   n = static_cast<int>(std::unique(points, points + n) - points);
   if (n < 3) {

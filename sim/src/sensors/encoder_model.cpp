@@ -40,8 +40,9 @@ double EncoderConfig::lsb() const noexcept {
 EncoderModel::EncoderModel(const EncoderConfig& config, double sample_period, std::uint64_t seed)
     : rng_(seed),
       lsb_(config.lsb()),
+      inv_lsb_(lsb_ > 0.0 ? 1.0 / lsb_ : 0.0),
       noise_sigma_(config.noise_sigma),
-      period_(sample_period),
+      rate_(1.0 / sample_period),
       alpha_(config.velocity_filter_cutoff_hz > 0.0
                  ? 1.0 - std::exp(-2.0 * std::numbers::pi * config.velocity_filter_cutoff_hz *
                                   sample_period)
@@ -54,10 +55,10 @@ double EncoderModel::sample(double q_true) noexcept {
   // is quantization only, and 0·N(0, 1) would add nothing but the cost of the draw)
   double q = q_true;
   if (noise_sigma_ != 0.0) q += noise_sigma_ * rng_.gaussian();
-  if (lsb_ > 0.0) q = lsb_ * std::nearbyint(q / lsb_);
+  if (lsb_ > 0.0) q = lsb_ * std::nearbyint(q * inv_lsb_);
   // velocity as the drive computes it: backward difference of readings, optional low-pass
   if (has_previous_) {
-    const double raw = (q - q_) / period_;
+    const double raw = (q - q_) * rate_;
     dq_ += alpha_ * (raw - dq_);
   }
   has_previous_ = true;

@@ -52,8 +52,9 @@ class EncoderModel {
  private:
   Rng rng_;
   double lsb_;
+  double inv_lsb_;  // 1/LSB (0 without quantization)
   double noise_sigma_;
-  double period_;
+  double rate_;   // 1/T
   double alpha_;  // low-pass factor 1 − exp(−2π fc T); 1 = unfiltered
   double q_ = 0.0;
   double dq_ = 0.0;
