@@ -1,12 +1,48 @@
 // Deterministic random numbers for the sensor models: xoshiro256** seeded by splitmix64, with
-// an own Gaussian (Marsaglia polar), so a seed gives the same noise whatever the standard library.
+// an own Gaussian (a ziggurat), so a seed gives the same noise whatever the standard library.
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <string_view>
 
 namespace ow::sim {
+
+namespace rng_detail {
+
+/// The ziggurat of the standard normal density's right half, f(x) = exp(−x²/2) unnormalized
+/// (Marsaglia & Tsang 2000, "The ziggurat method for generating random variables", with the
+/// 128-layer constants of their paper; drawn as in Doornik 2005, layer index and uniform from
+/// independent bits). Layer i ≥ 1 is the rectangle [0, x[i]] × [f(x[i]), f(x[i+1])]; layer 0 is
+/// [0, x[0]] × [0, f(R)] plus the tail beyond R = x[1], of the same area V.
+struct Ziggurat {
+  static constexpr int kLayers = 128;
+  static constexpr double kR = 3.442619855899;       // where the tail starts
+  static constexpr double kV = 9.91256303526217e-3;  // area of each layer
+  std::array<double, kLayers + 1> x{};
+  std::array<double, kLayers> ratio{};  // x[i+1] / x[i]: |u| below it is inside f for sure
+
+  Ziggurat() noexcept {
+    double f = std::exp(-0.5 * kR * kR);
+    x[0] = kV / f;
+    x[1] = kR;
+    for (int i = 2; i < kLayers; ++i) {
+      x[i] = std::sqrt(-2.0 * std::log(kV / x[i - 1] + f));
+      f = std::exp(-0.5 * x[i] * x[i]);
+    }
+    x[kLayers] = 0.0;
+    for (int i = 0; i < kLayers; ++i) ratio[i] = x[i + 1] / x[i];
+  }
+};
+
+/// the one table, built on first use
+inline const Ziggurat& ziggurat() noexcept {
+  static const Ziggurat table;
+  return table;
+}
+
+}  // namespace rng_detail
 
 /// One step of splitmix64 on `state` (advances it); returns the next 64-bit output.
 constexpr std::uint64_t splitmix64(std::uint64_t& state) noexcept {
@@ -61,34 +97,46 @@ class Rng {
   /// Uniform double in [0, 1) with 53 random bits.
   constexpr double uniform() noexcept { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
 
-  /// Standard normal draw N(0, 1) by the Marsaglia polar method (the spare value is cached).
+  /// Standard normal draw N(0, 1) by the ziggurat: one 64-bit draw, a table lookup and a compare
+  /// for 97 % of the tries (the rectangles' share); the layers' edges (wedges) and the tail take
+  /// exponentials.
   double gaussian() noexcept {
-    if (has_spare_) {
-      has_spare_ = false;
-      return spare_;
+    const rng_detail::Ziggurat& z = rng_detail::ziggurat();
+    for (;;) {
+      const std::uint64_t bits = next();
+      const int i = static_cast<int>(bits & (rng_detail::Ziggurat::kLayers - 1));  // low 7 bits
+      const double u = static_cast<double>(bits >> 11) * 0x1.0p-52 - 1.0;  // [−1, 1), 53 bits
+      if (std::abs(u) < z.ratio[i]) return u * z.x[i];
+      if (i == 0) return tail(u < 0.0);
+      // a wedge: accept if a uniform height in [f(x[i]), f(x[i+1])] lies below f(x)
+      const double x = u * z.x[i];
+      const double f0 = std::exp(-0.5 * (z.x[i] * z.x[i] - x * x));          // f(x[i]) / f(x)
+      const double f1 = std::exp(-0.5 * (z.x[i + 1] * z.x[i + 1] - x * x));  // f(x[i+1]) / f(x)
+      if (f1 + (f0 - f1) * uniform() < 1.0) return x;
     }
-    double u = 0.0;
-    double v = 0.0;
-    double s = 0.0;
-    do {
-      u = 2.0 * uniform() - 1.0;
-      v = 2.0 * uniform() - 1.0;
-      s = u * u + v * v;
-    } while (s >= 1.0 || s == 0.0);
-    const double factor = std::sqrt(-2.0 * std::log(s) / s);
-    spare_ = v * factor;
-    has_spare_ = true;
-    return u * factor;
   }
 
  private:
+  // a draw beyond R from the normal tail (Marsaglia 1964): x = −ln(U₁)/R, kept if
+  // −2 ln(U₂) > x², gives R + x
+  double tail(bool negative) noexcept {
+    constexpr double R = rng_detail::Ziggurat::kR;
+    double x = 0.0;
+    double y = 0.0;
+    do {
+      x = -std::log(openUniform()) / R;
+      y = -std::log(openUniform());
+    } while (2.0 * y <= x * x);
+    return negative ? -(R + x) : R + x;
+  }
+  // uniform in (0, 1), never 0 (for the logarithms)
+  double openUniform() noexcept { return (static_cast<double>(next() >> 11) + 0.5) * 0x1.0p-53; }
+
   static constexpr std::uint64_t rotl(std::uint64_t x, int k) noexcept {
     return (x << k) | (x >> (64 - k));
   }
 
   std::uint64_t s_[4] = {};
-  double spare_ = 0.0;
-  bool has_spare_ = false;
 };
 
 }  // namespace ow::sim
