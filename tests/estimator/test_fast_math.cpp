@@ -1,4 +1,5 @@
-// The estimator's own elementary functions against the standard library and Eigen: ow::sinCos,
+// The estimator's own elementary functions against the standard library and Eigen: roundNearest,
+// ow::sinCos,
 // the small-angle series of rotationVector / quaternionFromRotationVector, and the H = [I 0]
 // path of KalmanFilter against its general path.
 #include <gtest/gtest.h>
@@ -8,9 +9,9 @@
 #include <limits>
 #include <random>
 
+#include "ow/estimator/fast_math.hpp"
 #include "ow/estimator/kalman_filter.hpp"
 #include "ow/estimator/orientation_filter.hpp"
-#include "ow/estimator/sin_cos.hpp"
 
 namespace {
 
@@ -21,6 +22,25 @@ double ulps(double got, double want) {
   const double spacing = std::max(std::abs(std::nextafter(want, 2.0 * want + 1.0) - want),
                                   std::numeric_limits<double>::denorm_min());
   return std::abs(got - want) / spacing;
+}
+
+TEST(RoundNearest, EqualsNearbyintIncludingTiesAndLargeValues) {
+  // ties go to even, as std::nearbyint's default mode does; beyond 2⁵¹ and for non-finite values
+  // it is std::nearbyint itself
+  for (double x : {0.5, 1.5, 2.5, -0.5, -1.5, -2.5, 0.49999999999999994, -0.0, 0.0, 1e-300,
+                   4503599627370495.5, 0x1.0p51 - 0.5, 0x1.0p51, 0x1.0p52 + 1.0, 1e300, -1e300}) {
+    EXPECT_EQ(ow::roundNearest(x), std::nearbyint(x)) << x;
+  }
+  EXPECT_TRUE(std::isnan(ow::roundNearest(std::numeric_limits<double>::quiet_NaN())));
+  EXPECT_EQ(ow::roundNearest(std::numeric_limits<double>::infinity()),
+            std::numeric_limits<double>::infinity());
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<double> u(-1e6, 1e6);
+  std::uniform_int_distribution<int> e(-60, 60);
+  for (int i = 0; i < 200000; ++i) {
+    const double x = std::ldexp(u(rng), e(rng));  // values from 1e-12 to 1e24
+    ASSERT_EQ(ow::roundNearest(x), std::nearbyint(x)) << x;
+  }
 }
 
 TEST(SinCos, WithinThreeUlpOfTheStandardLibrary) {

@@ -6,7 +6,7 @@
 
 #include "ow/estimator/kinematics/kinematics_data.hpp"
 #include "ow/estimator/kinematics/robot_model.hpp"
-#include "ow/estimator/sin_cos.hpp"
+#include "ow/estimator/fast_math.hpp"
 
 namespace ow::kin_detail {
 

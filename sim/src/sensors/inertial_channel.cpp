@@ -1,5 +1,7 @@
 #include "ow/sim/sensors/inertial_channel.hpp"
 
+#include "ow/estimator/fast_math.hpp"
+
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -38,8 +40,9 @@ void InertialChannelConfig::validate(const std::string& what) const {
 }
 
 double saturateAndQuantize(double value, double range, double lsb) noexcept {
-  double out = std::fmin(std::fmax(value, -range), range);
-  if (lsb > 0.0) out = lsb * std::nearbyint(out / lsb);
+  // clamp (NaN stays NaN: the compares are false), then the nearest code
+  double out = value < -range ? -range : (value > range ? range : value);
+  if (lsb > 0.0) out = lsb * ow::roundNearest(out / lsb);
   return out;
 }
 
