@@ -4,10 +4,12 @@
 //     zero torques would collapse it and change the cost); reset to the keyframe every 5000 steps.
 //   BM_HarnessStep: Harness::step() = physics + ground truth + IMU/encoder/F/T models + two FKMs +
 //     both CoMMs + balance controller, same robot, same reset period (a fresh Harness).
-// BM_HarnessStep reports ratio_vs_mujoco (target ≤ 1.15) and real_time_factor (target ≥ 20).
+// BM_HarnessStep reports ratio_vs_mujoco (target ≤ 1.15) and real_time_factor (target ≥ 20);
+// BM_HarnessVsMujocoInterleaved measures the same ratio from alternating blocks (below).
 #include <benchmark/benchmark.h>
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <vector>
@@ -85,7 +87,63 @@ void BM_HarnessStep(benchmark::State& state) {
   if (g_mujoco_ns_per_step > 0.0) state.counters["ratio_vs_mujoco"] = ns / g_mujoco_ns_per_step;
 }
 
+// The same two loops alternating in blocks of 200 steps inside one benchmark (both restarted
+// every 5000 steps): a change of the host's speed lands on both halves of a block pair, so the
+// median of the pairs' ratios (ratio_vs_mujoco) is steadier than BM_HarnessStep's ratio to a
+// BM_MujocoStep timed seconds earlier; on a shared virtual machine that one moved by ±0.02.
+// The benchmark's own time is that of one harness block plus one bare block.
+void BM_HarnessVsMujocoInterleaved(benchmark::State& state) {
+  const ow::sim::HarnessConfig config =
+      ow::sim::defaultHarnessConfig(OWCOMM_HUMANOID_MJCF, OWCOMM_HUMANOID_URDF);
+  auto harness = std::make_unique<ow::sim::Harness>(config);
+  char error[512] = "";
+  mjModel* m = mj_loadXML(OWCOMM_HUMANOID_MJCF, nullptr, error, sizeof(error));
+  if (m == nullptr) {
+    state.SkipWithError(error);
+    return;
+  }
+  mjData* d = mj_makeData(m);
+  const int key = mj_name2id(m, mjOBJ_KEY, "stand");
+  std::vector<double> q_key(m->key_qpos + key * m->nq, m->key_qpos + (key + 1) * m->nq);
+  mj_resetDataKeyframe(m, d, key);
+  mj_forward(m, d);
+  constexpr int kBlock = 200;
+  std::vector<double> ratio, harness_ns, mujoco_ns;
+  int k = 0;
+  for (auto _ : state) {
+    const auto t0 = Clock::now();
+    for (int i = 0; i < kBlock; ++i) benchmark::DoNotOptimize(harness->step());
+    const auto t1 = Clock::now();
+    for (int i = 0; i < kBlock; ++i) ow::bench::bareMujocoStep(m, d, q_key);
+    const auto t2 = Clock::now();
+    harness_ns.push_back(nsPerStep(t1 - t0, kBlock));
+    mujoco_ns.push_back(nsPerStep(t2 - t1, kBlock));
+    ratio.push_back(harness_ns.back() / mujoco_ns.back());
+    if ((k += kBlock) >= kResetPeriod) {
+      state.PauseTiming();
+      harness = std::make_unique<ow::sim::Harness>(config);
+      mj_resetDataKeyframe(m, d, key);
+      mj_forward(m, d);
+      k = 0;
+      state.ResumeTiming();
+    }
+  }
+  auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  if (!ratio.empty()) {
+    state.counters["ratio_vs_mujoco"] = median(ratio);
+    state.counters["harness_ns_per_step"] = median(harness_ns);
+    state.counters["mujoco_ns_per_step"] = median(mujoco_ns);
+    state.counters["real_time_factor"] = config.timestep * 1e9 / median(harness_ns);
+  }
+  mj_deleteData(d);
+  mj_deleteModel(m);
+}
+
 }  // namespace
 
 BENCHMARK(BM_MujocoStep)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
 BENCHMARK(BM_HarnessStep)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
+BENCHMARK(BM_HarnessVsMujocoInterleaved)->Unit(benchmark::kMillisecond)->MinTime(6.0);
