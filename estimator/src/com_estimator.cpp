@@ -389,16 +389,206 @@ UpdateStatus ComEstimator::update(const ComInput& in) noexcept {
       a_in = accel_input_.step(a_in, step_.accel_input_gain);
     }
   }
-  for (int i = 0; i < 3; ++i) {
-    axes_[i].predict(process_.F, process_.B, AxisKf::Input(a_in(i)), process_.Q);
+  if (c.lock_step_translation) {
+    predictLockStep(a_in);
+  } else {
+    for (int i = 0; i < 3; ++i) {
+      axes_[i].predict(process_.F, process_.B, AxisKf::Input(a_in(i)), process_.Q);
+    }
   }
 
   // correction with the kinematic CoM position and velocity (2.3-2.8), each group gated on the
   // normalized innovation squared summed over the three axes
+  const bool given_cov = allFinite(in.kinematic_covariance);
+  bool gated = false;
+  if (!(c.lock_step_translation && !pos_bad && !vel_bad && correctLockStep(in, given_cov, st))) {
+    gated = correctPerAxis(in, mask, given_cov, st);
+  }
+
+  // never let a non-finite value into the state
+  bool finite_state = allFinite(orientation_.orientation().coeffs());
+  for (const AxisKf& a : axes_) {
+    finite_state = finite_state && allFinite(a.state()) && allFinite(a.covariance());
+  }
+  if (!finite_state) {
+    for (int i = 0; i < 3; ++i) axes_[i].reset(x_saved[i], P_saved[i]);
+    orientation_.restore(orientation_saved);
+    st.set(UpdateFlag::kNumericalFailure);
+  }
+
+  // repeated rejections: re-initialize the position from the kinematics, its variance from the
+  // measurement noise (bias, velocity and the velocity's variance kept: one finite-difference
+  // velocity sample is far noisier than the IMU-propagated velocity; resetting to it threw the
+  // estimate off by up to 1 m/s when the feet bounce, measured in push_forward_large)
+  rejections_ = gated ? rejections_ + 1 : 0;
+  if (rejections_ >= c.max_consecutive_rejections && in.W_T_M.topRightCorner<3, 1>().allFinite() &&
+      in.W_v_M.head<3>().allFinite()) {
+    const Eigen::Vector3d W_velocity(axes_[0].state()(1), axes_[1].state()(1), axes_[2].state()(1));
+    resetTranslation(in,
+                     Eigen::Vector3d(axes_[0].state()(2), axes_[1].state()(2), axes_[2].state()(2)),
+                     &W_velocity);
+    st.set(UpdateFlag::kReset);
+    rejections_ = 0;
+  }
+
+  computeOutputs(f, gyro, lever_acc, st);
+  const Eigen::Vector3d velocity = out_.twist.head<3>();
+  if (!c.use_imu) {
+    // kinematics only: acceleration from the filtered velocity
+    out_.acceleration = (velocity - last_velocity_) * step_.rate;
+    out_.dcm_velocity = velocity + out_.dcm_time_constant * out_.acceleration;
+  }
+  last_velocity_ = velocity;
+  out_.stamp = in.stamp;
+  return st;
+}
+
+// The three axes in one pass: the per-axis filter's formulas with F and H multiplied out, in
+// scalars (F = [1 f01 f02; 0 1 f12; 0 0 1] from discretizeComAxis, H = [I 0], P symmetric: six
+// entries). The axes are independent, so the CPU overlaps them.
+namespace {
+
+struct AxisState {
+  double x0, x1, x2;                    // c, ċ, b
+  double p00, p01, p02, p11, p12, p22;  // P (symmetric)
+};
+
+AxisState load(const ComEstimator::AxisKf& kf) noexcept {
+  const auto& x = kf.state();
+  const auto& P = kf.covariance();
+  return {x(0), x(1), x(2), P(0, 0), P(0, 1), P(0, 2), P(1, 1), P(1, 2), P(2, 2)};
+}
+
+void store(const AxisState& a, ComEstimator::AxisKf& kf) noexcept {
+  auto& x = kf.mutableState();
+  x << a.x0, a.x1, a.x2;
+  auto& P = kf.mutableCovariance();
+  P << a.p00, a.p01, a.p02,  //
+      a.p01, a.p11, a.p12,   //
+      a.p02, a.p12, a.p22;
+}
+
+}  // namespace
+
+void ComEstimator::predictLockStep(const Eigen::Vector3d& a_in) noexcept {
+  const auto& F = process_.F;
+  const auto& B = process_.B;
+  const auto& Q = process_.Q;
+  const double f01 = F(0, 1), f02 = F(0, 2), f12 = F(1, 2);
+  for (int i = 0; i < 3; ++i) {
+    AxisState a = load(axes_[i]);
+    const double u = a_in(i);
+    // x̂ ← F x̂ + B u
+    a.x0 += f01 * a.x1 + f02 * a.x2 + B(0) * u;
+    a.x1 += f12 * a.x2 + B(1) * u;
+    // P ← F P Fᵀ + Q: the rows of F P, then their products with the rows of F
+    const double r00 = a.p00 + f01 * a.p01 + f02 * a.p02;
+    const double r01 = a.p01 + f01 * a.p11 + f02 * a.p12;
+    const double r02 = a.p02 + f01 * a.p12 + f02 * a.p22;
+    const double r11 = a.p11 + f12 * a.p12;
+    const double r12 = a.p12 + f12 * a.p22;
+    a.p00 = r00 + f01 * r01 + f02 * r02 + Q(0, 0);
+    a.p01 = r01 + f12 * r02 + Q(0, 1);
+    a.p02 = r02 + Q(0, 2);
+    a.p11 = r11 + f12 * r12 + Q(1, 1);
+    a.p12 = r12 + Q(1, 2);
+    a.p22 += Q(2, 2);
+    store(a, axes_[i]);
+  }
+}
+
+bool ComEstimator::correctLockStep(const ComInput& in, bool given_cov, UpdateStatus& st) noexcept {
+  const ComEstimatorConfig& c = model_->config();
+  std::array<AxisState, 3> a;
+  // R per axis (position, cross, velocity), the innovation (2.3) and the groups' NIS
+  std::array<double, 3> r00, r01, r11, y0, y1;
+  double nis_pos = 0.0, nis_vel = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    a[i] = load(axes_[i]);
+    if (given_cov) {
+      const auto& K = in.kinematic_covariance;
+      r00[i] = K(i, i);
+      r01[i] = 0.5 * (K(i, 3 + i) + K(3 + i, i));
+      r11[i] = K(3 + i, 3 + i);
+    } else {
+      r00[i] = c.kinematic_position_stddev * c.kinematic_position_stddev;
+      r01[i] = 0.0;
+      r11[i] = c.kinematic_velocity_stddev * c.kinematic_velocity_stddev;
+    }
+    y0[i] = in.W_T_M(i, 3) - a[i].x0;
+    y1[i] = in.W_v_M(i) - a[i].x1;
+    nis_pos += y0[i] * y0[i] / (a[i].p00 + r00[i]);
+    nis_vel += y1[i] * y1[i] / (a[i].p11 + r11[i]);
+  }
+  const auto& gate = model_->gateThreshold();
+  const double factor = c.gate_downweight_factor;
+  // a gated group or a non-finite NIS: the per-axis path (nothing changed here yet)
+  if (!(nis_pos <= factor * gate[3]) || !(nis_vel <= factor * gate[3])) return false;
+  const bool pos_soft = nis_pos > gate[3];
+  const bool vel_soft = nis_vel > gate[3];
+  // S' = s S per group: R' = s R + (s − 1) P (diagonal), the correlation kept
+  const double sp = pos_soft ? nis_pos / gate[3] : 1.0;
+  const double sv = vel_soft ? nis_vel / gate[3] : 1.0;
+  const double sc = std::sqrt(sp * sv);
+  // S = P(0:2, 0:2) + R (2.4) = L D Lᵀ per axis; positive definite iff both pivots are
+  std::array<double, 3> l, inv_d0, inv_d1;
+  for (int i = 0; i < 3; ++i) {
+    if (pos_soft) r00[i] = sp * r00[i] + (sp - 1.0) * a[i].p00;
+    if (vel_soft) r11[i] = sv * r11[i] + (sv - 1.0) * a[i].p11;
+    r01[i] *= sc;
+    const double s00 = a[i].p00 + r00[i], s01 = a[i].p01 + r01[i], s11 = a[i].p11 + r11[i];
+    l[i] = s01 / s00;
+    const double d1 = s11 - l[i] * s01;
+    if (!(s00 > 0.0 && d1 > 0.0 && std::isfinite(s00) && std::isfinite(d1))) return false;
+    inv_d0[i] = 1.0 / s00;
+    inv_d1[i] = 1.0 / d1;
+  }
+  // every S is positive definite: from here on the state changes
+  if (pos_soft) st.set(UpdateFlag::kPositionDownweighted);
+  if (vel_soft) st.set(UpdateFlag::kVelocityDownweighted);
+  for (int i = 0; i < 3; ++i) {
+    AxisState& x = a[i];
+    const double R00 = r00[i], R01 = r01[i], R11 = r11[i];
+    const double L = l[i], D0 = inv_d0[i], D1 = inv_d1[i];
+    // gain (2.5): row j of K solves S k = (P_j0, P_j1) by the LDLT
+    const double k01 = (x.p01 - L * x.p00) * D1, k00 = x.p00 * D0 - L * k01;
+    const double k11 = (x.p11 - L * x.p01) * D1, k10 = x.p01 * D0 - L * k11;
+    const double k21 = (x.p12 - L * x.p02) * D1, k20 = x.p02 * D0 - L * k21;
+    // state (2.6)
+    x.x0 += k00 * y0[i] + k01 * y1[i];
+    x.x1 += k10 * y0[i] + k11 * y1[i];
+    x.x2 += k20 * y0[i] + k21 * y1[i];
+    // Joseph form (2.7) with H = [I 0]: A P = P − K (H P), then A P + (K R − (A P)(:, 0:2)) Kᵀ
+    const double ap00 = x.p00 - k00 * x.p00 - k01 * x.p01;
+    const double ap01 = x.p01 - k00 * x.p01 - k01 * x.p11;
+    const double ap02 = x.p02 - k00 * x.p02 - k01 * x.p12;
+    const double ap10 = x.p01 - k10 * x.p00 - k11 * x.p01;
+    const double ap11 = x.p11 - k10 * x.p01 - k11 * x.p11;
+    const double ap12 = x.p12 - k10 * x.p02 - k11 * x.p12;
+    const double ap20 = x.p02 - k20 * x.p00 - k21 * x.p01;
+    const double ap21 = x.p12 - k20 * x.p01 - k21 * x.p11;
+    const double ap22 = x.p22 - k20 * x.p02 - k21 * x.p12;
+    const double g00 = k00 * R00 + k01 * R01 - ap00, g01 = k00 * R01 + k01 * R11 - ap01;
+    const double g10 = k10 * R00 + k11 * R01 - ap10, g11 = k10 * R01 + k11 * R11 - ap11;
+    const double g20 = k20 * R00 + k21 * R01 - ap20, g21 = k20 * R01 + k21 * R11 - ap21;
+    // P(j, m) = AP(j, m) + G(j, :) K(m, :)ᵀ, symmetrized
+    x.p00 = ap00 + g00 * k00 + g01 * k01;
+    x.p11 = ap11 + g10 * k10 + g11 * k11;
+    x.p22 = ap22 + g20 * k20 + g21 * k21;
+    x.p01 = 0.5 * ((ap01 + g00 * k10 + g01 * k11) + (ap10 + g10 * k00 + g11 * k01));
+    x.p02 = 0.5 * ((ap02 + g00 * k20 + g01 * k21) + (ap20 + g20 * k00 + g21 * k01));
+    x.p12 = 0.5 * ((ap12 + g10 * k20 + g11 * k21) + (ap21 + g20 * k10 + g21 * k11));
+    store(x, axes_[i]);
+  }
+  return true;
+}
+
+bool ComEstimator::correctPerAxis(const ComInput& in, const std::array<AxisKf::Mask, 3>& mask,
+                                  bool given_cov, UpdateStatus& st) noexcept {
+  const ComEstimatorConfig& c = model_->config();
   AxisKf::MeasurementMatrix H = AxisKf::MeasurementMatrix::Zero();
   H(0, 0) = 1.0;
   H(1, 1) = 1.0;
-  const bool given_cov = allFinite(in.kinematic_covariance);
   double nis_pos = 0.0, nis_vel = 0.0;
   int dof_pos = 0, dof_vel = 0;
   bool singular = false;
@@ -470,43 +660,7 @@ UpdateStatus ComEstimator::update(const ComInput& in) noexcept {
       if (m[0] || m[1]) axes_[i].correct(m);
     }
   }
-
-  // never let a non-finite value into the state
-  bool finite_state = allFinite(orientation_.orientation().coeffs());
-  for (const AxisKf& a : axes_) {
-    finite_state = finite_state && allFinite(a.state()) && allFinite(a.covariance());
-  }
-  if (!finite_state) {
-    for (int i = 0; i < 3; ++i) axes_[i].reset(x_saved[i], P_saved[i]);
-    orientation_.restore(orientation_saved);
-    st.set(UpdateFlag::kNumericalFailure);
-  }
-
-  // repeated rejections: re-initialize the position from the kinematics, its variance from the
-  // measurement noise (bias, velocity and the velocity's variance kept: one finite-difference
-  // velocity sample is far noisier than the IMU-propagated velocity; resetting to it threw the
-  // estimate off by up to 1 m/s when the feet bounce, measured in push_forward_large)
-  rejections_ = gated ? rejections_ + 1 : 0;
-  if (rejections_ >= c.max_consecutive_rejections && in.W_T_M.topRightCorner<3, 1>().allFinite() &&
-      in.W_v_M.head<3>().allFinite()) {
-    const Eigen::Vector3d W_velocity(axes_[0].state()(1), axes_[1].state()(1), axes_[2].state()(1));
-    resetTranslation(in,
-                     Eigen::Vector3d(axes_[0].state()(2), axes_[1].state()(2), axes_[2].state()(2)),
-                     &W_velocity);
-    st.set(UpdateFlag::kReset);
-    rejections_ = 0;
-  }
-
-  computeOutputs(f, gyro, lever_acc, st);
-  const Eigen::Vector3d velocity = out_.twist.head<3>();
-  if (!c.use_imu) {
-    // kinematics only: acceleration from the filtered velocity
-    out_.acceleration = (velocity - last_velocity_) * step_.rate;
-    out_.dcm_velocity = velocity + out_.dcm_time_constant * out_.acceleration;
-  }
-  last_velocity_ = velocity;
-  out_.stamp = in.stamp;
-  return st;
+  return gated;
 }
 
 void ComEstimator::computeOutputs(const Eigen::Vector3d& I_f, const Eigen::Vector3d& I_omega,

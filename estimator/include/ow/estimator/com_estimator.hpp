@@ -131,6 +131,16 @@ class ComEstimator {
                         const Eigen::Vector3d* W_velocity = nullptr) noexcept;
   void computeOutputs(const Eigen::Vector3d& I_f, const Eigen::Vector3d& I_omega,
                       const Eigen::Vector3d& lever_acc, UpdateStatus& st) noexcept;
+  // correction with the kinematic CoM position and velocity (2.3-2.8), axis by axis, the masked
+  // components left out; returns whether a group was gated
+  bool correctPerAxis(const ComInput& in, const std::array<AxisKf::Mask, 3>& mask, bool given_cov,
+                      UpdateStatus& st) noexcept;
+  // the three axes' prediction (2.1, 2.2) in lock-step; F, B, Q are process_'s
+  void predictLockStep(const Eigen::Vector3d& a_in) noexcept;
+  // innovation, group gates and Joseph-form correction of the three axes in lock-step, every
+  // component present (H = [I 0]); false (nothing changed) when a group is gated or an S is
+  // not positive definite, for the per-axis path to handle
+  bool correctLockStep(const ComInput& in, bool given_cov, UpdateStatus& st) noexcept;
 
   const ComEstimatorModel* model_;
   std::array<AxisKf, 3> axes_;

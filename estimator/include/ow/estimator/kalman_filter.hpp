@@ -253,6 +253,9 @@ class KalmanFilter {
   const StateMatrix& covariance() const noexcept { return P_; }
   /// writable state (for error-state filters that move the error into a nominal state)
   State& mutableState() noexcept { return x_; }
+  /// writable covariance (for a caller that runs a step with its structure multiplied out; it
+  /// must stay symmetric positive definite)
+  StateMatrix& mutableCovariance() noexcept { return P_; }
   /// innovation ỹ of the last innovate() (2.3); masked components are 0
   const Measurement& innovation() const noexcept { return y_; }
   /// innovation covariance S of the last innovate() (2.4)
