@@ -49,6 +49,7 @@ Fkm::Fkm(const ow::RobotModel& model, std::span<const std::string> source_joint_
       const int qi = model.links[static_cast<std::size_t>(l)].q_index;
       if (qi >= 0) foot.chain.push_back({l, qi});
     }
+    foot.B_J_v.assign(foot.chain.size(), Eigen::Vector3d::Zero());
   }
 }
 
@@ -107,11 +108,11 @@ const FkmOutput& Fkm::update(const Eigen::Ref<const Eigen::VectorXd>& q,
       const Eigen::Vector3d& B_p_F = data_.W_p_L[static_cast<std::size_t>(foot.link)];
       foot.B_v_rel.setZero();
       foot.B_omega_rel.setZero();
-      for (const ChainJoint& j : foot.chain) {
+      for (std::size_t k = 0; k < foot.chain.size(); ++k) {
+        const ChainJoint& j = foot.chain[k];
         const Eigen::Vector3d& axis = data_.W_axis[static_cast<std::size_t>(j.link)];
-        const Eigen::Vector3d col =
-            axis.cross(B_p_F - data_.W_p_L[static_cast<std::size_t>(j.link)]);
-        foot.B_v_rel += col * dq_[j.q_index];
+        foot.B_J_v[k] = axis.cross(B_p_F - data_.W_p_L[static_cast<std::size_t>(j.link)]);
+        foot.B_v_rel += foot.B_J_v[k] * dq_[j.q_index];
         foot.B_omega_rel += axis * dq_[j.q_index];
       }
     }
@@ -181,20 +182,24 @@ const FkmOutput& Fkm::update(const Eigen::Ref<const Eigen::VectorXd>& q,
     J_rel_ = data_.J_M_q;
     for (int i = 0; i < 2; ++i) {
       const Foot& f = feet_[static_cast<std::size_t>(i)];
-      const Eigen::Vector3d& B_p_F = data_.W_p_L[static_cast<std::size_t>(f.link)];
-      for (const ChainJoint& j : f.chain) {
-        const Eigen::Vector3d& axis = data_.W_axis[static_cast<std::size_t>(j.link)];
-        J_rel_.col(j.q_index) -=
-            w[i] * axis.cross(B_p_F - data_.W_p_L[static_cast<std::size_t>(j.link)]);
+      if (w[i] == 0.0) continue;
+      for (std::size_t k = 0; k < f.chain.size(); ++k) {
+        J_rel_.col(f.chain[k].q_index) -= w[i] * f.B_J_v[k];
       }
     }
-    // J Jᵀ (3×3, symmetric) as a sum of outer products over the joints, in joint order: the
-    // order Eigen's GEMM kernel accumulates in, without its packing and dispatch for a 3×3 result
-    Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+    // J Jᵀ (3×3, symmetric): its six distinct entries summed over the joints
+    double m00 = 0.0, m01 = 0.0, m02 = 0.0, m11 = 0.0, m12 = 0.0, m22 = 0.0;
     for (Eigen::Index k = 0; k < J_rel_.cols(); ++k) {
-      const Eigen::Vector3d jk = J_rel_.col(k);
-      M.noalias() += jk * jk.transpose();
+      const double a = J_rel_(0, k), b = J_rel_(1, k), c = J_rel_(2, k);
+      m00 += a * a;
+      m01 += a * b;
+      m02 += a * c;
+      m11 += b * b;
+      m12 += b * c;
+      m22 += c * c;
     }
+    Eigen::Matrix3d M;
+    M << m00, m01, m02, m01, m11, m12, m02, m12, m22;
     const Eigen::Matrix3d JJt = R * M * R.transpose();
     out_.covariance.setZero();
     out_.covariance.topLeftCorner<3, 3>() = config_.joint_angle_variance * JJt;

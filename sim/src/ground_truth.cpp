@@ -32,22 +32,25 @@ void rootMomentum(const mjModel* m, const mjData* d, int root, Eigen::Vector3d& 
   // cvel[b] = [ω; v] of body b at the point subtree_com[body_rootid[b]] (the root's CoM c), and
   // cinert[b] its inertia about that point (mj_comPos): [I_c (xx, yy, zz, xy, xz, yz); m·d; m]
   // with d = xipos − c. Its momentum there: angular I_c ω + (m d) × v, linear m v − (m d) × ω
-  Eigen::Vector3d p = Eigen::Vector3d::Zero();  // linear momentum
-  Eigen::Vector3d h = Eigen::Vector3d::Zero();  // angular momentum about c
+  double px = 0.0, py = 0.0, pz = 0.0;  // linear momentum
+  double hx = 0.0, hy = 0.0, hz = 0.0;  // angular momentum about c
   double mass = 0.0;
   for (int b = 1; b < m->nbody; ++b) {
     if (m->body_rootid[b] != root) continue;
     const mjtNum* I = d->cinert + 10 * b;
-    const Eigen::Map<const Eigen::Vector3d> w(d->cvel + 6 * b);
-    const Eigen::Map<const Eigen::Vector3d> v(d->cvel + 6 * b + 3);
-    const Eigen::Map<const Eigen::Vector3d> md(I + 6);
-    h += Eigen::Vector3d(I[0] * w.x() + I[3] * w.y() + I[4] * w.z(),
-                         I[3] * w.x() + I[1] * w.y() + I[5] * w.z(),
-                         I[4] * w.x() + I[5] * w.y() + I[2] * w.z()) +
-         md.cross(v);
-    p += I[9] * v - md.cross(w);
-    mass += I[9];
+    const mjtNum* cv = d->cvel + 6 * b;
+    const double wx = cv[0], wy = cv[1], wz = cv[2], vx = cv[3], vy = cv[4], vz = cv[5];
+    const double dx = I[6], dy = I[7], dz = I[8], mb = I[9];  // m d and m
+    hx += I[0] * wx + I[3] * wy + I[4] * wz + (dy * vz - dz * vy);
+    hy += I[3] * wx + I[1] * wy + I[5] * wz + (dz * vx - dx * vz);
+    hz += I[4] * wx + I[5] * wy + I[2] * wz + (dx * vy - dy * vx);
+    px += mb * vx - (dy * wz - dz * wy);
+    py += mb * vy - (dz * wx - dx * wz);
+    pz += mb * vz - (dx * wy - dy * wx);
+    mass += mb;
   }
+  const Eigen::Vector3d p(px, py, pz);
+  const Eigen::Vector3d h(hx, hy, hz);
   com_velocity = mass > 0.0 ? Eigen::Vector3d(p / mass) : Eigen::Vector3d::Zero();
   angular_momentum = h;
 }

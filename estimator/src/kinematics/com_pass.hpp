@@ -4,9 +4,9 @@
 #include <cassert>
 #include <cmath>
 
+#include "ow/estimator/fast_math.hpp"
 #include "ow/estimator/kinematics/kinematics_data.hpp"
 #include "ow/estimator/kinematics/robot_model.hpp"
-#include "ow/estimator/fast_math.hpp"
 
 namespace ow::kin_detail {
 
@@ -30,15 +30,16 @@ inline Eigen::Matrix3d axisRotation(const Eigen::Vector3d& a, double angle) noex
 /// elementary rotation contribute exact zeros to Eigen's sums, so the result is the same to the
 /// bit (up to the sign of an exact zero) at a third of the multiplications; other axes take
 /// the general product.
-inline void rotateAboutAxis(const Eigen::Matrix3d& W_R_J, const Eigen::Vector3d& a, double angle,
-                            Eigen::Matrix3d& out) noexcept {
+/// Returns the unit axis' index (0, 1, 2), −1 for another axis.
+inline int rotateAboutAxis(const Eigen::Matrix3d& W_R_J, const Eigen::Vector3d& a, double angle,
+                           Eigen::Matrix3d& out) noexcept {
   const int unit = a.x() == 1.0 && a.y() == 0.0 && a.z() == 0.0   ? 0
                    : a.x() == 0.0 && a.y() == 1.0 && a.z() == 0.0 ? 1
                    : a.x() == 0.0 && a.y() == 0.0 && a.z() == 1.0 ? 2
                                                                   : -1;
   if (unit < 0) {
     out.noalias() = W_R_J * axisRotation(a, angle);
-    return;
+    return unit;
   }
   double s, c;
   sinCos(angle, s, c);
@@ -50,6 +51,7 @@ inline void rotateAboutAxis(const Eigen::Matrix3d& W_R_J, const Eigen::Vector3d&
   out.col(unit) = W_R_J.col(unit) * d;
   out.col(u) = W_R_J.col(u) * c + W_R_J.col(v) * s;
   out.col(v) = W_R_J.col(u) * (-s) + W_R_J.col(v) * c;
+  return unit;
 }
 
 /// Link poses in W (forward, parents first), then subtree Σ m·c (backward), CoM, and Jacobian
@@ -88,10 +90,19 @@ inline void comPass(const RobotModel& model, KinematicsData& data, const Eigen::
         W_R_L[k] = W_R_J;
         break;
       case JointType::kRevolute:
-      case JointType::kContinuous:
-        rotateAboutAxis(W_R_J, link.J_axis, q[link.q_index], W_R_L[k]);
-        if constexpr (kPass == Pass::kJacobian) data.W_axis[k].noalias() = W_R_P * link.P_axis;
+      case JointType::kContinuous: {
+        [[maybe_unused]] const int unit =
+            rotateAboutAxis(W_R_J, link.J_axis, q[link.q_index], W_R_L[k]);
+        // the axis in W, W_R_J J_axis: for a unit axis the column of W_R_J
+        if constexpr (kPass == Pass::kJacobian) {
+          if (unit >= 0) {
+            data.W_axis[k] = W_R_J.col(unit);
+          } else {
+            data.W_axis[k].noalias() = W_R_J * link.J_axis;
+          }
+        }
         break;
+      }
       case JointType::kPrismatic: {
         W_R_L[k] = W_R_J;
         const Eigen::Vector3d axis = W_R_P * link.P_axis;

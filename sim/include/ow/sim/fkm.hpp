@@ -128,6 +128,9 @@ class Fkm {
   struct Foot {
     int link = -1;
     std::vector<ChainJoint> chain;  // joints from the root to the foot
+    // per chain joint: axis × (p_F − p_joint), the foot origin's Jacobian column in B (computed
+    // with the pass, reused by the covariance)
+    std::vector<Eigen::Vector3d> B_J_v;
     Eigen::Vector3d W_p = Eigen::Vector3d::Zero();
     Eigen::Matrix3d W_R = Eigen::Matrix3d::Identity();
     // per-update scratch in B
