@@ -6,9 +6,9 @@ sensors:
 pushes:
   - {body: pelvis, start_s: 1.0, duration_s: 0.1, impulse_ns: [20, 0, 0]}
 expect:
-  dcm_est_rmse_m: {max: 0.0034}  # regression gate; measured 2.8 mm
-  dcm_est_to_raw_rmse_ratio: {max: 0.333}  # >= 3x better than raw; measured 0.037
-  dcm_est_to_lpf_rmse_ratio: {max: 1.0}  # beats the low-pass baseline; measured 0.534
-  dcm_est_lag_s: {min: -0.015, max: 0.015}  # target |lag| <= 5 ms NOT met; measured -8.6 ms
-  lipm_dcm_jump_error_rel: {max: 0.16}  # target 0.10 NOT met (whole-body angular momentum, docs/scenarios.md); measured 0.111
+  dcm_est_rmse_m: {max: 0.0031}  # regression gate; measured 2.5 mm
+  dcm_est_to_raw_rmse_ratio: {max: 0.333}  # >= 3x better than raw; measured 0.036
+  dcm_est_to_lpf_rmse_ratio: {max: 1.0}  # beats the low-pass baseline; measured 0.511
+  dcm_est_lag_s: {min: -0.010, max: 0.010}  # target |lag| <= 5 ms NOT met; measured -7.6 ms
+  lipm_dcm_jump_error_rel: {max: 0.16}  # target 0.10 NOT met (whole-body angular momentum, docs/scenarios.md); measured 0.119
   fell: false

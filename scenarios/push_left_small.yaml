@@ -4,9 +4,9 @@ duration_s: 4.0
 pushes:
   - {body: pelvis, start_s: 1.0, duration_s: 0.1, impulse_ns: [0, 15, 0]}
 expect:
-  dcm_est_rmse_m: {max: 0.008}  # issue target; measured 1.6 mm
-  dcm_est_to_raw_rmse_ratio: {max: 0.333}  # >= 3x better than raw; measured 0.024
-  dcm_est_to_lpf_rmse_ratio: {max: 1.0}  # beats the low-pass baseline; measured 0.364
-  dcm_est_lag_s: {min: -0.005, max: 0.005}  # issue target |lag| <= 5 ms; measured -2.0 ms
-  lipm_dcm_jump_error_rel: {max: 0.10}  # issue target; measured 0.076
+  dcm_est_rmse_m: {max: 0.008}  # issue target; measured 2.1 mm
+  dcm_est_to_raw_rmse_ratio: {max: 0.333}  # >= 3x better than raw; measured 0.034
+  dcm_est_to_lpf_rmse_ratio: {max: 1.0}  # beats the low-pass baseline; measured 0.421
+  dcm_est_lag_s: {min: -0.005, max: 0.005}  # issue target |lag| <= 5 ms; measured 0.4 ms
+  lipm_dcm_jump_error_rel: {max: 0.10}  # issue target; measured 0.086
   fell: false

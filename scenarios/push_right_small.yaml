@@ -4,9 +4,9 @@ duration_s: 4.0
 pushes:
   - {body: pelvis, start_s: 1.0, duration_s: 0.1, impulse_ns: [0, -15, 0]}
 expect:
-  dcm_est_rmse_m: {max: 0.008}  # issue target; measured 1.8 mm
-  dcm_est_to_raw_rmse_ratio: {max: 0.333}  # >= 3x better than raw; measured 0.028
-  dcm_est_to_lpf_rmse_ratio: {max: 1.0}  # beats the low-pass baseline; measured 0.353
-  dcm_est_lag_s: {min: -0.005, max: 0.005}  # issue target |lag| <= 5 ms; measured 1.5 ms
-  lipm_dcm_jump_error_rel: {max: 0.10}  # issue target; measured 0.099
+  dcm_est_rmse_m: {max: 0.008}  # issue target; measured 1.9 mm
+  dcm_est_to_raw_rmse_ratio: {max: 0.333}  # >= 3x better than raw; measured 0.030
+  dcm_est_to_lpf_rmse_ratio: {max: 1.0}  # beats the low-pass baseline; measured 0.383
+  dcm_est_lag_s: {min: -0.005, max: 0.005}  # issue target |lag| <= 5 ms; measured 1.0 ms
+  lipm_dcm_jump_error_rel: {max: 0.10}  # issue target; measured 0.096
   fell: false

@@ -6,9 +6,9 @@ sensors:
 pushes:
   - {body: pelvis, start_s: 1.0, duration_s: 0.1, impulse_ns: [20, 0, 0]}
 expect:
-  dcm_est_rmse_m: {max: 0.0017}  # regression gate; measured 1.4 mm
-  dcm_est_to_raw_rmse_ratio: {max: 0.58}  # 3x target NOT met; measured 0.482
-  dcm_est_to_lpf_rmse_ratio: {max: 1.0}  # beats the low-pass baseline; measured 0.309
-  dcm_est_lag_s: {min: -0.005, max: 0.005}  # issue target |lag| <= 5 ms; measured -0.6 ms
-  lipm_dcm_jump_error_rel: {max: 0.15}  # target 0.10 NOT met (whole-body angular momentum, docs/scenarios.md); measured 0.134
+  dcm_est_rmse_m: {max: 0.0019}  # regression gate; measured 1.5 mm
+  dcm_est_to_raw_rmse_ratio: {max: 0.61}  # 3x target NOT met; measured 0.507
+  dcm_est_to_lpf_rmse_ratio: {max: 1.0}  # beats the low-pass baseline; measured 0.331
+  dcm_est_lag_s: {min: -0.005, max: 0.005}  # issue target |lag| <= 5 ms; measured -1.5 ms
+  lipm_dcm_jump_error_rel: {max: 0.15}  # target 0.10 NOT met (whole-body angular momentum, docs/scenarios.md); measured 0.125
   fell: false

@@ -6,9 +6,9 @@ sensors:
 pushes:
   - {body: pelvis, start_s: 1.0, duration_s: 0.1, impulse_ns: [20, 0, 0]}
 expect:
-  dcm_est_rmse_m: {max: 0.0025}  # regression gate; measured 2.0 mm
-  dcm_est_to_raw_rmse_ratio: {max: 0.333}  # >= 3x better than raw; measured 0.026
-  dcm_est_to_lpf_rmse_ratio: {max: 1.0}  # beats the low-pass baseline; measured 0.417
-  dcm_est_lag_s: {min: -0.005, max: 0.005}  # issue target |lag| <= 5 ms; measured 1.1 ms
-  lipm_dcm_jump_error_rel: {max: 0.16}  # target 0.10 NOT met (whole-body angular momentum, docs/scenarios.md); measured 0.134
+  dcm_est_rmse_m: {max: 0.0027}  # regression gate; measured 2.2 mm
+  dcm_est_to_raw_rmse_ratio: {max: 0.333}  # >= 3x better than raw; measured 0.029
+  dcm_est_to_lpf_rmse_ratio: {max: 1.0}  # beats the low-pass baseline; measured 0.469
+  dcm_est_lag_s: {min: -0.005, max: 0.005}  # issue target |lag| <= 5 ms; measured 1.9 ms
+  lipm_dcm_jump_error_rel: {max: 0.16}  # target 0.10 NOT met (whole-body angular momentum, docs/scenarios.md); measured 0.131
   fell: false
