@@ -5,6 +5,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <string>
 #include <vector>
 
 namespace ow::bench {
@@ -19,5 +20,48 @@ inline void bareMujocoStep(const mjModel* m, mjData* d, const std::vector<double
   }
   mj_step(m, d);
 }
+
+/// The humanoid of the bare loop: model and data loaded from `mjcf`, held at its "stand" keyframe
+/// by bareMujocoStep(); reset() puts it back there. Owns both; error() is MuJoCo's message if the
+/// load failed (then ok() is false and nothing else may be called).
+class BareMujoco {
+ public:
+  explicit BareMujoco(const char* mjcf) {
+    char error[512] = "";
+    m_ = mj_loadXML(mjcf, nullptr, error, sizeof(error));
+    if (m_ == nullptr) {
+      error_ = error;
+      return;
+    }
+    d_ = mj_makeData(m_);
+    key_ = mj_name2id(m_, mjOBJ_KEY, "stand");
+    q_key_.assign(m_->key_qpos + key_ * m_->nq, m_->key_qpos + (key_ + 1) * m_->nq);
+    reset();
+  }
+  ~BareMujoco() {
+    if (d_ != nullptr) mj_deleteData(d_);
+    if (m_ != nullptr) mj_deleteModel(m_);
+  }
+  BareMujoco(const BareMujoco&) = delete;
+  BareMujoco& operator=(const BareMujoco&) = delete;
+
+  bool ok() const { return m_ != nullptr; }
+  const std::string& error() const { return error_; }
+  void reset() {
+    mj_resetDataKeyframe(m_, d_, key_);
+    mj_forward(m_, d_);
+  }
+  void step() { bareMujocoStep(m_, d_, q_key_); }
+  const mjModel* model() const { return m_; }
+  mjData* data() { return d_; }
+  const std::vector<double>& keyQpos() const { return q_key_; }
+
+ private:
+  mjModel* m_ = nullptr;
+  mjData* d_ = nullptr;
+  int key_ = -1;
+  std::vector<double> q_key_;
+  std::string error_;
+};
 
 }  // namespace ow::bench

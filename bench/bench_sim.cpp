@@ -28,29 +28,20 @@ double nsPerStep(Clock::duration elapsed, benchmark::IterationCount n) {
 double g_mujoco_ns_per_step = 0.0;
 
 void BM_MujocoStep(benchmark::State& state) {
-  char error[512] = "";
-  mjModel* m = mj_loadXML(OWCOMM_HUMANOID_MJCF, nullptr, error, sizeof(error));
-  if (m == nullptr) {
-    state.SkipWithError(error);
+  ow::bench::BareMujoco bare(OWCOMM_HUMANOID_MJCF);
+  if (!bare.ok()) {
+    state.SkipWithError(bare.error().c_str());
     return;
   }
-  mjData* d = mj_makeData(m);
-  const int key = mj_name2id(m, mjOBJ_KEY, "stand");
-  std::vector<double> q_key(m->key_qpos + key * m->nq, m->key_qpos + (key + 1) * m->nq);
-  auto reset = [&] {
-    mj_resetDataKeyframe(m, d, key);
-    mj_forward(m, d);
-  };
-  reset();
   int k = 0;
   Clock::duration paused{};
   const auto start = Clock::now();
   for (auto _ : state) {
-    ow::bench::bareMujocoStep(m, d, q_key);
+    bare.step();
     if (++k == kResetPeriod) {
       state.PauseTiming();
       const auto t0 = Clock::now();
-      reset();
+      bare.reset();
       paused += Clock::now() - t0;
       k = 0;
       state.ResumeTiming();
@@ -58,9 +49,7 @@ void BM_MujocoStep(benchmark::State& state) {
   }
   g_mujoco_ns_per_step = nsPerStep(Clock::now() - start - paused, state.iterations());
   state.counters["ns_per_step"] = g_mujoco_ns_per_step;
-  state.counters["real_time_factor"] = m->opt.timestep * 1e9 / g_mujoco_ns_per_step;
-  mj_deleteData(d);
-  mj_deleteModel(m);
+  state.counters["real_time_factor"] = bare.model()->opt.timestep * 1e9 / g_mujoco_ns_per_step;
 }
 
 void BM_HarnessStep(benchmark::State& state) {
@@ -96,17 +85,11 @@ void BM_HarnessVsMujocoInterleaved(benchmark::State& state) {
   const ow::sim::HarnessConfig config =
       ow::sim::defaultHarnessConfig(OWCOMM_HUMANOID_MJCF, OWCOMM_HUMANOID_URDF);
   auto harness = std::make_unique<ow::sim::Harness>(config);
-  char error[512] = "";
-  mjModel* m = mj_loadXML(OWCOMM_HUMANOID_MJCF, nullptr, error, sizeof(error));
-  if (m == nullptr) {
-    state.SkipWithError(error);
+  ow::bench::BareMujoco bare(OWCOMM_HUMANOID_MJCF);
+  if (!bare.ok()) {
+    state.SkipWithError(bare.error().c_str());
     return;
   }
-  mjData* d = mj_makeData(m);
-  const int key = mj_name2id(m, mjOBJ_KEY, "stand");
-  std::vector<double> q_key(m->key_qpos + key * m->nq, m->key_qpos + (key + 1) * m->nq);
-  mj_resetDataKeyframe(m, d, key);
-  mj_forward(m, d);
   constexpr int kBlock = 200;
   std::vector<double> ratio, harness_ns, mujoco_ns;
   int k = 0;
@@ -114,7 +97,7 @@ void BM_HarnessVsMujocoInterleaved(benchmark::State& state) {
     const auto t0 = Clock::now();
     for (int i = 0; i < kBlock; ++i) benchmark::DoNotOptimize(harness->step());
     const auto t1 = Clock::now();
-    for (int i = 0; i < kBlock; ++i) ow::bench::bareMujocoStep(m, d, q_key);
+    for (int i = 0; i < kBlock; ++i) bare.step();
     const auto t2 = Clock::now();
     harness_ns.push_back(nsPerStep(t1 - t0, kBlock));
     mujoco_ns.push_back(nsPerStep(t2 - t1, kBlock));
@@ -122,8 +105,7 @@ void BM_HarnessVsMujocoInterleaved(benchmark::State& state) {
     if ((k += kBlock) >= kResetPeriod) {
       state.PauseTiming();
       harness = std::make_unique<ow::sim::Harness>(config);
-      mj_resetDataKeyframe(m, d, key);
-      mj_forward(m, d);
+      bare.reset();
       k = 0;
       state.ResumeTiming();
     }
@@ -138,8 +120,6 @@ void BM_HarnessVsMujocoInterleaved(benchmark::State& state) {
     state.counters["mujoco_ns_per_step"] = median(mujoco_ns);
     state.counters["real_time_factor"] = config.timestep * 1e9 / median(harness_ns);
   }
-  mj_deleteData(d);
-  mj_deleteModel(m);
 }
 
 }  // namespace

@@ -33,9 +33,8 @@ namespace {
   return h.step();
 }
 
-[[gnu::noinline]] void profiledMujocoStep(const mjModel* m, mjData* d,
-                                          const std::vector<double>& q_key) {
-  ow::bench::bareMujocoStep(m, d, q_key);
+[[gnu::noinline]] void profiledMujocoStep(ow::bench::BareMujoco& bare) {
+  bare.step();
 }
 
 using Clock = std::chrono::steady_clock;
@@ -102,30 +101,23 @@ int interleaved(long steps) {
   const ow::sim::HarnessConfig config =
       ow::sim::defaultHarnessConfig(OWCOMM_HUMANOID_MJCF, OWCOMM_HUMANOID_URDF);
   auto h = std::make_unique<ow::sim::Harness>(config);
-  char error[512] = "";
-  mjModel* m = mj_loadXML(OWCOMM_HUMANOID_MJCF, nullptr, error, sizeof(error));
-  if (m == nullptr) {
-    std::fprintf(stderr, "%s\n", error);
+  ow::bench::BareMujoco bare(OWCOMM_HUMANOID_MJCF);
+  if (!bare.ok()) {
+    std::fprintf(stderr, "%s\n", bare.error().c_str());
     return 1;
   }
-  mjData* d = mj_makeData(m);
-  const int key = mj_name2id(m, mjOBJ_KEY, "stand");
-  std::vector<double> q_key(m->key_qpos + key * m->nq, m->key_qpos + (key + 1) * m->nq);
-  mj_resetDataKeyframe(m, d, key);
-  mj_forward(m, d);
   constexpr long kBlock = 200;
   constexpr long kReset = 5000;
   std::vector<double> ratio, harness_ns, mujoco_ns;
   for (long done = 0; done < steps; done += kBlock) {
     if (done > 0 && done % kReset == 0) {
       h = std::make_unique<ow::sim::Harness>(config);
-      mj_resetDataKeyframe(m, d, key);
-      mj_forward(m, d);
+      bare.reset();
     }
     const auto t0 = Clock::now();
     for (long k = 0; k < kBlock; ++k) profiledHarnessStep(*h);
     const auto t1 = Clock::now();
-    for (long k = 0; k < kBlock; ++k) profiledMujocoStep(m, d, q_key);
+    for (long k = 0; k < kBlock; ++k) profiledMujocoStep(bare);
     const auto t2 = Clock::now();
     harness_ns.push_back(nsPerStep(t1 - t0, kBlock));
     mujoco_ns.push_back(nsPerStep(t2 - t1, kBlock));
@@ -140,8 +132,6 @@ int interleaved(long steps) {
       "ratio median %.4f, quartiles %.4f %.4f\n",
       ratio.size(), kBlock, quantile(harness_ns, 0.5), quantile(mujoco_ns, 0.5),
       quantile(ratio, 0.5), quantile(ratio, 0.25), quantile(ratio, 0.75));
-  mj_deleteData(d);
-  mj_deleteModel(m);
   return 0;
 }
 
@@ -195,22 +185,14 @@ int main(int argc, char** argv) {
     return 0;
   }
 
-  char error[512] = "";
-  mjModel* m = mj_loadXML(OWCOMM_HUMANOID_MJCF, nullptr, error, sizeof(error));
-  if (m == nullptr) {
-    std::fprintf(stderr, "%s\n", error);
+  ow::bench::BareMujoco bare(OWCOMM_HUMANOID_MJCF);
+  if (!bare.ok()) {
+    std::fprintf(stderr, "%s\n", bare.error().c_str());
     return 1;
   }
-  mjData* d = mj_makeData(m);
-  const int key = mj_name2id(m, mjOBJ_KEY, "stand");
-  std::vector<double> q_key(m->key_qpos + key * m->nq, m->key_qpos + (key + 1) * m->nq);
-  mj_resetDataKeyframe(m, d, key);
-  mj_forward(m, d);
   const auto start = Clock::now();
-  for (long k = 0; k < steps; ++k) profiledMujocoStep(m, d, q_key);
+  for (long k = 0; k < steps; ++k) profiledMujocoStep(bare);
   std::printf("%ld bare MuJoCo steps, %.0f ns per step\n", steps,
               nsPerStep(Clock::now() - start, steps));
-  mj_deleteData(d);
-  mj_deleteModel(m);
   return 0;
 }
