@@ -281,10 +281,23 @@ const StepRecord& Harness::step() {
       pivots[i].F_p = fc.F_p_cop;
     }
     // a foot that lands again after carrying no weight is anchored where the kinematics put it
-    // now (through the other foot), not where it stood before it lifted
+    // now (through the other foot), not where it stood before it lifted — once the CoMM accepted
+    // the last tick's kinematics as they were: a foot that dipped below the load threshold during
+    // an encoder glitch had been re-anchored through the glitch and kept it for good
+    // (fault_encoder_glitch: 13 of 20 seeds ended 5-9 mm off)
+    constexpr std::uint32_t kSuspect =
+        static_cast<std::uint32_t>(ow::UpdateFlag::kPositionGated) |
+        static_cast<std::uint32_t>(ow::UpdateFlag::kVelocityGated) |
+        static_cast<std::uint32_t>(ow::UpdateFlag::kPositionDownweighted) |
+        static_cast<std::uint32_t>(ow::UpdateFlag::kVelocityDownweighted);
+    const bool kinematics_suspect = (record_.real_status & kSuspect) != 0;
     for (std::size_t i = 0; i < 2; ++i) {
       if (weight[i] > 0.0 && last_load_[i] <= 0.0 && attitude_->initialized()) {
+        reanchor_pending_[i] = true;
+      }
+      if (reanchor_pending_[i] && weight[i] > 0.0 && !kinematics_suspect) {
         fkm_real_->reanchorFoot(static_cast<int>(i));
+        reanchor_pending_[i] = false;
         level_pending_[i] = true;
       } else if (level_pending_[i] && flat[i]) {
         fkm_real_->levelFoot(static_cast<int>(i));

@@ -143,6 +143,20 @@ TEST(Runner, MpuGyroOffsetDoesNotLockTheAttitudeOut) {
   }
 }
 
+// A 10 ms knee-encoder glitch makes the controller kick the left foot down; the right foot's load
+// dips below the stance threshold for a tick or two and comes back while the glitch lasts. It was
+// re-anchored then, through the glitched leg, and kept the error: 13 of 20 seeds ended 5–9 mm
+// off (seeds 1, 5, 6 of these six). The re-anchoring now waits for a tick whose kinematics the
+// CoMM accepted. Seeds 1–6, each must stay below 3.5 mm (measured 2.2–2.6 mm on 20 seeds)
+TEST(Runner, EncoderGlitchDoesNotReanchorAFootThroughTheGlitch) {
+  const fs::path file = kRepo / "scenarios" / "fault_encoder_glitch.yaml";
+  for (int seed = 1; seed <= 6; ++seed) {
+    const RunResult r =
+        runScenario(loadScenarioFile(file, {"seed=" + std::to_string(seed)}), options());
+    EXPECT_LT(r.summary.metrics.at("dcm_est_rmse_m"), 0.0035) << "seed " << seed;
+  }
+}
+
 // Physics ordering on the same sensor stream: the raw DCM (finite-differenced 12-bit encoders) is
 // far noisier than either filter; the estimate beats raw by more than 3x.
 TEST(Runner, EstimateBeatsRawByThreeTimes) {

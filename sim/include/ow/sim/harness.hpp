@@ -209,8 +209,9 @@ class Harness {
   std::unique_ptr<Fkm> fkm_real_, fkm_cmd_;
   std::unique_ptr<BaseAttitudeFilter> attitude_;
   SoleGeometry sole_;
-  std::array<double, 2> last_load_{1.0, 1.0};        // stance weights of the last tick (kFused)
-  std::array<bool, 2> level_pending_{false, false};  // landed, not yet flat (kFused)
+  std::array<double, 2> last_load_{1.0, 1.0};           // stance weights of the last tick (kFused)
+  std::array<bool, 2> level_pending_{false, false};     // landed, not yet flat (kFused)
+  std::array<bool, 2> reanchor_pending_{false, false};  // landed on suspect kinematics (kFused)
   // each sole's tilt from its compliance, through its time constant (kFused; foot frame, rad)
   std::array<Eigen::Vector3d, 2> sole_tilt_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   std::unique_ptr<ow::ComModule> comm_;

@@ -66,7 +66,8 @@ class InertialChannel {
   Eigen::Vector3d scale_error_;
 };
 
-/// Clamps `value` to ±range and rounds it to the nearest multiple of `lsb` (lsb 0: no rounding).
+/// Clamps `value` to ±range and rounds it to the nearest multiple of `lsb` (lsb 0: no rounding);
+/// NaN stays NaN.
 double saturateAndQuantize(double value, double range, double lsb) noexcept;
 
 }  // namespace ow::sim
