@@ -9,22 +9,20 @@
 #include <benchmark/benchmark.h>
 #include <mujoco/mujoco.h>
 
-#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <vector>
 
 #include "bare_mujoco_step.hpp"
+#include "block_pairs.hpp"
 #include "ow/sim/harness.hpp"
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-constexpr int kResetPeriod = 5000;
+using ow::bench::Clock;
+using ow::bench::kResetPeriod;
+using ow::bench::nsPerStep;
 
-double nsPerStep(Clock::duration elapsed, benchmark::IterationCount n) {
-  return std::chrono::duration<double, std::nano>(elapsed).count() / static_cast<double>(n);
-}
 double g_mujoco_ns_per_step = 0.0;
 
 void BM_MujocoStep(benchmark::State& state) {
@@ -90,19 +88,11 @@ void BM_HarnessVsMujocoInterleaved(benchmark::State& state) {
     state.SkipWithError(bare.error().c_str());
     return;
   }
-  constexpr int kBlock = 200;
-  std::vector<double> ratio, harness_ns, mujoco_ns;
+  ow::bench::BlockPairs pairs;
   int k = 0;
   for (auto _ : state) {
-    const auto t0 = Clock::now();
-    for (int i = 0; i < kBlock; ++i) benchmark::DoNotOptimize(harness->step());
-    const auto t1 = Clock::now();
-    for (int i = 0; i < kBlock; ++i) bare.step();
-    const auto t2 = Clock::now();
-    harness_ns.push_back(nsPerStep(t1 - t0, kBlock));
-    mujoco_ns.push_back(nsPerStep(t2 - t1, kBlock));
-    ratio.push_back(harness_ns.back() / mujoco_ns.back());
-    if ((k += kBlock) >= kResetPeriod) {
+    pairs.run([&] { benchmark::DoNotOptimize(harness->step()); }, [&] { bare.step(); });
+    if ((k += ow::bench::BlockPairs::kBlock) >= kResetPeriod) {
       state.PauseTiming();
       harness = std::make_unique<ow::sim::Harness>(config);
       bare.reset();
@@ -110,15 +100,12 @@ void BM_HarnessVsMujocoInterleaved(benchmark::State& state) {
       state.ResumeTiming();
     }
   }
-  auto median = [](std::vector<double> v) {
-    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-    return v[v.size() / 2];
-  };
-  if (!ratio.empty()) {
-    state.counters["ratio_vs_mujoco"] = median(ratio);
-    state.counters["harness_ns_per_step"] = median(harness_ns);
-    state.counters["mujoco_ns_per_step"] = median(mujoco_ns);
-    state.counters["real_time_factor"] = config.timestep * 1e9 / median(harness_ns);
+  if (!pairs.empty()) {
+    const double harness_ns = ow::bench::quantile(pairs.harnessNs(), 0.5);
+    state.counters["ratio_vs_mujoco"] = ow::bench::quantile(pairs.ratio(), 0.5);
+    state.counters["harness_ns_per_step"] = harness_ns;
+    state.counters["mujoco_ns_per_step"] = ow::bench::quantile(pairs.mujocoNs(), 0.5);
+    state.counters["real_time_factor"] = config.timestep * 1e9 / harness_ns;
   }
 }
 

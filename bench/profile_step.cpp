@@ -15,7 +15,6 @@
 // capacity, so every record has the same size; native endianness).
 #include <mujoco/mujoco.h>
 
-#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -25,6 +24,7 @@
 #include <vector>
 
 #include "bare_mujoco_step.hpp"
+#include "block_pairs.hpp"
 #include "ow/sim/harness.hpp"
 
 namespace {
@@ -37,11 +37,8 @@ namespace {
   bare.step();
 }
 
-using Clock = std::chrono::steady_clock;
-
-double nsPerStep(Clock::duration elapsed, long steps) {
-  return std::chrono::duration<double, std::nano>(elapsed).count() / static_cast<double>(steps);
-}
+using ow::bench::Clock;
+using ow::bench::nsPerStep;
 
 template <class T>
 void put(std::FILE* f, const T& x) {
@@ -93,10 +90,8 @@ void dump(std::FILE* f, const ow::sim::StepRecord& r) {
 
 }  // namespace
 
-// Blocks of 200 harness steps and 200 bare-MuJoCo steps, alternating, both restarted every 5000
-// steps like the benchmark; prints the median and quartiles of the per-pair time ratio. A change
-// of the host's speed (a shared virtual machine's CPU) lands on both halves of a pair, so the
-// ratio is steadier than that of two separately timed runs.
+// ow::bench::BlockPairs (block_pairs.hpp) over `steps` steps, both loops restarted every
+// kResetPeriod steps like the benchmark; prints the medians and the ratio's quartiles.
 int interleaved(long steps) {
   const ow::sim::HarnessConfig config =
       ow::sim::defaultHarnessConfig(OWCOMM_HUMANOID_MJCF, OWCOMM_HUMANOID_URDF);
@@ -106,32 +101,21 @@ int interleaved(long steps) {
     std::fprintf(stderr, "%s\n", bare.error().c_str());
     return 1;
   }
-  constexpr long kBlock = 200;
-  constexpr long kReset = 5000;
-  std::vector<double> ratio, harness_ns, mujoco_ns;
+  constexpr long kBlock = ow::bench::BlockPairs::kBlock;
+  ow::bench::BlockPairs pairs;
   for (long done = 0; done < steps; done += kBlock) {
-    if (done > 0 && done % kReset == 0) {
+    if (done > 0 && done % ow::bench::kResetPeriod == 0) {
       h = std::make_unique<ow::sim::Harness>(config);
       bare.reset();
     }
-    const auto t0 = Clock::now();
-    for (long k = 0; k < kBlock; ++k) profiledHarnessStep(*h);
-    const auto t1 = Clock::now();
-    for (long k = 0; k < kBlock; ++k) profiledMujocoStep(bare);
-    const auto t2 = Clock::now();
-    harness_ns.push_back(nsPerStep(t1 - t0, kBlock));
-    mujoco_ns.push_back(nsPerStep(t2 - t1, kBlock));
-    ratio.push_back(harness_ns.back() / mujoco_ns.back());
+    pairs.run([&] { profiledHarnessStep(*h); }, [&] { profiledMujocoStep(bare); });
   }
-  auto quantile = [](std::vector<double> v, double p) {
-    std::sort(v.begin(), v.end());
-    return v[static_cast<std::size_t>(p * static_cast<double>(v.size() - 1) + 0.5)];
-  };
+  using ow::bench::quantile;
   std::printf(
       "%zu block pairs of %ld steps: harness %.0f ns, bare MuJoCo %.0f ns per step (medians); "
       "ratio median %.4f, quartiles %.4f %.4f\n",
-      ratio.size(), kBlock, quantile(harness_ns, 0.5), quantile(mujoco_ns, 0.5),
-      quantile(ratio, 0.5), quantile(ratio, 0.25), quantile(ratio, 0.75));
+      pairs.size(), kBlock, quantile(pairs.harnessNs(), 0.5), quantile(pairs.mujocoNs(), 0.5),
+      quantile(pairs.ratio(), 0.5), quantile(pairs.ratio(), 0.25), quantile(pairs.ratio(), 0.75));
   return 0;
 }
 
