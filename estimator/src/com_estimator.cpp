@@ -34,6 +34,42 @@ bool allFinite(const Eigen::DenseBase<Derived>& x) noexcept {
   return (x.derived().array() * 0.0).sum() == 0.0;
 }
 
+// Axis i's measurement covariance of the kinematic [c, ċ]: the input's when it carries one, else
+// the configured standard deviations.
+Eigen::Matrix2d kinematicAxisCovariance(const ComInput& in, bool given_cov, int i,
+                                        const ComEstimatorConfig& c) noexcept {
+  Eigen::Matrix2d R;
+  if (given_cov) {
+    R << in.kinematic_covariance(i, i), in.kinematic_covariance(i, 3 + i),
+        in.kinematic_covariance(3 + i, i), in.kinematic_covariance(3 + i, 3 + i);
+  } else {
+    R << c.kinematic_position_stddev * c.kinematic_position_stddev, 0.0, 0.0,
+        c.kinematic_velocity_stddev * c.kinematic_velocity_stddev;
+  }
+  return R;
+}
+
+// The two-tier gate of one kinematic group (position or velocity) from its NIS summed over `dof`
+// components: beyond gate × gate_downweight_factor the group is rejected; between the gate and
+// that, it is used with its noise inflated by `scale` = NIS / gate, so that its NIS equals the
+// gate (a Huber-type update: a model error the process noise does not cover pulls the state
+// less, but is not ignored until the filter has to reset). No components: neither.
+struct GroupGate {
+  bool rejected = false;
+  bool downweighted = false;
+  double scale = 1.0;
+};
+
+GroupGate gateGroup(double nis, int dof, const std::array<double, 7>& gate,
+                    double factor) noexcept {
+  GroupGate g;
+  if (dof <= 0) return g;
+  g.rejected = nis > factor * gate[dof];
+  g.downweighted = !g.rejected && nis > gate[dof];
+  if (g.downweighted) g.scale = nis / gate[dof];
+  return g;
+}
+
 std::string positive(const char* name, double v) {
   if (finite(v) && v > 0.0) return {};
   return std::string("ComEstimatorConfig.") + name + " must be a finite number > 0, got " +
@@ -505,30 +541,26 @@ bool ComEstimator::correctLockStep(const ComInput& in, bool given_cov, UpdateSta
   double nis_pos = 0.0, nis_vel = 0.0;
   for (int i = 0; i < 3; ++i) {
     a[i] = load(axes_[i]);
-    if (given_cov) {
-      const auto& K = in.kinematic_covariance;
-      r00[i] = K(i, i);
-      r01[i] = 0.5 * (K(i, 3 + i) + K(3 + i, i));
-      r11[i] = K(3 + i, 3 + i);
-    } else {
-      r00[i] = c.kinematic_position_stddev * c.kinematic_position_stddev;
-      r01[i] = 0.0;
-      r11[i] = c.kinematic_velocity_stddev * c.kinematic_velocity_stddev;
-    }
+    const Eigen::Matrix2d R = kinematicAxisCovariance(in, given_cov, i, c);
+    r00[i] = R(0, 0);
+    r01[i] = 0.5 * (R(0, 1) + R(1, 0));
+    r11[i] = R(1, 1);
     y0[i] = in.W_T_M(i, 3) - a[i].x0;
     y1[i] = in.W_v_M(i) - a[i].x1;
     nis_pos += y0[i] * y0[i] / (a[i].p00 + r00[i]);
     nis_vel += y1[i] * y1[i] / (a[i].p11 + r11[i]);
   }
-  const auto& gate = model_->gateThreshold();
-  const double factor = c.gate_downweight_factor;
-  // a gated group or a non-finite NIS: the per-axis path (nothing changed here yet)
-  if (!(nis_pos <= factor * gate[3]) || !(nis_vel <= factor * gate[3])) return false;
-  const bool pos_soft = nis_pos > gate[3];
-  const bool vel_soft = nis_vel > gate[3];
+  const GroupGate pos = gateGroup(nis_pos, 3, model_->gateThreshold(), c.gate_downweight_factor);
+  const GroupGate vel = gateGroup(nis_vel, 3, model_->gateThreshold(), c.gate_downweight_factor);
+  // a rejected group or a non-finite NIS: the per-axis path (nothing changed here yet)
+  if (pos.rejected || vel.rejected || !std::isfinite(nis_pos) || !std::isfinite(nis_vel)) {
+    return false;
+  }
+  const bool pos_soft = pos.downweighted;
+  const bool vel_soft = vel.downweighted;
   // S' = s S per group: R' = s R + (s − 1) P (diagonal), the correlation kept
-  const double sp = pos_soft ? nis_pos / gate[3] : 1.0;
-  const double sv = vel_soft ? nis_vel / gate[3] : 1.0;
+  const double sp = pos.scale;
+  const double sv = vel.scale;
   const double sc = std::sqrt(sp * sv);
   // S = P(0:2, 0:2) + R (2.4) = L D Lᵀ per axis; positive definite iff both pivots are
   std::array<double, 3> l, inv_d0, inv_d1;
@@ -595,13 +627,7 @@ bool ComEstimator::correctPerAxis(const ComInput& in, const std::array<AxisKf::M
   std::array<AxisKf::MeasurementCovariance, 3> R_axis;
   for (int i = 0; i < 3; ++i) {
     AxisKf::MeasurementCovariance& Rk = R_axis[static_cast<std::size_t>(i)];
-    if (given_cov) {
-      Rk << in.kinematic_covariance(i, i), in.kinematic_covariance(i, 3 + i),
-          in.kinematic_covariance(3 + i, i), in.kinematic_covariance(3 + i, 3 + i);
-    } else {
-      Rk << c.kinematic_position_stddev * c.kinematic_position_stddev, 0.0, 0.0,
-          c.kinematic_velocity_stddev * c.kinematic_velocity_stddev;
-    }
+    Rk = kinematicAxisCovariance(in, given_cov, i, c);
     const AxisKf::Measurement z(in.W_T_M(i, 3), in.W_v_M(i));
     const KalmanUpdateResult r = axes_[i].innovate(z, H, Rk, mask[i]);
     if (r == KalmanUpdateResult::kSingular) singular = true;
@@ -621,16 +647,12 @@ bool ComEstimator::correctPerAxis(const ComInput& in, const std::array<AxisKf::M
   if (singular) {
     st.set(UpdateFlag::kNumericalFailure);
   } else {
-    // two tiers: beyond gate × gate_downweight_factor a group is rejected; between the gate and
-    // that, it is used with its noise inflated so that its NIS equals the gate (a Huber-type
-    // update: a model error the process noise does not cover pulls the state less, but is not
-    // ignored until the filter has to reset)
-    const auto& gate = model_->gateThreshold();
-    const double factor = c.gate_downweight_factor;
-    const bool pos_gated = dof_pos > 0 && nis_pos > factor * gate[dof_pos];
-    const bool vel_gated = dof_vel > 0 && nis_vel > factor * gate[dof_vel];
-    const bool pos_soft = dof_pos > 0 && !pos_gated && nis_pos > gate[dof_pos];
-    const bool vel_soft = dof_vel > 0 && !vel_gated && nis_vel > gate[dof_vel];
+    const GroupGate pos =
+        gateGroup(nis_pos, dof_pos, model_->gateThreshold(), c.gate_downweight_factor);
+    const GroupGate vel =
+        gateGroup(nis_vel, dof_vel, model_->gateThreshold(), c.gate_downweight_factor);
+    const bool pos_gated = pos.rejected, vel_gated = vel.rejected;
+    const bool pos_soft = pos.downweighted, vel_soft = vel.downweighted;
     if (pos_gated) st.set(UpdateFlag::kPositionGated);
     if (vel_gated) st.set(UpdateFlag::kVelocityGated);
     if (pos_soft) st.set(UpdateFlag::kPositionDownweighted);
@@ -638,8 +660,8 @@ bool ComEstimator::correctPerAxis(const ComInput& in, const std::array<AxisKf::M
     gated = pos_gated || vel_gated;
     if (pos_soft || vel_soft) {
       // S' = s S per group: R' = s R + (s − 1) P (diagonal), the correlation kept
-      const double sp = pos_soft ? nis_pos / gate[dof_pos] : 1.0;
-      const double sv = vel_soft ? nis_vel / gate[dof_vel] : 1.0;
+      const double sp = pos.scale;
+      const double sv = vel.scale;
       for (int i = 0; i < 3; ++i) {
         const AxisKf::StateMatrix& P = axes_[i].covariance();
         AxisKf::MeasurementCovariance Rs = R_axis[static_cast<std::size_t>(i)];
