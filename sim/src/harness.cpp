@@ -285,12 +285,7 @@ const StepRecord& Harness::step() {
     // the last tick's kinematics as they were: a foot that dipped below the load threshold during
     // an encoder glitch had been re-anchored through the glitch and kept it for good
     // (fault_encoder_glitch: 13 of 20 seeds ended 5-9 mm off)
-    constexpr std::uint32_t kSuspect =
-        static_cast<std::uint32_t>(ow::UpdateFlag::kPositionGated) |
-        static_cast<std::uint32_t>(ow::UpdateFlag::kVelocityGated) |
-        static_cast<std::uint32_t>(ow::UpdateFlag::kPositionDownweighted) |
-        static_cast<std::uint32_t>(ow::UpdateFlag::kVelocityDownweighted);
-    const bool kinematics_suspect = (record_.real_status & kSuspect) != 0;
+    const bool kinematics_suspect = ow::UpdateStatus(record_.real_status).kinematicsDoubted();
     for (std::size_t i = 0; i < 2; ++i) {
       if (weight[i] > 0.0 && last_load_[i] <= 0.0 && attitude_->initialized()) {
         reanchor_pending_[i] = true;

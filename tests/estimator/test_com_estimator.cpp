@@ -540,4 +540,19 @@ TEST(PublicTypes, StatusDescribesItsFlags) {
   EXPECT_STREQ(ow::describe(st, buf, sizeof buf), "reset,position_gated");
   EXPECT_TRUE(st.anyRejected());
   EXPECT_FALSE(st.clean());
+  // round trip through bits(), as a record stores it
+  EXPECT_EQ(UpdateStatus(st.bits()).bits(), st.bits());
+}
+
+// kinematicsDoubted(): exactly the four flags of a kinematic group gated or down-weighted
+TEST(PublicTypes, StatusKinematicsDoubtedByTheFourGateFlags) {
+  for (int bit = 0; bit < 20; ++bit) {
+    UpdateStatus st(1u << bit);
+    const auto f = static_cast<UpdateFlag>(1u << bit);
+    const bool gate_flag = f == UpdateFlag::kPositionGated || f == UpdateFlag::kVelocityGated ||
+                           f == UpdateFlag::kPositionDownweighted ||
+                           f == UpdateFlag::kVelocityDownweighted;
+    EXPECT_EQ(st.kinematicsDoubted(), gate_flag) << ow::toString(f);
+  }
+  EXPECT_FALSE(UpdateStatus().kinematicsDoubted());
 }

@@ -163,7 +163,11 @@ double impulseLimit(const Eigen::Vector3d& direction, DcmSource source) {
   return lo;
 }
 
-// The measurement behind docs/harness.md (not part of the suite: ~1 min):
+// The measurement behind docs/harness.md's impulse table, not a check: it prints the limits of
+// three DCM sources × four directions by bisection (≈ 100 runs, 12 s) and asserts nothing. What
+// the suite checks instead: RecoversFromForwardBackwardAndSidewaysPushes and
+// FallIsDetectedAndStopsTheRun above, and `owcomm check`'s scenarios/capturability.yaml (forward
+// limit ≥ 34 N s). Run it with
 //   owcomm-test-sim --gtest_also_run_disabled_tests --gtest_filter='*ImpulseLimits*'
 TEST(Harness, DISABLED_ImpulseLimits) {
   const double m = 74.2, omega = std::sqrt(9.81 / 0.870);

@@ -34,6 +34,8 @@ enum class UpdateFlag : std::uint32_t {
 class UpdateStatus {
  public:
   constexpr UpdateStatus() = default;
+  /// the status whose bits() these are (a status stored as its bits, e.g. in a record)
+  constexpr explicit UpdateStatus(std::uint32_t bits) noexcept : bits_(bits) {}
   constexpr void set(UpdateFlag f) noexcept { bits_ |= static_cast<std::uint32_t>(f); }
   constexpr bool has(UpdateFlag f) const noexcept {
     return (bits_ & static_cast<std::uint32_t>(f)) != 0;
@@ -48,6 +50,12 @@ class UpdateStatus {
   }
   /// true if any input was left out (rejected, gated or non-finite)
   bool anyRejected() const noexcept;
+  /// true if the kinematic CoM position or velocity disagreed with the filter: gated, or used
+  /// with its noise inflated
+  constexpr bool kinematicsDoubted() const noexcept {
+    return has(UpdateFlag::kPositionGated) || has(UpdateFlag::kVelocityGated) ||
+           has(UpdateFlag::kPositionDownweighted) || has(UpdateFlag::kVelocityDownweighted);
+  }
   constexpr std::uint32_t bits() const noexcept { return bits_; }
   constexpr void merge(UpdateStatus o) noexcept { bits_ |= o.bits_; }
 
