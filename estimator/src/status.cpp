@@ -5,27 +5,29 @@
 namespace ow {
 
 namespace {
-constexpr UpdateFlag kAllFlags[] = {
-    UpdateFlag::kInitialized,
-    UpdateFlag::kReset,
-    UpdateFlag::kTimestampNotIncreasing,
-    UpdateFlag::kTimestampInvalid,
-    UpdateFlag::kTimestampJump,
-    UpdateFlag::kPositionNonFinite,
-    UpdateFlag::kVelocityNonFinite,
-    UpdateFlag::kPoseRotationRejected,
-    UpdateFlag::kImuAccelRejected,
-    UpdateFlag::kImuGyroRejected,
-    UpdateFlag::kImuOrientationRejected,
-    UpdateFlag::kImuOrientationNormalized,
-    UpdateFlag::kPositionGated,
-    UpdateFlag::kVelocityGated,
-    UpdateFlag::kOrientationGated,
-    UpdateFlag::kDcmHeightFallback,
-    UpdateFlag::kNumericalFailure,
-    UpdateFlag::kNotInitialized,
-    UpdateFlag::kPositionDownweighted,
-    UpdateFlag::kVelocityDownweighted,
+// every flag with its name, in bit order: toString() and describe() read this one table
+constexpr FlagName kUpdateFlagNames[] = {
+    {static_cast<std::uint32_t>(UpdateFlag::kInitialized), "initialized"},
+    {static_cast<std::uint32_t>(UpdateFlag::kReset), "reset"},
+    {static_cast<std::uint32_t>(UpdateFlag::kTimestampNotIncreasing), "timestamp_not_increasing"},
+    {static_cast<std::uint32_t>(UpdateFlag::kTimestampInvalid), "timestamp_invalid"},
+    {static_cast<std::uint32_t>(UpdateFlag::kTimestampJump), "timestamp_jump"},
+    {static_cast<std::uint32_t>(UpdateFlag::kPositionNonFinite), "position_non_finite"},
+    {static_cast<std::uint32_t>(UpdateFlag::kVelocityNonFinite), "velocity_non_finite"},
+    {static_cast<std::uint32_t>(UpdateFlag::kPoseRotationRejected), "pose_rotation_rejected"},
+    {static_cast<std::uint32_t>(UpdateFlag::kImuAccelRejected), "imu_accel_rejected"},
+    {static_cast<std::uint32_t>(UpdateFlag::kImuGyroRejected), "imu_gyro_rejected"},
+    {static_cast<std::uint32_t>(UpdateFlag::kImuOrientationRejected), "imu_orientation_rejected"},
+    {static_cast<std::uint32_t>(UpdateFlag::kImuOrientationNormalized),
+     "imu_orientation_normalized"},
+    {static_cast<std::uint32_t>(UpdateFlag::kPositionGated), "position_gated"},
+    {static_cast<std::uint32_t>(UpdateFlag::kVelocityGated), "velocity_gated"},
+    {static_cast<std::uint32_t>(UpdateFlag::kOrientationGated), "orientation_gated"},
+    {static_cast<std::uint32_t>(UpdateFlag::kDcmHeightFallback), "dcm_height_fallback"},
+    {static_cast<std::uint32_t>(UpdateFlag::kNumericalFailure), "numerical_failure"},
+    {static_cast<std::uint32_t>(UpdateFlag::kNotInitialized), "not_initialized"},
+    {static_cast<std::uint32_t>(UpdateFlag::kPositionDownweighted), "position_downweighted"},
+    {static_cast<std::uint32_t>(UpdateFlag::kVelocityDownweighted), "velocity_downweighted"},
 };
 }  // namespace
 
@@ -46,58 +48,24 @@ bool UpdateStatus::anyRejected() const noexcept {
 }
 
 const char* toString(UpdateFlag f) noexcept {
-  switch (f) {
-    case UpdateFlag::kInitialized:
-      return "initialized";
-    case UpdateFlag::kReset:
-      return "reset";
-    case UpdateFlag::kTimestampNotIncreasing:
-      return "timestamp_not_increasing";
-    case UpdateFlag::kTimestampInvalid:
-      return "timestamp_invalid";
-    case UpdateFlag::kTimestampJump:
-      return "timestamp_jump";
-    case UpdateFlag::kPositionNonFinite:
-      return "position_non_finite";
-    case UpdateFlag::kVelocityNonFinite:
-      return "velocity_non_finite";
-    case UpdateFlag::kPoseRotationRejected:
-      return "pose_rotation_rejected";
-    case UpdateFlag::kImuAccelRejected:
-      return "imu_accel_rejected";
-    case UpdateFlag::kImuGyroRejected:
-      return "imu_gyro_rejected";
-    case UpdateFlag::kImuOrientationRejected:
-      return "imu_orientation_rejected";
-    case UpdateFlag::kImuOrientationNormalized:
-      return "imu_orientation_normalized";
-    case UpdateFlag::kPositionGated:
-      return "position_gated";
-    case UpdateFlag::kVelocityGated:
-      return "velocity_gated";
-    case UpdateFlag::kOrientationGated:
-      return "orientation_gated";
-    case UpdateFlag::kDcmHeightFallback:
-      return "dcm_height_fallback";
-    case UpdateFlag::kNumericalFailure:
-      return "numerical_failure";
-    case UpdateFlag::kNotInitialized:
-      return "not_initialized";
-    case UpdateFlag::kPositionDownweighted:
-      return "position_downweighted";
-    case UpdateFlag::kVelocityDownweighted:
-      return "velocity_downweighted";
+  for (const FlagName& n : kUpdateFlagNames) {
+    if (n.bit == static_cast<std::uint32_t>(f)) return n.name;
   }
   return "unknown";
 }
 
 const char* describe(UpdateStatus s, char* buf, int size) noexcept {
+  return describeFlags(s.bits(), kUpdateFlagNames, buf, size);
+}
+
+const char* describeFlags(std::uint32_t bits, const FlagName* table, int n, char* buf,
+                          int size) noexcept {
   if (size <= 0) return buf;
   buf[0] = '\0';
   int used = 0;
-  for (UpdateFlag f : kAllFlags) {
-    if (!s.has(f)) continue;
-    const char* name = toString(f);
+  for (int k = 0; k < n; ++k) {
+    if ((bits & table[k].bit) == 0) continue;
+    const char* name = table[k].name;
     const int len = static_cast<int>(std::strlen(name));
     const int need = len + (used > 0 ? 1 : 0);
     if (used + need >= size) break;

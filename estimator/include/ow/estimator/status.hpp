@@ -1,6 +1,7 @@
 // What happened in one ComEstimator::update(): a set of flags, never silence (DESIGN.md table).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 namespace ow {
@@ -62,6 +63,24 @@ class UpdateStatus {
  private:
   std::uint32_t bits_ = 0;
 };
+
+/// A flag's bit and its short name: one row of a flag table, from which the names and
+/// descriptions of a flag set are derived.
+struct FlagName {
+  std::uint32_t bit;
+  const char* name;
+};
+
+/// Writes the names of the bits set in `bits`, in the order of `table`, comma-separated into buf
+/// (always NUL-terminated, truncated at a name boundary) and returns buf; "ok" when none is set.
+/// No allocation.
+template <std::size_t N>
+const char* describeFlags(std::uint32_t bits, const FlagName (&table)[N], char* buf,
+                          int size) noexcept {
+  return describeFlags(bits, table, static_cast<int>(N), buf, size);
+}
+const char* describeFlags(std::uint32_t bits, const FlagName* table, int n, char* buf,
+                          int size) noexcept;
 
 /// Short name of a flag, e.g. "position_gated".
 const char* toString(UpdateFlag f) noexcept;
