@@ -164,8 +164,8 @@ int main(int argc, char** argv) {
     std::printf(
         "%ld harness steps, %.0f ns per step; FKM base-frame passes reused: real %lld, commanded "
         "%lld\n",
-        steps, ns, static_cast<long long>(h.realFkm().reusedPasses()),
-        static_cast<long long>(h.commandedFkm().reusedPasses()));
+        steps, ns, static_cast<long long>(h.robotSide().realOdometry().reusedPasses()),
+        static_cast<long long>(h.robotSide().commandedOdometry().reusedPasses()));
     return 0;
   }
 

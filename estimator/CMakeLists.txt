@@ -1,4 +1,5 @@
-# CoMM: Kalman filter, CoM estimator, DCM (Eigen only) and URDF kinematics (Eigen + urdfdom).
+# CoMM: Kalman filter, CoM estimator, DCM (Eigen only), URDF kinematics (Eigen + urdfdom) and
+# the robot-side pipeline built on both (ow::robot).
 # Nothing here may include from sim/, scenarios/ or renders/.
 
 add_library(owcomm_estimator
@@ -20,4 +21,5 @@ set_target_properties(owcomm_estimator PROPERTIES EXPORT_NAME estimator POSITION
 if(OWCOMM_WITH_URDF)
   find_package(urdfdom REQUIRED)
   include(${CMAKE_CURRENT_SOURCE_DIR}/kinematics.cmake OPTIONAL)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/robot.cmake)
 endif()

@@ -11,8 +11,6 @@ set(OWCOMM_SIM_SOURCES
   src/world.cpp
   src/ground_truth.cpp
   src/push.cpp
-  src/fkm.cpp
-  src/base_attitude.cpp
   src/controller.cpp
   src/harness.cpp
 )
@@ -23,5 +21,5 @@ target_include_directories(owcomm_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
 target_link_libraries(owcomm_sim PUBLIC Eigen3::Eigen ow::estimator mujoco::mujoco
                       PRIVATE ow::warnings)
 target_compile_features(owcomm_sim PUBLIC cxx_std_20)
-# the harness's robot-side FKM reads the generated URDF through the kinematics library
-target_link_libraries(owcomm_sim PUBLIC ow::kinematics)
+# the harness wires the robot side (ow::robot: contacts, attitude, leg odometry, CoMM)
+target_link_libraries(owcomm_sim PUBLIC ow::robot)

@@ -2,6 +2,7 @@
 add_subdirectory(estimator)
 if(OWCOMM_WITH_URDF AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/kinematics/CMakeLists.txt)
   add_subdirectory(kinematics)
+  add_subdirectory(robot)
 endif()
 if(OWCOMM_WITH_MUJOCO)
   foreach(dir models sim scenarios renders)

@@ -189,23 +189,13 @@ ow::sim::HarnessConfig toHarnessConfig(const ScenarioSpec& spec, const fs::path&
   for (const FaultSpec& f : spec.sensors.faults) c.faults.push_back(faultOf(f));
 
   // robot side: estimator, FKM, model (with its mass errors)
-  c.comm.estimator = toEstimatorConfig(spec);
-  c.comm.commanded_uses_imu = spec.estimator.commanded_uses_imu;
-  switch (spec.fkm.base_orientation) {
-    case BaseOrientation::kImu:
-      c.real_base_orientation = ow::sim::BaseOrientationSource::kGiven;
-      break;
-    case BaseOrientation::kStanceFoot:
-      c.real_base_orientation = ow::sim::BaseOrientationSource::kStanceFoot;
-      break;
-    case BaseOrientation::kFused:
-      c.real_base_orientation = ow::sim::BaseOrientationSource::kFused;
-      break;
-  }
-  c.base_attitude.kinematic_orientation_stddev = spec.fkm.kinematic_orientation_stddev;
-  c.base_attitude.cop_edge_margin = spec.fkm.cop_edge_margin;
-  c.base_attitude.sole_compliance = spec.fkm.sole_compliance;
-  c.base_attitude.sole_time_constant = spec.fkm.sole_time_constant_s;
+  c.robot.comm.estimator = toEstimatorConfig(spec);
+  c.robot.comm.commanded_uses_imu = spec.estimator.commanded_uses_imu;
+  c.robot.base_orientation = spec.fkm.base_orientation;
+  c.robot.attitude.kinematic_orientation_stddev = spec.fkm.kinematic_orientation_stddev;
+  c.robot.contacts.cop_edge_margin = spec.fkm.cop_edge_margin;
+  c.robot.contacts.sole_compliance = spec.fkm.sole_compliance;
+  c.robot.contacts.sole_time_constant = spec.fkm.sole_time_constant_s;
   const std::shared_ptr<const ow::RobotModel> exact = robotModelOf(mjcf);
   const std::shared_ptr<const ow::RobotModel> perturbed = mismatchedModel(spec, *exact);
   c.robot_model = perturbed ? perturbed : exact;

@@ -14,6 +14,14 @@ const char* warningName(int warning) noexcept {
   return kNames[static_cast<std::size_t>(warning)];
 }
 
+std::vector<std::string> hingeJointNames(const mjModel* m) {
+  std::vector<std::string> names;
+  for (int j = 0; j < m->njnt; ++j) {
+    if (m->jnt_type[j] == mjJNT_HINGE) names.emplace_back(mj_id2name(m, mjOBJ_JOINT, j));
+  }
+  return names;
+}
+
 World::World(const WorldConfig& config) : config_(config) {
   // load the MJCF; MuJoCo writes its reason into the error buffer
   char error[1024] = "";

@@ -10,7 +10,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "ow/sim/base_attitude.hpp"
+#include "ow/robot/robot_pipeline.hpp"
 #include "ow/sim/harness.hpp"
 
 namespace ow::sim {
@@ -24,70 +24,8 @@ HarnessConfig config() {
 double attitudeError(const Harness& h, const StepRecord& r) {
   const Eigen::Vector4d& q = r.truth.pelvis_quaternion;  // w, x, y, z
   const Eigen::Matrix3d W_R_B_true = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).toRotationMatrix();
-  return Eigen::AngleAxisd(h.baseAttitude()->baseOrientation() * W_R_B_true.transpose()).angle();
-}
-
-TEST(FootCop, ClosedFormOfAWrench) {
-  // a 600 N load at (0.03, −0.02) in S on a sole 0.04 m below the sensor, plus a 20 N shear in x:
-  // the wrench the leg exerts on a light foot is f = −F_ground, τ = (p − s) × f
-  const Eigen::Vector3d F_ground(20.0, 0.0, 600.0), p(0.03, -0.02, -0.04);
-  const Eigen::Vector3d f = -F_ground, tau = p.cross(f);
-  Eigen::Matrix<double, 6, 1> w;
-  w << f, tau;
-  Eigen::Vector2d cop;
-  ASSERT_TRUE(footCop(w, 0.04, 30.0, cop));
-  EXPECT_NEAR(cop.x(), 0.03, 1e-12);
-  EXPECT_NEAR(cop.y(), -0.02, 1e-12);
-  // the opposite sign convention gives the same CoP; too light a load gives none
-  ASSERT_TRUE(footCop(-w, 0.04, 30.0, cop));
-  EXPECT_NEAR(cop.x(), 0.03, 1e-12);
-  EXPECT_FALSE(footCop(w * 0.01, 0.04, 30.0, cop));
-  SoleGeometry sole;  // x ∈ [−0.09, 0.13], y ∈ [−0.06, 0.06]
-  EXPECT_NEAR(copMargin(sole, Eigen::Vector2d(0.03, -0.02)), 0.04, 1e-12);
-  EXPECT_NEAR(copMargin(sole, Eigen::Vector2d(0.125, 0.0)), 0.005, 1e-12);
-  EXPECT_LT(copMargin(sole, Eigen::Vector2d(0.0, 0.07)), 0.0);
-}
-
-TEST(FootCop, ContactFlatInsideRollingAtAnEdgeOrWhenTheTorqueSaturates) {
-  SoleGeometry sole;  // x ∈ [−0.09, 0.13], y ∈ [−0.06, 0.06] in S, sensor 0.04 above the sole
-  Eigen::Matrix<double, 6, 1> range;
-  range << 500.0, 500.0, 900.0, 20.0, 20.0, 20.0;  // the Axia80-M20's
-  // the leg's wrench on a light foot with the ground force F at p (S frame): f = −F, τ = p × f
-  auto wrench = [](double fz, double x, double y) {
-    const Eigen::Vector3d f(0.0, 0.0, -fz), p(x, y, -0.04);
-    Eigen::Matrix<double, 6, 1> w;
-    w << f, p.cross(f);
-    return w;
-  };
-  // 300 N at (0.02, 0.01): 40 mm from the nearest edge, torques 3 and 6 N m
-  FootContact c = footContact(wrench(300.0, 0.02, 0.01), sole, range, 30.0, 0.01);
-  EXPECT_TRUE(c.loaded);
-  EXPECT_TRUE(c.flat);
-  EXPECT_NEAR(c.F_p_cop.x(), 0.02 + sole.F_p_S.x(), 1e-12);
-  EXPECT_NEAR(c.F_p_cop.z(), sole.F_p_S.z() - 0.04, 1e-12);
-  // 5 mm from the +y edge: inside the sole but within the 10 mm margin
-  c = footContact(wrench(300.0, 0.0, 0.055), sole, range, 30.0, 0.01);
-  EXPECT_TRUE(c.loaded);
-  EXPECT_FALSE(c.flat);
-  // 720 N at y = 0.06: τ_x = 43 N m, clipped to the 20 N m range as the sensor reports it; the
-  // CoP the clipped wrench gives (28 mm) is inside the margin test, the saturation is not
-  Eigen::Matrix<double, 6, 1> w = wrench(720.0, 0.0, 0.06);
-  w[3] = std::copysign(20.0, w[3]);
-  c = footContact(w, sole, range, 30.0, 0.01);
-  EXPECT_TRUE(c.loaded);
-  EXPECT_FALSE(c.flat);
-  EXPECT_NEAR(c.F_p_cop.y(), sole.y_max + sole.F_p_S.y(), 1e-12);  // taken on that edge
-  // too light for a CoP
-  EXPECT_FALSE(footContact(wrench(10.0, 0.0, 0.0), sole, range, 30.0, 0.01).loaded);
-  // the sole's compliance tilts the foot by c·M, M the load's moment about the sole's centre
-  // (0.02, 0) in S: 300 N at (0.05, −0.02) is 30 mm ahead of it (toe down: +pitch) and 20 mm to
-  // the right (right edge down: +roll)
-  c = footContact(wrench(300.0, 0.05, -0.02), sole, range, 30.0, 0.01, Eigen::Vector2d(2e-4, 1e-4));
-  EXPECT_NEAR(c.F_tilt.x(), 2e-4 * 300.0 * 0.02, 1e-12);
-  EXPECT_NEAR(c.F_tilt.y(), 1e-4 * 300.0 * 0.03, 1e-12);
-  EXPECT_EQ(c.F_tilt.z(), 0.0);
-  EXPECT_EQ(footContact(wrench(300.0, 0.05, -0.02), sole, range, 30.0, 0.01).F_tilt,
-            Eigen::Vector3d::Zero());  // rigid by default
+  return Eigen::AngleAxisd(h.robotSide().attitude().baseOrientation() * W_R_B_true.transpose())
+      .angle();
 }
 
 TEST(FootCop, FromAnkleSensorsMatchesMujocoContactCop) {
@@ -158,7 +96,7 @@ TEST(FootCop, SoleTiltFromComplianceMatchesMujoco) {
   const char* force[2] = {"l_ankle_force", "r_ankle_force"};
   const char* torque[2] = {"l_ankle_torque", "r_ankle_torque"};
   const char* body[2] = {"l_foot", "r_foot"};
-  const BaseAttitudeConfig ba;
+  const ow::ContactConfig ba;
   const double beta = m->opt.timestep / (m->opt.timestep + ba.sole_time_constant);
   Eigen::Matrix<double, 6, 1> unsaturated = Eigen::Matrix<double, 6, 1>::Constant(1e9);
   std::array<Eigen::Matrix3d, 2> R0;
@@ -208,15 +146,15 @@ TEST(FootCop, SoleTiltFromComplianceMatchesMujoco) {
 /// 0.1 s pelvis push of `impulse` at 1 s; `flat_share` gets the fraction of ticks the fused
 /// attitude used the stance foot; `sole_compliance` replaces the default one; `attitude_rms` gets
 /// the fused base attitude's RMS error (rad) against MuJoCo's pelvis orientation.
-double anchoredComRms(BaseOrientationSource source, const Eigen::Vector3d& impulse,
+double anchoredComRms(ow::BaseOrientationSource source, const Eigen::Vector3d& impulse,
                       double* flat_share = nullptr,
                       const Eigen::Vector2d* sole_compliance = nullptr,
                       double* attitude_rms = nullptr, std::uint64_t seed = 1) {
   HarnessConfig c = config();
   c.seed = seed;
   c.duration = 3.0;
-  c.real_base_orientation = source;
-  if (sole_compliance != nullptr) c.base_attitude.sole_compliance = *sole_compliance;
+  c.robot.base_orientation = source;
+  if (sole_compliance != nullptr) c.robot.contacts.sole_compliance = *sole_compliance;
   c.dcm_source = DcmSource::kTrue;  // the same closed loop for every source
   c.pushes = {Push::fromImpulse("pelvis", impulse, 1.0, 0.1)};
   Harness h(c);
@@ -226,46 +164,14 @@ double anchoredComRms(BaseOrientationSource source, const Eigen::Vector3d& impul
     if (r.t < 0.5) return;
     sum += (r.raw_com - r.truth.com).head<2>().squaredNorm();
     flat += r.stance_foot_flat ? 1 : 0;
-    if (h.baseAttitude() != nullptr) sum_attitude += std::pow(attitudeError(h, r), 2);
+    if (source == ow::BaseOrientationSource::kFused) {
+      sum_attitude += std::pow(attitudeError(h, r), 2);
+    }
     ++n;
   });
   if (flat_share) *flat_share = static_cast<double>(flat) / n;
   if (attitude_rms) *attitude_rms = std::sqrt(sum_attitude / n);
   return std::sqrt(sum / n);
-}
-
-TEST(BaseAttitude, RestartsFromTheStanceFootWhenTheGateLocksItOut) {
-  // a gyro bias far beyond what the filter expects (0.3 rad/s, prior 0.001 rad/s) walks the
-  // attitude away from the flat foot faster than the bias can be learnt; once the foot's
-  // orientation is beyond the gate it is never used again, and soon the IMU's neither — unless
-  // the filter restarts from the foot when the IMU sides with it
-  BaseAttitudeConfig c;
-  c.initial_gyro_bias_stddev = 1e-3;
-  c.gyro_bias_random_walk = 1e-6;
-  auto final_error = [&](int max_rejections, int* restarts) {
-    c.max_kinematic_rejections = max_rejections;
-    BaseAttitudeFilter f(c, Eigen::Matrix3d::Identity());
-    const Eigen::Matrix3d level = Eigen::Matrix3d::Identity();
-    f.reset(level);
-    const Eigen::Quaterniond imu = Eigen::Quaterniond::Identity();  // the IMU's attitude: level
-    for (int k = 0; k < 3000; ++k) {
-      f.predict(Eigen::Vector3d(0.3, 0.0, 0.0), 1e-3);  // the robot stands still
-      f.correct(&imu, &level);
-    }
-    *restarts = f.restarts();
-    return Eigen::AngleAxisd(f.baseOrientation()).angle();
-  };
-  int restarts = 0;
-  const double locked = final_error(1 << 30, &restarts);
-  EXPECT_EQ(restarts, 0);
-  EXPECT_GT(locked, 0.5);  // 0.3 rad/s for 3 s, less what was learnt before the lock-out
-  const double recovering = final_error(100, &restarts);
-  EXPECT_GT(restarts, 0);
-  // a restart comes once the filter is 0.05 rad (imu_orientation_stddev) from the IMU and the
-  // foot has been rejected for 100 ticks: at most 0.05 + 100 × 0.3e-3 = 0.08 rad at any time
-  EXPECT_LT(recovering, 0.1);
-  std::printf("attitude error after 3 s: %.3f rad without restarts, %.4f rad with (%d restarts)\n",
-              locked, recovering, restarts);
 }
 
 TEST(BaseAttitude, ImuDropoutPropagatesWithTheLegsRate) {
@@ -300,9 +206,9 @@ TEST(BaseAttitude, FusedAnchoringBeatsImuAttitudeAndStanceFootOnPushes) {
   for (const Eigen::Vector3d& J :
        {Eigen::Vector3d(15.0, 0.0, 0.0), Eigen::Vector3d(0.0, 35.0, 0.0)}) {
     double flat = 0.0;
-    const double fused = anchoredComRms(BaseOrientationSource::kFused, J, &flat);
-    const double imu = anchoredComRms(BaseOrientationSource::kGiven, J);
-    const double foot = anchoredComRms(BaseOrientationSource::kStanceFoot, J);
+    const double fused = anchoredComRms(ow::BaseOrientationSource::kFused, J, &flat);
+    const double imu = anchoredComRms(ow::BaseOrientationSource::kImu, J);
+    const double foot = anchoredComRms(ow::BaseOrientationSource::kStanceFoot, J);
     std::printf(
         "push %s N s: anchored CoM RMS fused %.2f mm, IMU attitude %.2f mm, stance foot "
         "%.2f mm; stance foot flat %.0f %% of ticks\n",
@@ -331,11 +237,11 @@ TEST(BaseAttitude, SoleComplianceImprovesTheFusedAttitude) {
     double attitude_compliant = 0.0, attitude_rigid = 0.0, com_compliant = 0.0, com_rigid = 0.0;
     for (std::uint64_t seed = 1; seed <= kSeeds; ++seed) {
       double a_compliant = 0.0, a_rigid = 0.0;
-      com_compliant +=
-          anchoredComRms(BaseOrientationSource::kFused, J, nullptr, nullptr, &a_compliant, seed) /
-          kSeeds;
+      com_compliant += anchoredComRms(ow::BaseOrientationSource::kFused, J, nullptr, nullptr,
+                                      &a_compliant, seed) /
+                       kSeeds;
       com_rigid +=
-          anchoredComRms(BaseOrientationSource::kFused, J, nullptr, &rigid, &a_rigid, seed) /
+          anchoredComRms(ow::BaseOrientationSource::kFused, J, nullptr, &rigid, &a_rigid, seed) /
           kSeeds;
       attitude_compliant += a_compliant / kSeeds;
       attitude_rigid += a_rigid / kSeeds;
@@ -356,71 +262,6 @@ TEST(BaseAttitude, SoleComplianceImprovesTheFusedAttitude) {
       EXPECT_LT(com_compliant, 1.15 * com_rigid) << J.transpose();
     }
   }
-}
-
-}  // namespace
-}  // namespace ow::sim
-
-namespace ow::sim {
-namespace {
-
-// A foot re-anchored with a tilt (it landed on its toe) and then levelled keeps its heading and
-// its anchored position and loses the tilt: the CoM through that foot moves only by the tilt
-// taken out of the leg's orientation.
-TEST(Fkm, LevelFootKeepsHeadingAndPositionAndDropsTheTilt) {
-  Harness h(config());
-  const ow::RobotModel robot = ow::loadUrdfFile(OWCOMM_HUMANOID_URDF);
-  const std::vector<std::string> names = hingeJointNames(h.world().model());
-  Fkm fkm(robot, names);
-  const Eigen::Matrix3d yaw = Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  const Eigen::Matrix3d tilted =
-      yaw * Eigen::AngleAxisd(0.05, Eigen::Vector3d(0.6, 0.8, 0.0)).toRotationMatrix();
-  const Eigen::Vector3d p(0.1, -0.2, 0.08);
-  fkm.setFootAnchors(p, tilted, p + Eigen::Vector3d(0.0, -0.2, 0.0), yaw);
-  const Eigen::VectorXd q = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(names.size()));
-  const std::array<double, 2> left_only{500.0, 0.0};  // the left foot is the stance foot
-  const FkmOutput before = fkm.update(q, q, left_only, BaseOrientationSource::kStanceFoot);
-  EXPECT_TRUE(before.W_R_F_stance.isApprox(tilted, 1e-12));
-  fkm.levelFoot(0);
-  const FkmOutput after = fkm.update(q, q, left_only, BaseOrientationSource::kStanceFoot);
-  EXPECT_TRUE(after.W_R_F_stance.isApprox(yaw, 1e-12));  // 0.4 rad heading kept, tilt gone
-  // the anchored origin stays: the base is the foot's anchor less R·B_p_F either way
-  const Eigen::Vector3d B_p_F_before =
-      before.W_T_B.topLeftCorner<3, 3>().transpose() * (p - before.W_T_B.topRightCorner<3, 1>());
-  const Eigen::Vector3d B_p_F_after =
-      after.W_T_B.topLeftCorner<3, 3>().transpose() * (p - after.W_T_B.topRightCorner<3, 1>());
-  EXPECT_TRUE(B_p_F_after.isApprox(B_p_F_before, 1e-12));
-  const Eigen::Matrix3d R = after.W_T_B.topLeftCorner<3, 3>();
-  const Eigen::Matrix3d B_R_F = R.transpose() * after.W_R_F_stance;
-  EXPECT_TRUE(B_R_F.isApprox(before.W_T_B.topLeftCorner<3, 3>().transpose() * tilted, 1e-12));
-  // the base orientation follows the levelled foot: it turned by exactly the tilt removed
-  const Eigen::AngleAxisd turn(R * before.W_T_B.topLeftCorner<3, 3>().transpose());
-  EXPECT_NEAR(turn.angle(), 0.05, 1e-12);
-}
-
-// The FKM reuses its base-frame pass when q and q̇ repeat bit for bit (docs/harness.md): the
-// output must be what a fresh computation gives, and a changed input must be recomputed.
-TEST(Fkm, ReusedPassGivesTheSameOutputAndAChangeRecomputes) {
-  Harness h(config());
-  const ow::RobotModel robot = ow::loadUrdfFile(OWCOMM_HUMANOID_URDF);
-  const std::vector<std::string> names = hingeJointNames(h.world().model());
-  Fkm reusing(robot, names), fresh(robot, names);
-  const int n = static_cast<int>(names.size());
-  Eigen::VectorXd q = Eigen::VectorXd::LinSpaced(n, -0.3, 0.3),
-                  dq = Eigen::VectorXd::Constant(n, 0.1);
-  const std::array<double, 2> w{300.0, 200.0};
-  const FkmOutput first = reusing.update(q, dq, w, BaseOrientationSource::kStanceFoot);
-  const FkmOutput second = reusing.update(q, dq, w, BaseOrientationSource::kStanceFoot);
-  EXPECT_EQ(reusing.reusedPasses(), 1);
-  EXPECT_EQ(first.W_T_M, second.W_T_M);
-  EXPECT_EQ(first.W_v_M, second.W_v_M);
-  q[3] += 1e-3;
-  const FkmOutput changed = reusing.update(q, dq, w, BaseOrientationSource::kStanceFoot);
-  EXPECT_EQ(reusing.reusedPasses(), 1);
-  const FkmOutput& expected = fresh.update(q, dq, w, BaseOrientationSource::kStanceFoot);
-  EXPECT_EQ(changed.W_T_M, expected.W_T_M);
-  EXPECT_EQ(changed.W_v_M, expected.W_v_M);
-  EXPECT_NE(changed.W_T_M, first.W_T_M);
 }
 
 }  // namespace

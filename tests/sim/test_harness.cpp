@@ -182,12 +182,12 @@ TEST(Harness, DISABLED_ImpulseLimits) {
               m * omega * (0.09 + 0.016), m * omega * 0.16);
 }
 
-TEST(Fkm, AnchoredCoMEqualsMujocoWithExactInputs) {
+TEST(LegOdometry, AnchoredCoMEqualsMujocoWithExactInputs) {
   HarnessConfig c = config();
   c.imu = imu_presets::ideal();
   c.encoders = encoder_presets::ideal();
   c.force_torque = ft_presets::ideal();
-  c.real_base_orientation = BaseOrientationSource::kGiven;  // the exact IMU attitude
+  c.robot.base_orientation = ow::BaseOrientationSource::kImu;  // the exact IMU attitude
   c.pushes = {Push::fromImpulse("pelvis", {15.0, 0.0, 0.0}, 0.2, 0.1)};
   Harness h(c);
   double worst_p = 0.0, worst_v = 0.0;

@@ -1,6 +1,6 @@
-// Robot-side base attitude for the FKM anchoring: the pelvis orientation W_R_B from the gyro,
-// corrected by the stance foot's kinematic orientation while that foot is flat on the ground and,
-// weakly, by the IMU's own attitude output.
+// Robot-side base attitude for the leg odometry's anchoring: the pelvis orientation W_R_B from the
+// gyro, corrected by the stance foot's kinematic orientation while that foot is flat on the ground
+// and, weakly, by the IMU's own attitude output.
 //
 // Why: anchoring the CoM at a stance foot needs the base orientation. Taken from the IMU attitude
 // (OpenWalker's way) its ≈ 0.5° error tilts the anchored CoM by ≈ 8 mm; taken from the stance foot
@@ -17,7 +17,7 @@
 
 #include "ow/estimator/orientation_filter.hpp"
 
-namespace ow::sim {
+namespace ow {
 
 /// Noise settings of BaseAttitudeFilter (rad, rad/s, per axis).
 struct BaseAttitudeConfig {
@@ -35,21 +35,6 @@ struct BaseAttitudeConfig {
   double kinematic_orientation_stddev = 1e-3;
   /// probability of the χ² gate on each orientation measurement
   double gate_probability = 0.9999;
-  /// a foot counts as flat while its CoP is at least this far inside the sole (m)
-  double cop_edge_margin = 0.01;
-  /// sole compliance (rad per N·m) about the foot's x (roll) and y (pitch) axes: a flat foot
-  /// loaded off its sole's centre tilts by c·M, M the ground reaction's moment about the centre
-  /// (soft contact here, the rubber sole on a real robot). The stance foot's orientation that
-  /// corrects the attitude is the anchored one tilted by this much, not the anchored one. Default:
-  /// identified for models/owcomm_humanoid.xml's MuJoCo contact by a least-squares fit of foot
-  /// tilt on moment over four push scenarios (the test FootCop.SoleTiltFromComplianceMatchesMujoco
-  /// checks it); the ratio roll/pitch ≈ (length/width)², as for a bed of springs. 0 = rigid
-  Eigen::Vector2d sole_compliance = Eigen::Vector2d(2.7e-4, 7.5e-5);
-  /// the sole is viscoelastic: its tilt follows c·M through a first-order lag of this time
-  /// constant (s); identified with the compliance (residual tilt 0.16 → 0.09 mrad in pitch, 0.37 →
-  /// 0.16 mrad in roll against a static model), and MuJoCo's contact time constant (solref) is
-  /// 0.02 s too
-  double sole_time_constant = 0.02;
   /// after this many consecutive ticks with a flat stance foot whose orientation the gate
   /// rejected while the IMU attitude was closer to the foot's than to the filter's and the
   /// filter more than imu_orientation_stddev from the IMU's, the attitude
@@ -59,49 +44,6 @@ struct BaseAttitudeConfig {
   /// wrongly
   int max_kinematic_rejections = 100;
 };
-
-/// Per-foot sole rectangle in the F/T sensor frame S (x forward, y left, z up), and the sensor's
-/// height above the sole (m): what turns an ankle wrench into a CoP.
-struct SoleGeometry {
-  double x_min = -0.09, x_max = 0.13, y_min = -0.06, y_max = 0.06;
-  double sensor_height = 0.04;
-  /// the sensor's position in the foot link frame (m; axes aligned with it)
-  Eigen::Vector3d F_p_S = Eigen::Vector3d(0.0, 0.0, -0.04);
-};
-
-/// CoP (x, y) in the sensor frame S of a foot from the wrench [f; τ] at the sensor (S frame,
-/// either sign convention: the CoP is a ratio) and the sensor height d above the sole:
-/// x = −(τ_y + d f_x)/f_z, y = (τ_x − d f_y)/f_z. Returns false if |f_z| is below min_normal_force.
-bool footCop(const Eigen::Matrix<double, 6, 1>& S_wrench, double sensor_height,
-             double min_normal_force, Eigen::Vector2d& S_cop) noexcept;
-
-/// Distance (m) of `S_cop` inside the sole rectangle (negative outside).
-double copMargin(const SoleGeometry& sole, const Eigen::Vector2d& S_cop) noexcept;
-
-/// What an ankle F/T reading says about its foot's contact.
-struct FootContact {
-  /// |f_z| ≥ the minimum normal force, so there is a CoP
-  bool loaded = false;
-  /// the CoP is at least the edge margin inside the sole and no ankle torque is saturated: the
-  /// foot cannot be rolling
-  bool flat = false;
-  /// the CoP in the foot link frame (m), on the sole; a saturated torque puts it on that edge
-  Eigen::Vector3d F_p_cop = Eigen::Vector3d::Zero();
-  /// the foot's tilt from the sole's compliance (rotation vector in the foot frame, rad):
-  /// [−c_x F_n (y − y_c), c_y F_n (x − x_c), 0] with F_n the normal load and (x_c, y_c) the sole's
-  /// centre; zero unless loaded
-  Eigen::Vector3d F_tilt = Eigen::Vector3d::Zero();
-};
-
-/// Classifies a foot from its sensor wrench [f; τ] (S frame), the sensor's range per axis (a
-/// torque at ≥ 99 % of it is saturated: the CoP lies beyond what the sensor can see, e.g. the
-/// Axia80's ±20 N·m is 28 mm of CoP under 720 N, so the sole's edge on that side is taken), the
-/// minimum normal force for a CoP, the edge margin (m) and the sole compliance (rad/(N·m), see
-/// BaseAttitudeConfig::sole_compliance).
-FootContact footContact(const Eigen::Matrix<double, 6, 1>& S_wrench, const SoleGeometry& sole,
-                        const Eigen::Matrix<double, 6, 1>& range, double min_normal_force,
-                        double edge_margin,
-                        const Eigen::Vector2d& sole_compliance = Eigen::Vector2d::Zero()) noexcept;
 
 /// Gyro-propagated base attitude corrected by a flat stance foot and the IMU attitude. Works on
 /// the IMU frame I (W_R_I) like the CoMM's orientation filter; B_R_I is the IMU mounting in the
@@ -120,8 +62,8 @@ class BaseAttitudeFilter {
   /// Corrects with the IMU attitude W_q_I (null: none this tick) and the stance foot's kinematic
   /// base orientation W_R_B (null: no foot flat). Returns what was used; restarts from W_R_B
   /// after max_kinematic_rejections gated ones in a row that the IMU attitude sided with.
-  ow::OrientationCorrection correct(const Eigen::Quaterniond* imu_W_q_I,
-                                    const Eigen::Matrix3d* kinematic_W_R_B) noexcept;
+  OrientationCorrection correct(const Eigen::Quaterniond* imu_W_q_I,
+                                const Eigen::Matrix3d* kinematic_W_R_B) noexcept;
 
   /// estimated base orientation W_R_B and bias-corrected base angular velocity in W (rad/s) for
   /// the last gyro sample
@@ -136,11 +78,11 @@ class BaseAttitudeFilter {
  private:
   BaseAttitudeConfig config_;
   Eigen::Matrix3d B_R_I_;
-  ow::OrientationFilter filter_;
+  OrientationFilter filter_;
   Eigen::Vector3d last_gyro_ = Eigen::Vector3d::Zero();
   bool initialized_ = false;
   int kinematic_rejections_ = 0;
   int restarts_ = 0;
 };
 
-}  // namespace ow::sim
+}  // namespace ow

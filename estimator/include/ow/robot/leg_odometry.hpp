@@ -1,5 +1,6 @@
-// Robot-side forward kinematics (FKM) for the CoMM inputs: the URDF model, measured (or commanded)
-// joints, and OpenWalker stance-foot anchoring instead of a measured base pose.
+// Leg odometry: the robot-side forward kinematics (FKM) for the CoMM inputs — the URDF model,
+// measured (or commanded) joints, and OpenWalker's stance-foot anchoring instead of a measured base
+// pose.
 //
 //   W_p_B = Σ w_i (W_p_Fi − W_R_B B_p_Fi(q)) / Σ w_i        (feet fixed where they stand)
 //   W_c   = W_p_B + W_R_B B_p_M(q)
@@ -7,8 +8,6 @@
 // The velocity is the anchoring differentiated with each stance foot at rest: ω the base angular
 // velocity in W, J_M the CoM Jacobian and J_Fi the foot-origin Jacobian, both in the base frame B.
 #pragma once
-
-#include <mujoco/mujoco.h>
 
 #include <Eigen/Core>
 #include <array>
@@ -21,10 +20,11 @@
 #include "ow/estimator/kinematics/kinematics.hpp"
 #include "ow/estimator/types.hpp"
 
-namespace ow::sim {
+namespace ow {
 
-/// Names and noise figures the FKM needs; defaults match the generated owcomm humanoid URDF.
-struct FkmConfig {
+/// Names and noise figures the leg odometry needs; defaults match the generated owcomm humanoid
+/// URDF.
+struct LegOdometryConfig {
   std::string left_foot_link = "l_foot";
   std::string right_foot_link = "r_foot";
   std::string imu_link = "imu";
@@ -34,13 +34,10 @@ struct FkmConfig {
   double joint_velocity_variance = 0.0;
 };
 
-/// How the base orientation is obtained.
-enum class BaseOrientationSource {
-  kGiven,       ///< W_R_B and ω_B are inputs (real robot: from the IMU)
-  kStanceFoot,  ///< from the heavier stance foot's anchored orientation and the joints (commanded)
-  /// the Harness's BaseAttitudeFilter: gyro, corrected by the stance foot while it is flat and
-  /// weakly by the IMU attitude; the FKM takes it like kGiven
-  kFused,
+/// Where LegOdometry::update() takes the base orientation from.
+enum class OdometryOrientation {
+  kGiven,       ///< W_R_B and ω_B are inputs (from the IMU, or from the fused base attitude)
+  kStanceFoot,  ///< from the heavier stance foot's anchored orientation and the joints
 };
 
 /// A stance foot that may be rolling about a point of its sole (its CoP at an edge): the FKM then
@@ -52,14 +49,16 @@ struct FootPivot {
   Eigen::Vector3d F_p = Eigen::Vector3d::Zero();
 };
 
-/// FKM result, all in W.
-struct FkmOutput {
+/// Leg odometry result, all in W.
+struct LegOdometryOutput {
   /// CoM pose: rotation W_R_B (the base orientation), position W_c (m)
-  ow::HomogeneousTransformation W_T_M = ow::HomogeneousTransformation::Identity();
+  HomogeneousTransformation W_T_M = HomogeneousTransformation::Identity();
   /// CoM twist [W_ċ (m/s); ω_B (rad/s)]
-  ow::CartesianVelocity W_v_M = ow::CartesianVelocity::Zero();
+  CartesianVelocity W_v_M = CartesianVelocity::Zero();
   /// reconstructed base pose W_T_B
-  ow::HomogeneousTransformation W_T_B = ow::HomogeneousTransformation::Identity();
+  HomogeneousTransformation W_T_B = HomogeneousTransformation::Identity();
+  /// base twist [W_v_B (m/s, velocity of the base origin); ω_B (rad/s)], the stance feet at rest
+  CartesianVelocity W_v_B = CartesianVelocity::Zero();
   /// IMU link position W_p_I (m)
   Eigen::Vector3d W_p_I = Eigen::Vector3d::Zero();
   /// lever arm W_r_IM = W_c − W_p_I (m)
@@ -79,12 +78,12 @@ struct FkmOutput {
 };
 
 /// Stance-anchored FKM over a RobotModel. Sized in the constructor; update() allocates nothing.
-class Fkm {
+class LegOdometry {
  public:
   /// FKM for `model` (must outlive it) fed joints in the order `source_joint_names` (e.g.
   /// MuJoCo's hinge order); throws std::invalid_argument for unknown links or joints.
-  Fkm(const ow::RobotModel& model, std::span<const std::string> source_joint_names,
-      const FkmConfig& config = {});
+  LegOdometry(const RobotModel& model, std::span<const std::string> source_joint_names,
+              const LegOdometryConfig& config = {});
 
   /// Sets where the feet stand: foot link origins W_p_F (m) and orientations W_R_F.
   void setFootAnchors(const Eigen::Vector3d& W_p_left, const Eigen::Matrix3d& W_R_left,
@@ -95,12 +94,12 @@ class Fkm {
   /// orientation W_R_B and angular velocity W_ω_B (rad/s), and optionally which stance feet pivot
   /// about a point of their sole (FootPivot; meaningful with a given orientation); returns
   /// output().
-  const FkmOutput& update(const Eigen::Ref<const Eigen::VectorXd>& q,
-                          const Eigen::Ref<const Eigen::VectorXd>& dq,
-                          const std::array<double, 2>& weights, BaseOrientationSource source,
-                          const Eigen::Matrix3d& W_R_B = Eigen::Matrix3d::Identity(),
-                          const Eigen::Vector3d& W_omega_B = Eigen::Vector3d::Zero(),
-                          const std::array<FootPivot, 2>* pivots = nullptr) noexcept;
+  const LegOdometryOutput& update(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                  const Eigen::Ref<const Eigen::VectorXd>& dq,
+                                  const std::array<double, 2>& weights, OdometryOrientation source,
+                                  const Eigen::Matrix3d& W_R_B = Eigen::Matrix3d::Identity(),
+                                  const Eigen::Vector3d& W_omega_B = Eigen::Vector3d::Zero(),
+                                  const std::array<FootPivot, 2>* pivots = nullptr) noexcept;
 
   /// Re-anchors foot `i` (0 left, 1 right) where the last update's base pose and joints put it
   /// (e.g. after it lifted and landed elsewhere); its orientation then is W_R_B B_R_F.
@@ -112,8 +111,18 @@ class Fkm {
   /// its toe, say).
   void levelFoot(int i) noexcept;
 
-  const FkmOutput& output() const noexcept { return out_; }
-  const ow::RobotModel& model() const noexcept { return *model_; }
+  const LegOdometryOutput& output() const noexcept { return out_; }
+  /// anchored position W_p_F (m) and orientation W_R_F of foot i (0 left, 1 right)
+  const Eigen::Vector3d& footPosition(int i) const noexcept { return feet_[i & 1].W_p; }
+  const Eigen::Matrix3d& footOrientation(int i) const noexcept { return feet_[i & 1].W_R; }
+  /// pose of foot i's link frame in the base frame B at the last update's joints (m)
+  const Eigen::Vector3d& B_p_foot(int i) const noexcept {
+    return data_.W_p_L[static_cast<std::size_t>(feet_[i & 1].link)];
+  }
+  const Eigen::Matrix3d& B_R_foot(int i) const noexcept {
+    return data_.W_R_L[static_cast<std::size_t>(feet_[i & 1].link)];
+  }
+  const RobotModel& model() const noexcept { return *model_; }
   /// joint angles in model order of the last update (rad)
   const Eigen::VectorXd& modelQ() const noexcept { return q_; }
   /// updates that reused the previous base-frame kinematics because q and q̇ were bit-identical
@@ -138,10 +147,18 @@ class Fkm {
     Eigen::Vector3d B_omega_rel = Eigen::Vector3d::Zero();
   };
 
-  const ow::RobotModel* model_;
-  FkmConfig config_;
-  ow::JointIndexMap map_;
-  ow::KinematicsData data_;
+  // stages of update(): the kinematics in B (reused while q, q̇ repeat), the anchoring of the base
+  // and the CoM on the stance feet, the encoder noise through the relative CoM Jacobian
+  void baseFramePass(const Eigen::Ref<const Eigen::VectorXd>& q,
+                     const Eigen::Ref<const Eigen::VectorXd>& dq) noexcept;
+  void anchor(const Eigen::Matrix3d& R, const Eigen::Vector3d& omega,
+              const std::array<double, 2>& w, const std::array<FootPivot, 2>* pivots) noexcept;
+  void propagateCovariance(const Eigen::Matrix3d& R, const std::array<double, 2>& w) noexcept;
+
+  const RobotModel* model_;
+  LegOdometryConfig config_;
+  JointIndexMap map_;
+  KinematicsData data_;
   std::array<Foot, 2> feet_;
   int imu_link_ = -1;
   Eigen::VectorXd q_, dq_;
@@ -150,10 +167,7 @@ class Fkm {
   bool has_pass_ = false;
   std::int64_t reused_passes_ = 0;
   Eigen::Matrix<double, 3, Eigen::Dynamic> J_rel_;
-  FkmOutput out_;
+  LegOdometryOutput out_;
 };
 
-/// Names of the hinge joints of a MuJoCo model in qpos order (the FKM's source order).
-std::vector<std::string> hingeJointNames(const mjModel* m);
-
-}  // namespace ow::sim
+}  // namespace ow

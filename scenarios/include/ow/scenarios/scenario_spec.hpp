@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "ow/estimator/com_estimator_config.hpp"
-#include "ow/sim/base_attitude.hpp"
+#include "ow/robot/robot_pipeline.hpp"
 #include "ow/sim/controller.hpp"
 
 namespace ow::scenarios {
@@ -177,24 +177,21 @@ struct EstimatorSpec {
   bool commanded_uses_imu = false;
 };
 
-/// Where the real robot's forward kinematics takes the base orientation from.
-enum class BaseOrientation {
-  kStanceFoot,  ///< leg odometry: the heavier stance foot flat where it started
-  kImu,         ///< the IMU's attitude, as OpenWalker's FKM does
-  kFused,       ///< gyro + the stance foot while its CoP is off the sole's edges (default)
-};
+/// Where the real robot's leg odometry takes the base orientation from (YAML: stance_foot, imu,
+/// fused).
+using BaseOrientation = ow::BaseOrientationSource;
 
 /// Robot-side forward kinematics settings.
 struct FkmSpec {
   BaseOrientation base_orientation = BaseOrientation::kFused;
   /// kFused: standard deviation of the stance foot's orientation as the attitude filter takes it
   /// (rad) and how far inside the sole its CoP must be for the foot to count as flat (m)
-  double kinematic_orientation_stddev = ow::sim::BaseAttitudeConfig{}.kinematic_orientation_stddev;
-  double cop_edge_margin = ow::sim::BaseAttitudeConfig{}.cop_edge_margin;
+  double kinematic_orientation_stddev = ow::BaseAttitudeConfig{}.kinematic_orientation_stddev;
+  double cop_edge_margin = ow::ContactConfig{}.cop_edge_margin;
   /// kFused: sole compliance about the foot's x and y axes (rad/(N·m)) and the time constant (s)
   /// its tilt settles with
-  Eigen::Vector2d sole_compliance = ow::sim::BaseAttitudeConfig{}.sole_compliance;
-  double sole_time_constant_s = ow::sim::BaseAttitudeConfig{}.sole_time_constant;
+  Eigen::Vector2d sole_compliance = ow::ContactConfig{}.sole_compliance;
+  double sole_time_constant_s = ow::ContactConfig{}.sole_time_constant;
 };
 
 /// What the robot-side model (the estimator's kinematics) gets wrong; the world is unchanged.

@@ -1,11 +1,13 @@
-// The harness: MuJoCo world + ground truth + synthetic sensors + FKM + both CoMMs + balance
-// controller + pushes, stepped one physics tick at a time. No I/O: results go to the caller.
+// The harness: MuJoCo world + ground truth + synthetic sensors + the robot side (ow::robot:
+// contacts, attitude, leg odometry, both CoMMs) + balance controller + pushes, stepped one physics
+// tick at a time. It only wires them: every estimation policy lives in the robot side. No I/O:
+// results go to the caller.
 //
 // One tick at time t (physics rate = control rate):
 //   mj_step1 (positions/velocities at t) → pushes at t → mj_step2 (accelerations at t with the
 //   torques computed on the previous tick, integration to t + dt) → ground truth at t → IMU,
-//   encoders, ankle F/T sample at t → FKM (real: encoders + IMU attitude; commanded: q_cmd) →
-//   ComModule → controller → torques for the next tick.
+//   encoders, ankle F/T sample at t (faults injected) → RobotPipeline (real: encoders, IMU, F/T;
+//   commanded: q_cmd) → controller → torques for the next tick.
 // The controller therefore acts with one physics step (1 ms) of latency, like a real control loop.
 #pragma once
 
@@ -17,11 +19,9 @@
 #include <string>
 #include <vector>
 
-#include "ow/estimator/com_module.hpp"
 #include "ow/estimator/kinematics/kinematics.hpp"
-#include "ow/sim/base_attitude.hpp"
+#include "ow/robot/robot_pipeline.hpp"
 #include "ow/sim/controller.hpp"
-#include "ow/sim/fkm.hpp"
 #include "ow/sim/ground_truth.hpp"
 #include "ow/sim/push.hpp"
 #include "ow/sim/sensors/sensors.hpp"
@@ -72,15 +72,10 @@ struct HarnessConfig {
   ImuConfig imu = imu_presets::bmi088();
   EncoderConfig encoders = encoder_presets::icubAea12bit();
   ForceTorqueConfig force_torque = ft_presets::atiAxia80M20();
-  /// CoMM settings (both robots); nominal_com_height sets b = √(Δz/g) for the truth DCM too
-  ow::ComModuleConfig comm;
-  /// base orientation of the real robot's FKM: kGiven = the IMU attitude (OpenWalker's choice, its
-  /// error tilts the anchored CoM by ~0.87 m per rad), kStanceFoot = leg odometry from the
-  /// heavier stance foot, assumed flat where it started (exact to encoder precision while the
-  /// feet stay flat, i.e. under the ankle strategy)
-  BaseOrientationSource real_base_orientation = BaseOrientationSource::kFused;
-  /// settings of the fused base attitude (real_base_orientation = kFused)
-  BaseAttitudeConfig base_attitude;
+  /// the robot side: base orientation source, fused attitude, contacts, both CoMMs
+  /// (robot.comm.estimator.nominal_com_height sets b = √(Δz/g) for the truth DCM too). The
+  /// joint noise variances are derived from `encoders` (the sensor model is the truth of it)
+  ow::RobotPipelineConfig robot;
   /// sensor faults of the real robot
   std::vector<SensorFault> faults;
   /// the robot-side model; when set it replaces loading urdf_path (e.g. with perturbed masses)
@@ -88,8 +83,6 @@ struct HarnessConfig {
   /// MJCF keyframe the world starts from, then joint angles (rad) set on top of it by joint name
   std::string keyframe = "stand";
   std::map<std::string, double> initial_joints;
-  /// a foot carries weight in the FKM anchoring when its F/T load exceeds this (N)
-  double stance_load_threshold = 30.0;
   /// fall: pelvis below this height (m) or tilted more than fall_tilt (rad)
   double fall_height = 0.5;
   double fall_tilt = 0.7853981633974483;
@@ -126,14 +119,16 @@ struct StepRecord {
   /// CoMM update status bits (ow::UpdateStatus::bits()) of the real and commanded estimators
   std::uint32_t real_status = 0;
   std::uint32_t commanded_status = 0;
+  /// robot-side pipeline status bits (ow::RobotStatus::bits())
+  std::uint32_t robot_status = 0;
   /// DCM the controller used (m) and its desired / clamped CoP (x, y, m)
   Eigen::Vector3d controller_dcm = Eigen::Vector3d::Zero();
   Eigen::Vector2d cop_desired = Eigen::Vector2d::Zero();
   Eigen::Vector2d cop_clamped = Eigen::Vector2d::Zero();
   /// total push force applied during this tick (N, W)
   Eigen::Vector3d push_force = Eigen::Vector3d::Zero();
-  /// kFused: the stance foot's orientation corrected the base attitude this tick (foot loaded,
-  /// its CoP away from the sole's edges)
+  /// fused attitude: the stance foot's orientation corrected it this tick (foot loaded, its CoP
+  /// away from the sole's edges)
   bool stance_foot_flat = false;
   /// true once the robot has fallen (pelvis too low or too tilted)
   bool fell = false;
@@ -176,52 +171,53 @@ class Harness {
   const HarnessConfig& config() const noexcept { return config_; }
   World& world() noexcept { return world_; }
   const World& world() const noexcept { return world_; }
-  const ow::ComModule& comm() const noexcept { return *comm_; }
   const BalanceController& controller() const noexcept { return *controller_; }
-  /// the FKM of the real robot (encoders + IMU) and of the commanded robot (q_cmd)
-  const Fkm& realFkm() const noexcept { return *fkm_real_; }
-  const Fkm& commandedFkm() const noexcept { return *fkm_cmd_; }
-  /// the fused base attitude of the real robot's FKM (null unless real_base_orientation = kFused)
-  const BaseAttitudeFilter* baseAttitude() const noexcept { return attitude_.get(); }
+  /// the robot side: leg odometries (real, commanded), fused attitude, both CoMMs
+  const ow::RobotPipeline& robotSide() const noexcept { return *pipeline_; }
+  const ow::ComModule& comm() const noexcept { return pipeline_->comm(); }
   /// DCM time constant b (s) shared by truth, estimator and controller
   double dcmTimeConstant() const noexcept { return b_; }
   /// number of hinge joints (= actuators)
   int jointCount() const noexcept { return n_joints_; }
 
  private:
+  // construction stages
+  void applyInitialJoints();
+  void mapJoints(Eigen::VectorXd& posture, Eigen::VectorXd& limits);
+  void buildRobotSide();
+  void mapFaults();
+  // stages of step()
+  void stepPhysics(double t);
+  void sense(double t);
+  void commandJoints(double dt);
+  void recordRobotSide(const ow::RobotOutput& robot);
+  void control(double dt);
+  void detectFall();
+
   HarnessConfig config_;
   World world_;
   double b_ = 0.0;
-  double cos_fall_tilt_ = 1.0;                           // cos(config.fall_tilt), once
-  Eigen::Matrix3d I_R_M_ = Eigen::Matrix3d::Identity();  // (M_R_I)ᵀ of the IMU mounting, once
+  double cos_fall_tilt_ = 1.0;  // cos(config.fall_tilt), once
   int n_joints_ = 0;
   std::vector<std::string> joint_names_;
   std::vector<int> qpos_adr_;     // hinge i → qpos address
   std::vector<int> actuator_of_;  // hinge i → actuator id
   int imu_acc_ = -1, imu_gyro_ = -1, imu_quat_ = -1;
-  std::array<int, 2> ft_force_{-1, -1}, ft_torque_{-1, -1}, ft_site_{-1, -1};
+  std::array<int, 2> ft_force_{-1, -1}, ft_torque_{-1, -1};
   GroundTruthComputer truth_;
   PushSchedule pushes_;
   ImuModel imu_;
   JointEncoders encoders_;
   ForceTorqueModel ft_left_, ft_right_;
-  ow::RobotModel robot_;
-  std::unique_ptr<Fkm> fkm_real_, fkm_cmd_;
-  std::unique_ptr<BaseAttitudeFilter> attitude_;
-  SoleGeometry sole_;
-  std::array<double, 2> last_load_{1.0, 1.0};           // stance weights of the last tick (kFused)
-  std::array<bool, 2> level_pending_{false, false};     // landed, not yet flat (kFused)
-  std::array<bool, 2> reanchor_pending_{false, false};  // landed on suspect kinematics (kFused)
-  // each sole's tilt from its compliance, through its time constant (kFused; foot frame, rad)
-  std::array<Eigen::Vector3d, 2> sole_tilt_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
-  std::unique_ptr<ow::ComModule> comm_;
+  std::shared_ptr<const ow::RobotModel> robot_;
+  std::unique_ptr<ow::RobotPipelineModel> robot_model_;
+  std::unique_ptr<ow::RobotPipeline> pipeline_;
+  ow::RobotInput input_;  // the robot side's input, sized once, refilled every tick
   std::unique_ptr<BalanceController> controller_;
-  Eigen::VectorXd q_true_, q_cmd_, q_cmd_prev_, dq_cmd_;
+  Eigen::VectorXd q_true_, q_cmd_, q_cmd_prev_;
   std::array<Eigen::Vector3d, 2> ankle_anchor_{};
   std::vector<int> glitch_joint_;  // fault i → hinge index of its joint (-1: not a glitch)
   Eigen::VectorXd q_sensed_;       // true angles plus active encoder glitches
-  Eigen::Matrix3d last_W_R_B_ = Eigen::Matrix3d::Identity();  // last valid IMU base attitude
-  Eigen::Vector3d last_W_omega_ = Eigen::Vector3d::Zero();
   bool first_tick_ = true;
   StepRecord record_;
 };

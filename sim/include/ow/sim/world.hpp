@@ -8,6 +8,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace ow::sim {
 
@@ -110,5 +111,9 @@ class World {
   int keyframe_ = -1;
   int warning_seen_[mjNWARNING] = {};
 };
+
+/// Names of the hinge joints of a MuJoCo model in qpos order (the harness's joint order, in which
+/// it hands the robot side its joint vectors).
+std::vector<std::string> hingeJointNames(const mjModel* m);
 
 }  // namespace ow::sim

@@ -1,0 +1,452 @@
+#include "ow/robot/robot_pipeline.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace ow {
+
+namespace {
+
+constexpr FlagName kRobotFlagNames[] = {
+    {static_cast<std::uint32_t>(RobotFlag::kTimestampRejected), "timestamp_rejected"},
+    {static_cast<std::uint32_t>(RobotFlag::kJointPositionRejected), "joint_position_rejected"},
+    {static_cast<std::uint32_t>(RobotFlag::kJointVelocityRejected), "joint_velocity_rejected"},
+    {static_cast<std::uint32_t>(RobotFlag::kCommandedRejected), "commanded_rejected"},
+    {static_cast<std::uint32_t>(RobotFlag::kWrenchRejected), "wrench_rejected"},
+    {static_cast<std::uint32_t>(RobotFlag::kNoStanceFoot), "no_stance_foot"},
+    {static_cast<std::uint32_t>(RobotFlag::kGyroMissing), "gyro_missing"},
+    {static_cast<std::uint32_t>(RobotFlag::kImuAttitudeMissing), "imu_attitude_missing"},
+    {static_cast<std::uint32_t>(RobotFlag::kAttitudeInitialized), "attitude_initialized"},
+    {static_cast<std::uint32_t>(RobotFlag::kAttitudeRestarted), "attitude_restarted"},
+    {static_cast<std::uint32_t>(RobotFlag::kFootReanchored), "foot_reanchored"},
+    {static_cast<std::uint32_t>(RobotFlag::kFootLevelled), "foot_levelled"},
+    {static_cast<std::uint32_t>(RobotFlag::kFeetPlaced), "feet_placed"},
+};
+
+std::string invalid(const std::string& what) {
+  return "RobotPipelineModel: " + what;
+}
+
+// An empty string if the description's feet and IMU link fit `robot`, else what is wrong.
+std::string checkDescription(const RobotModel& robot, const RobotDescription& d) {
+  const char* side[2] = {"left", "right"};
+  for (int i = 0; i < 2; ++i) {
+    const FootDescription& f = d.feet[static_cast<std::size_t>(i)];
+    const std::string foot = std::string("feet[") + side[i] + "]";
+    if (robot.linkIndex(f.link) < 0) {
+      return foot + ".link: expected a link of '" + robot.source + "', got '" + f.link + "'";
+    }
+    if (!(f.x_min < f.x_max) || !(f.y_min < f.y_max) || !std::isfinite(f.x_max - f.x_min) ||
+        !std::isfinite(f.y_max - f.y_min) || !std::isfinite(f.z)) {
+      return foot + ": expected a finite sole rectangle with x_min < x_max and y_min < y_max";
+    }
+    if (!f.F_p_S.allFinite() || !(f.F_p_S.z() > f.z)) {
+      return foot + ".F_p_S: expected a finite sensor origin above the sole (z > " +
+             std::to_string(f.z) + ")";
+    }
+  }
+  if (robot.linkIndex(d.imu_link) < 0) {
+    return "imu_link: expected a link of '" + robot.source + "', got '" + d.imu_link + "'";
+  }
+  if (!(d.wrench_range.minCoeff() > 0.0)) return "wrench_range: expected every axis > 0";
+  return {};
+}
+
+// An empty string if the pipeline's own settings are valid, else the first bad one.
+std::string checkConfig(const RobotPipelineConfig& c) {
+  const ContactConfig& k = c.contacts;
+  if (!(k.stance_load_threshold > 0.0) || !std::isfinite(k.stance_load_threshold)) {
+    return "contacts.stance_load_threshold: expected a finite number > 0";
+  }
+  if (!(k.cop_edge_margin >= 0.0) || !std::isfinite(k.cop_edge_margin)) {
+    return "contacts.cop_edge_margin: expected a finite number >= 0";
+  }
+  if (!(k.sole_compliance.minCoeff() >= 0.0) || !k.sole_compliance.allFinite()) {
+    return "contacts.sole_compliance: expected finite numbers >= 0";
+  }
+  if (!(k.sole_time_constant >= 0.0) || !std::isfinite(k.sole_time_constant)) {
+    return "contacts.sole_time_constant: expected a finite number >= 0";
+  }
+  const BaseAttitudeConfig& a = c.attitude;
+  if (!(a.imu_orientation_stddev > 0.0) || !(a.kinematic_orientation_stddev > 0.0) ||
+      !std::isfinite(a.imu_orientation_stddev + a.kinematic_orientation_stddev)) {
+    return "attitude: expected finite orientation standard deviations > 0";
+  }
+  if (!(a.gate_probability > 0.0 && a.gate_probability < 1.0)) {
+    return "attitude.gate_probability: expected a number in (0, 1)";
+  }
+  if (a.max_kinematic_rejections < 1) return "attitude.max_kinematic_rejections: expected >= 1";
+  if (!(c.joint_angle_variance >= 0.0) || !(c.joint_velocity_variance >= 0.0) ||
+      !std::isfinite(c.joint_angle_variance + c.joint_velocity_variance)) {
+    return "joint_angle_variance, joint_velocity_variance: expected finite numbers >= 0";
+  }
+  return c.comm.estimator.validate();
+}
+
+LegOdometryConfig odometryConfig(const RobotPipelineModel& m, bool with_noise) {
+  LegOdometryConfig c;
+  c.left_foot_link = m.description().feet[0].link;
+  c.right_foot_link = m.description().feet[1].link;
+  c.imu_link = m.description().imu_link;
+  if (with_noise) {
+    c.joint_angle_variance = m.config().joint_angle_variance;
+    c.joint_velocity_variance = m.config().joint_velocity_variance;
+  }
+  return c;
+}
+
+}  // namespace
+
+const char* toString(RobotFlag f) noexcept {
+  for (const FlagName& n : kRobotFlagNames) {
+    if (n.bit == static_cast<std::uint32_t>(f)) return n.name;
+  }
+  return "unknown";
+}
+
+const char* describe(RobotStatus s, char* buf, int size) noexcept {
+  return describeFlags(s.bits(), kRobotFlagNames, buf, size);
+}
+
+SoleGeometry FootDescription::soleGeometry() const noexcept {
+  SoleGeometry g;
+  g.x_min = x_min - F_p_S.x();
+  g.x_max = x_max - F_p_S.x();
+  g.y_min = y_min - F_p_S.y();
+  g.y_max = y_max - F_p_S.y();
+  g.sensor_height = F_p_S.z() - z;
+  g.F_p_S = F_p_S;
+  return g;
+}
+
+RobotPipelineModel::RobotPipelineModel(std::shared_ptr<const RobotModel> robot,
+                                       RobotDescription description,
+                                       std::vector<std::string> joint_names,
+                                       RobotPipelineConfig config)
+    : robot_(std::move(robot)),
+      description_(std::move(description)),
+      joint_names_(std::move(joint_names)),
+      config_(std::move(config)) {
+  if (!robot_) throw std::invalid_argument(invalid("expected a robot model, got null"));
+  for (const std::string& error : {checkDescription(*robot_, description_), checkConfig(config_)}) {
+    if (!error.empty()) throw std::invalid_argument(invalid(error));
+  }
+  JointIndexMap check(*robot_, joint_names_);  // throws naming an unknown or missing joint
+  for (std::size_t i = 0; i < 2; ++i) soles_[i] = description_.feet[i].soleGeometry();
+  // the fused attitude takes the gyro's datasheet figures the CoMM uses
+  const ComEstimatorConfig& e = config_.comm.estimator;
+  attitude_ = config_.attitude;
+  attitude_.gyro_noise_density = e.gyro_noise_density;
+  attitude_.gyro_bias_random_walk = e.gyro_bias_random_walk;
+  attitude_.initial_gyro_bias_stddev = e.initial_gyro_bias_stddev;
+  B_R_I_ = e.M_q_I.toEigen().normalized().toRotationMatrix();
+  I_R_B_ = B_R_I_.transpose();
+}
+
+RobotInput RobotPipelineModel::makeInput() const {
+  RobotInput in;
+  const auto n = static_cast<Eigen::Index>(joint_names_.size());
+  in.q = in.dq = in.q_cmd = in.dq_cmd = Eigen::VectorXd::Zero(n);
+  in.imu.linear_acceleration = Eigen::Vector3d(0.0, 0.0, config_.comm.estimator.gravity);
+  return in;
+}
+
+RobotPipeline::RobotPipeline(const RobotPipelineModel& model)
+    : model_(&model),
+      real_(model.robot(), model.jointNames(), odometryConfig(model, true)),
+      commanded_(model.robot(), model.jointNames(), odometryConfig(model, false)),
+      attitude_(model.attitudeConfig(), model.B_R_I()),
+      comm_(model.config().comm) {}
+
+void RobotPipeline::setFootPoses(const Eigen::Vector3d& W_p_left, const Eigen::Matrix3d& W_R_left,
+                                 const Eigen::Vector3d& W_p_right,
+                                 const Eigen::Matrix3d& W_R_right) noexcept {
+  real_.setFootAnchors(W_p_left, W_R_left, W_p_right, W_R_right);
+  commanded_.setFootAnchors(W_p_left, W_R_left, W_p_right, W_R_right);
+  feet_given_ = true;
+}
+
+const RobotOutput& RobotPipeline::update(const RobotInput& in) noexcept {
+  const bool fused = model_->config().base_orientation == BaseOrientationSource::kFused;
+  out_.status = RobotStatus{};
+  // time: a stamp not after the last accepted one rejects the whole tick, nothing changes
+  if (!acceptStamp(in.stamp)) return out_;
+  // screen: usable IMU channels, finite joints; nothing can start without the kinematics
+  const ImuChannels imu = screen(in);
+  if (!started_ && !joints_ok_) return out_;
+  // contacts: loads, CoPs, flat / rolling, the soles' tilt, the stance weights
+  classifyContacts(in);
+  // first tick: the feet where the caller put them, else on the floor
+  if (!started_ && !feet_given_) placeFeet(in, imu);
+  // fused attitude: landed feet re-anchored or levelled, then the gyro's propagation
+  if (fused) {
+    updateAnchors();
+    propagateAttitude(in, imu);
+  }
+  // the real robot's leg odometry, then the flat stance foot and the IMU correct the attitude
+  realOdometryStep(in, imu);
+  if (fused) correctAttitude(imu);
+  // the commanded robot, then both CoM estimators
+  commandedOdometryStep(in);
+  estimateCom(in);
+  started_ = true;
+  out_.stamp = in.stamp;
+  return out_;
+}
+
+bool RobotPipeline::acceptStamp(double stamp) noexcept {
+  if (!std::isfinite(stamp) || (started_ && !(stamp > out_.stamp))) {
+    out_.status.set(RobotFlag::kTimestampRejected);
+    const UpdateFlag f =
+        std::isfinite(stamp) ? UpdateFlag::kTimestampNotIncreasing : UpdateFlag::kTimestampInvalid;
+    out_.real_status = UpdateStatus{};
+    out_.real_status.set(f);
+    out_.commanded_status = out_.real_status;
+    return false;
+  }
+  dt_ = started_ ? stamp - out_.stamp : model_->config().comm.estimator.nominal_period;
+  return true;
+}
+
+RobotPipeline::ImuChannels RobotPipeline::screen(const RobotInput& in) noexcept {
+  ImuChannels imu;
+  imu.gyro = in.imu.angular_velocity.allFinite();
+  const double n = in.imu.orientation.norm();
+  imu.attitude = in.imu.orientation.allFinite() &&
+                 std::abs(n - 1.0) <= model_->config().comm.estimator.quaternion_norm_tolerance;
+  if (imu.attitude) imu.W_q_I = in.imu.orientation.toEigen().normalized();
+  if (!imu.gyro) out_.status.set(RobotFlag::kGyroMissing);
+  if (!imu.attitude) out_.status.set(RobotFlag::kImuAttitudeMissing);
+  joints_ok_ = in.q.allFinite();
+  if (!joints_ok_) out_.status.set(RobotFlag::kJointPositionRejected);
+  if (!in.dq.allFinite()) out_.status.set(RobotFlag::kJointVelocityRejected);
+  if (!in.q_cmd.allFinite() || !in.dq_cmd.allFinite()) {
+    out_.status.set(RobotFlag::kCommandedRejected);
+  }
+  return imu;
+}
+
+void RobotPipeline::classifyContacts(const RobotInput& in) noexcept {
+  const ContactConfig& cc = model_->config().contacts;
+  const double beta = dt_ / (dt_ + cc.sole_time_constant);
+  for (std::size_t i = 0; i < 2; ++i) {
+    FootState& foot = out_.feet[i];
+    const Wrench& w = in.ankle_wrench[i];
+    // a reading that is not finite: the foot keeps its last contact (a dropped sample must not
+    // look like a foot that lifted and landed again)
+    if (!w.allFinite()) {
+      out_.status.set(RobotFlag::kWrenchRejected);
+      continue;
+    }
+    // the normal load (the leg pushes the foot down: −f_z) and whether it carries weight
+    foot.load = std::max(-w[2], 0.0);
+    foot.weight = foot.load > cc.stance_load_threshold ? foot.load : 0.0;
+    foot.loaded = foot.weight > 0.0;
+    if (!foot.loaded) {
+      // unloaded: the sole relaxes towards flat, no CoP, no pivot
+      foot.F_tilt *= 1.0 - beta;
+      foot.flat = false;
+      foot.F_p_cop.setZero();
+      pivots_[i].active = false;
+      continue;
+    }
+    const FootContact fc =
+        footContact(w, model_->sole(static_cast<int>(i)), model_->description().wrench_range,
+                    cc.stance_load_threshold, cc.cop_edge_margin, cc.sole_compliance);
+    // the sole settles into its static tilt with its time constant; a foot on its edge is
+    // pivoting, not compressing its sole: its tilt restarts from the static value once flat
+    if (fc.flat) {
+      foot.F_tilt += beta * (fc.F_tilt - foot.F_tilt);
+    } else {
+      foot.F_tilt = fc.F_tilt;
+    }
+    foot.flat = fc.flat;
+    foot.F_p_cop = fc.F_p_cop;
+    // a loaded foot whose CoP is near an edge may be rolling: the odometry swings it about its CoP
+    pivots_[i].active = !fc.flat;
+    pivots_[i].F_p = fc.F_p_cop;
+  }
+  weight_ = {out_.feet[0].weight, out_.feet[1].weight};
+  if (weight_[0] + weight_[1] <= 0.0) {
+    weight_ = {1.0, 1.0};  // airborne: keep both anchors
+    out_.status.set(RobotFlag::kNoStanceFoot);
+  }
+  odometry_weight_ = weight_;
+}
+
+void RobotPipeline::placeFeet(const RobotInput& in, const ImuChannels& imu) noexcept {
+  // the feet in B at the first tick's joints, turned by the IMU's attitude (identity without one)
+  real_.update(in.q, in.dq, weight_, OdometryOrientation::kStanceFoot);
+  const Eigen::Matrix3d R = imu.attitude
+                                ? Eigen::Matrix3d(imu.W_q_I.toRotationMatrix() * model_->I_R_B())
+                                : Eigen::Matrix3d::Identity();
+  std::array<Eigen::Vector3d, 2> p, sole_centre;
+  std::array<Eigen::Matrix3d, 2> F;
+  for (int i = 0; i < 2; ++i) {
+    const FootDescription& fd = model_->description().feet[static_cast<std::size_t>(i)];
+    p[i] = R * real_.B_p_foot(i);
+    F[i] = R * real_.B_R_foot(i);
+    // levelled: the smallest rotation that makes the sole horizontal, heading kept
+    const Eigen::Vector3d n = F[i].col(2);
+    const Eigen::Vector3d axis = n.cross(Eigen::Vector3d::UnitZ());
+    const double s = axis.norm();
+    if (s > 0.0) F[i] = Eigen::AngleAxisd(std::atan2(s, n.z()), axis / s).toRotationMatrix() * F[i];
+    const Eigen::Vector3d F_c(0.5 * (fd.x_min + fd.x_max), 0.5 * (fd.y_min + fd.y_max), fd.z);
+    sole_centre[i] = p[i] + F[i] * F_c;
+  }
+  // origin midway between the sole centres, on the floor
+  const Eigen::Vector3d shift = -0.5 * (sole_centre[0] + sole_centre[1]);
+  setFootPoses(p[0] + shift, F[0], p[1] + shift, F[1]);
+  out_.status.set(RobotFlag::kFeetPlaced);
+}
+
+void RobotPipeline::updateAnchors() noexcept {
+  // a foot that lands again after carrying no weight is anchored where the kinematics put it
+  // now (through the other foot), not where it stood before it lifted — once the CoMM accepted
+  // the last tick's kinematics as they were: a foot that dipped below the load threshold during
+  // an encoder glitch had been re-anchored through the glitch and kept it for good
+  // (fault_encoder_glitch: 13 of 20 seeds ended 5-9 mm off)
+  const bool suspect = out_.real_status.kinematicsDoubted() || !last_odometry_ok_;
+  for (std::size_t i = 0; i < 2; ++i) {
+    if (weight_[i] > 0.0 && last_weight_[i] <= 0.0 && attitude_.initialized()) {
+      reanchor_pending_[i] = true;
+    }
+    if (reanchor_pending_[i] && weight_[i] > 0.0 && !suspect) {
+      real_.reanchorFoot(static_cast<int>(i));
+      reanchor_pending_[i] = false;
+      level_pending_[i] = true;
+      out_.status.set(RobotFlag::kFootReanchored);
+    } else if (level_pending_[i] && out_.feet[i].flat) {
+      real_.levelFoot(static_cast<int>(i));
+      level_pending_[i] = false;
+      out_.status.set(RobotFlag::kFootLevelled);
+    }
+    last_weight_[i] = weight_[i];
+  }
+  // a foot waiting to be re-anchored stands somewhere its anchor does not say: it does not take
+  // part in the anchoring meanwhile (unless it is the only one), or the base pose it is then
+  // re-anchored from would carry its stale anchor
+  odometry_weight_ = weight_;
+  for (std::size_t i = 0; i < 2; ++i) {
+    if (reanchor_pending_[i] && weight_[1 - i] > 0.0) odometry_weight_[i] = 0.0;
+  }
+}
+
+void RobotPipeline::propagateAttitude(const RobotInput& in, const ImuChannels& imu) noexcept {
+  if (!attitude_.initialized()) {
+    // the first tick: the attitude starts from the stance foot's orientation
+    real_.update(in.q, in.dq, odometry_weight_, OdometryOrientation::kStanceFoot);
+    attitude_.reset(real_.output().W_R_B_stance);
+    out_.status.set(RobotFlag::kAttitudeInitialized);
+    return;
+  }
+  // without a gyro sample the legs give the rate, the stance foot taken at rest (last tick's
+  // odometry; the bias added back, since predict removes it): holding the last gyro sample
+  // through a 50 ms dropout during a push had turned the attitude by 13 mrad
+  const Eigen::Vector3d I_omega =
+      imu.gyro ? in.imu.angular_velocity
+               : Eigen::Vector3d(model_->I_R_B() * real_.output().B_omega_B_stance +
+                                 attitude_.gyroBias());
+  attitude_.predict(I_omega, dt_);
+}
+
+void RobotPipeline::realOdometryStep(const RobotInput& in, const ImuChannels& imu) noexcept {
+  switch (model_->config().base_orientation) {
+    case BaseOrientationSource::kFused:
+      real_.update(in.q, in.dq, odometry_weight_, OdometryOrientation::kGiven,
+                   attitude_.baseOrientation(), attitude_.baseAngularVelocity(), &pivots_);
+      break;
+    case BaseOrientationSource::kImu:
+      // the last valid IMU attitude (I → B through the mounting) and its rate
+      if (imu.attitude) {
+        const Eigen::Matrix3d W_R_I = imu.W_q_I.toRotationMatrix();
+        last_W_R_B_ = W_R_I * model_->I_R_B();
+        if (imu.gyro) last_W_omega_ = W_R_I * in.imu.angular_velocity;
+      }
+      real_.update(in.q, in.dq, odometry_weight_, OdometryOrientation::kGiven, last_W_R_B_,
+                   last_W_omega_);
+      break;
+    case BaseOrientationSource::kStanceFoot:
+      real_.update(in.q, in.dq, odometry_weight_, OdometryOrientation::kStanceFoot);
+      break;
+  }
+  const LegOdometryOutput& r = real_.output();
+  last_odometry_ok_ = joints_ok_ && r.W_T_M.allFinite();
+  out_.stance_foot = r.stance_foot;
+  if (!last_odometry_ok_) return;  // the outputs keep the last finite kinematics (flagged)
+  out_.W_T_B = r.W_T_B;
+  out_.W_T_M = r.W_T_M;
+  out_.W_r_IM = r.W_r_IM;
+  out_.kinematic_covariance = r.covariance;
+  if (r.W_v_M.allFinite() && r.W_v_B.allFinite()) {
+    out_.W_v_B = r.W_v_B;
+    out_.W_v_M = r.W_v_M;
+  }
+  // each loaded foot's CoP in W, through the current kinematics
+  const Eigen::Matrix3d R = r.W_T_B.topLeftCorner<3, 3>();
+  for (int i = 0; i < 2; ++i) {
+    FootState& foot = out_.feet[static_cast<std::size_t>(i)];
+    foot.W_p_cop = foot.loaded
+                       ? Eigen::Vector3d(r.W_T_B.topRightCorner<3, 1>() +
+                                         R * (real_.B_p_foot(i) + real_.B_R_foot(i) * foot.F_p_cop))
+                       : Eigen::Vector3d::Zero();
+  }
+}
+
+void RobotPipeline::correctAttitude(const ImuChannels& imu) noexcept {
+  // the heavier stance foot's orientation corrects the attitude while it is flat (and the joints
+  // are finite); the IMU attitude whenever there is one
+  const LegOdometryOutput& real = real_.output();
+  const bool stance_flat = joints_ok_ && out_.feet[static_cast<std::size_t>(real.stance_foot)].flat;
+  // the flat foot's orientation is its anchored one tilted by the sole's compliance (built
+  // only when a flat foot is there to correct the attitude)
+  Eigen::Matrix3d W_R_B_stance = real.W_R_B_stance;
+  const Eigen::Vector3d& F_tilt = out_.feet[static_cast<std::size_t>(real.stance_foot)].F_tilt;
+  const double tilt_angle = F_tilt.norm();
+  if (stance_flat && tilt_angle > 0.0) {
+    const Eigen::Matrix3d F_R_tilt =
+        Eigen::AngleAxisd(tilt_angle, F_tilt / tilt_angle).toRotationMatrix();
+    W_R_B_stance = real.W_R_F_stance * F_R_tilt * real.W_R_F_stance.transpose() * W_R_B_stance;
+  }
+  const int restarts = attitude_.restarts();
+  attitude_.correct(imu.attitude ? &imu.W_q_I : nullptr, stance_flat ? &W_R_B_stance : nullptr);
+  if (attitude_.restarts() != restarts) out_.status.set(RobotFlag::kAttitudeRestarted);
+  out_.stance_foot_flat = stance_flat;
+}
+
+void RobotPipeline::commandedOdometryStep(const RobotInput& in) noexcept {
+  // the command being applied, through the same stance weights
+  const LegOdometryOutput& c =
+      commanded_.update(in.q_cmd, in.dq_cmd, weight_, OdometryOrientation::kStanceFoot);
+  if (c.W_T_M.allFinite() && c.W_v_M.allFinite()) {
+    out_.W_T_Mc = c.W_T_M;
+    out_.W_v_Mc = c.W_v_M;
+  }
+}
+
+void RobotPipeline::estimateCom(const RobotInput& in) noexcept {
+  // the odometry's own values (NaN where the joints were): the CoMM leaves those out itself
+  const LegOdometryOutput& r = real_.output();
+  const LegOdometryOutput& c = commanded_.output();
+  ComInput real;
+  real.stamp = in.stamp;
+  real.W_T_M = r.W_T_M;
+  real.W_v_M = r.W_v_M;
+  real.imu = in.imu;
+  real.W_r_IM = r.W_r_IM;
+  real.kinematic_covariance = r.covariance;
+  ComInput commanded;
+  commanded.stamp = in.stamp;
+  commanded.W_T_M = c.W_T_M;
+  commanded.W_v_M = c.W_v_M;
+  commanded.imu = in.imu;
+  commanded.W_r_IM = c.W_r_IM;
+  const ComModuleOutput o = comm_.update(real, commanded);
+  out_.real = o.real;
+  out_.commanded = o.commanded;
+  out_.real_status = o.real_status;
+  out_.commanded_status = o.commanded_status;
+}
+
+}  // namespace ow

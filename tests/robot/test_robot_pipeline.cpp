@@ -1,0 +1,324 @@
+// The robot-side pipeline on its own (no simulator): a standing biped's CoM on the floor, the
+// re-anchoring policy, the commanded robot, and every bad input getting a status and never a NaN.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+#include "biped.hpp"
+#include "ow/estimator/kinematics/center_of_mass.hpp"
+#include "ow/robot/robot_pipeline.hpp"
+
+namespace ow {
+namespace {
+
+RobotPipelineConfig bipedConfig(BaseOrientationSource source = BaseOrientationSource::kFused) {
+  RobotPipelineConfig c;
+  c.base_orientation = source;
+  c.comm.estimator.nominal_com_height = 0.85;
+  // 12-bit encoders: LSB²/12, finite differences at 1 kHz
+  const double lsb = 2.0 * 3.14159265358979323846 / 4096.0;
+  c.joint_angle_variance = lsb * lsb / 12.0;
+  c.joint_velocity_variance = 2.0 * c.joint_angle_variance / 1e-6;
+  return c;
+}
+
+/// A biped standing still on both feet, IMU level: the pipeline, its input and the tick count.
+struct Standing {
+  explicit Standing(BaseOrientationSource source = BaseOrientationSource::kFused)
+      : model(test::bipedModel(), test::bipedDescription(), test::bipedJoints(),
+              bipedConfig(source)),
+        pipeline(model),
+        in(model.makeInput()) {
+    setLoads(0.5, 0.5);
+  }
+  void setLoads(double left, double right) {
+    const double w = test::bipedMass() * 9.81;
+    // at the soles' centres (2 cm ahead of the sensors): no compliance tilt
+    in.ankle_wrench = {test::ankleWrench(left * w, 0.02), test::ankleWrench(right * w, 0.02)};
+  }
+  const RobotOutput& tick() {
+    in.stamp = 1e-3 * static_cast<double>(++ticks);
+    return pipeline.update(in);
+  }
+  void run(int n, const std::function<void()>& each = {}) {
+    for (int k = 0; k < n; ++k) {
+      if (each) each();
+      tick();
+    }
+  }
+  RobotPipelineModel model;
+  RobotPipeline pipeline;
+  RobotInput in;
+  int ticks = 0;
+};
+
+/// The standing biped's CoM in W: the base 0.98 m above the floor, origin midway between the
+/// sole centres (0.02 m ahead of the ankles).
+Eigen::Vector3d standingCom() {
+  const RobotModel& robot = *test::bipedModel();
+  KinematicsData data(robot);
+  Eigen::Matrix4d W_T_B = Eigen::Matrix4d::Identity();
+  W_T_B.topRightCorner<3, 1>() = Eigen::Vector3d(-0.02, 0.0, 0.98);
+  return centerOfMass(robot, data, W_T_B, Eigen::VectorXd::Zero(robot.nq()));
+}
+
+/// Every output and every piece of state that could hold a NaN is finite.
+void expectFinite(const RobotPipeline& p) {
+  const RobotOutput& o = p.output();
+  EXPECT_TRUE(o.W_T_B.allFinite() && o.W_v_B.allFinite() && o.W_T_M.allFinite() &&
+              o.W_v_M.allFinite() && o.W_T_Mc.allFinite() && o.W_v_Mc.allFinite());
+  ASSERT_NE(o.real, nullptr);
+  EXPECT_TRUE(o.real->pose.allFinite() && o.real->dcm.allFinite() &&
+              o.real->dcm_covariance.allFinite() && o.real->twist.allFinite());
+  EXPECT_TRUE(o.commanded->dcm.allFinite() && o.commanded->dcm_covariance.allFinite());
+  for (const FootState& f : o.feet) {
+    EXPECT_TRUE(std::isfinite(f.load) && f.F_p_cop.allFinite() && f.W_p_cop.allFinite() &&
+                f.F_tilt.allFinite());
+  }
+  EXPECT_TRUE(p.attitude().baseOrientation().allFinite());
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_TRUE(p.realOdometry().footPosition(i).allFinite());
+    EXPECT_TRUE(p.realOdometry().footOrientation(i).allFinite());
+  }
+}
+
+TEST(RobotPipeline, StandingBipedPutsItsFeetOnTheFloorAndItsCoMAboveThem) {
+  for (BaseOrientationSource source : {BaseOrientationSource::kFused, BaseOrientationSource::kImu,
+                                       BaseOrientationSource::kStanceFoot}) {
+    Standing s(source);
+    const RobotOutput& first = s.tick();
+    EXPECT_TRUE(first.status.has(RobotFlag::kFeetPlaced));
+    // soles on z = 0: the foot origins 0.08 m above, 0.1 m either side, 0.02 m behind the origin
+    EXPECT_LT(
+        (s.pipeline.realOdometry().footPosition(0) - Eigen::Vector3d(-0.02, 0.1, 0.08)).norm(),
+        1e-12);
+    EXPECT_LT(
+        (s.pipeline.realOdometry().footPosition(1) - Eigen::Vector3d(-0.02, -0.1, 0.08)).norm(),
+        1e-12);
+    s.run(1000);
+    const RobotOutput& o = s.pipeline.output();
+    const Eigen::Vector3d c = standingCom();
+    // exact joints and a level IMU: the kinematic CoM to rounding, the filtered one and the DCM
+    // to the filter's convergence (1 s)
+    EXPECT_LT((o.W_T_M.topRightCorner<3, 1>() - c).norm(), 1e-12);
+    EXPECT_LT((o.real->pose.head<3>() - c).norm(), 1e-4);
+    EXPECT_LT((o.real->dcm - c).head<2>().norm(), 1e-4);
+    EXPECT_LT((o.W_T_Mc.topRightCorner<3, 1>() - c).norm(), 1e-12);
+    EXPECT_TRUE(o.feet[0].flat && o.feet[1].flat);
+    EXPECT_NEAR(o.feet[0].W_p_cop.z(), 0.0, 1e-12);  // the CoP lies on the floor
+    EXPECT_TRUE(o.status.bits() == 0) << o.status.bits();
+    EXPECT_TRUE(o.real_status.clean()) << o.real_status.bits();
+    expectFinite(s.pipeline);
+  }
+}
+
+TEST(RobotPipeline, CommandedRobotFollowsTheCommandedJoints) {
+  Standing s;
+  s.in.q_cmd[0] = 0.2;  // right hip pitched forward in the command only
+  s.run(10);
+  const RobotOutput& o = s.pipeline.output();
+  const RobotModel& robot = *test::bipedModel();
+  // the commanded CoM through the same anchoring: a swung leg moves it, the real one stays
+  EXPECT_GT((o.W_T_Mc.topRightCorner<3, 1>() - o.W_T_M.topRightCorner<3, 1>()).norm(), 1e-3);
+  EXPECT_LT((o.W_T_M.topRightCorner<3, 1>() - standingCom()).norm(), 1e-12);
+  EXPECT_GT(robot.total_mass, 0.0);
+}
+
+TEST(RobotPipeline, EveryBadInputGetsAStatusAndNeverANan) {
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  Standing s;
+  s.run(300);
+  const Eigen::Vector3d c0 = s.pipeline.output().real->pose.head<3>();
+  struct Case {
+    const char* what;
+    std::function<void(RobotInput&)> spoil;
+    RobotFlag flag;
+  };
+  const Case cases[] = {
+      {"NaN joint angle", [&](RobotInput& in) { in.q[1] = nan; },
+       RobotFlag::kJointPositionRejected},
+      {"Inf joint velocity", [&](RobotInput& in) { in.dq[5] = INFINITY; },
+       RobotFlag::kJointVelocityRejected},
+      {"NaN commanded joint", [&](RobotInput& in) { in.q_cmd[2] = nan; },
+       RobotFlag::kCommandedRejected},
+      {"NaN left wrench", [&](RobotInput& in) { in.ankle_wrench[0][2] = nan; },
+       RobotFlag::kWrenchRejected},
+      {"both feet unloaded",
+       [&](RobotInput& in) {
+         in.ankle_wrench = {Wrench::Zero(), Wrench::Zero()};
+       },
+       RobotFlag::kNoStanceFoot},
+      {"torque on an unloaded foot",
+       [&](RobotInput& in) {
+         in.ankle_wrench[1] = Wrench::Zero();
+         in.ankle_wrench[1][3] = 15.0;
+         in.ankle_wrench[0] = test::ankleWrench(test::bipedMass() * 9.81);
+       },
+       RobotFlag::kTimestampRejected /* no flag of its own: checked below */},
+      {"IMU dropout",
+       [&](RobotInput& in) {
+         in.imu.angular_velocity.setConstant(nan);
+         in.imu.linear_acceleration.setConstant(nan);
+         in.imu.orientation = Quaternion(nan, nan, nan, nan);
+       },
+       RobotFlag::kGyroMissing},
+  };
+  for (const Case& bad : cases) {
+    SCOPED_TRACE(bad.what);
+    const RobotInput good = s.in;
+    for (int k = 0; k < 20; ++k) {
+      bad.spoil(s.in);
+      const RobotOutput& o = s.tick();
+      if (bad.flag != RobotFlag::kTimestampRejected) {
+        EXPECT_TRUE(o.status.has(bad.flag)) << o.status.bits();
+      } else {
+        EXPECT_FALSE(o.feet[1].loaded);
+        EXPECT_EQ(o.feet[1].F_p_cop, Eigen::Vector3d::Zero());
+      }
+      EXPECT_FALSE(o.status.has(RobotFlag::kFootReanchored));
+      expectFinite(s.pipeline);
+    }
+    s.in = good;
+    s.run(300);  // the good inputs again: back to standing
+    EXPECT_LT((s.pipeline.output().real->pose.head<3>() - c0).norm(), 2e-3);
+    EXPECT_FALSE(s.pipeline.output().status.has(RobotFlag::kFootReanchored));
+  }
+}
+
+TEST(RobotPipeline, TimestampGoingBackIsRejectedAndChangesNothing) {
+  Standing a, b;
+  a.run(100);
+  b.run(100);
+  // b sees a tick stamped before its last one, with different measurements: rejected whole
+  RobotInput stale = b.in;
+  stale.stamp = 0.05;
+  stale.q.setConstant(0.3);
+  stale.imu.angular_velocity.setConstant(1.0);
+  const RobotOutput before = b.pipeline.output();
+  const RobotOutput& o = b.pipeline.update(stale);
+  EXPECT_TRUE(o.status.has(RobotFlag::kTimestampRejected));
+  EXPECT_FALSE(o.status.accepted());
+  EXPECT_TRUE(o.real_status.has(UpdateFlag::kTimestampNotIncreasing));
+  EXPECT_EQ(o.W_T_M, before.W_T_M);
+  stale.stamp = nan("");
+  EXPECT_TRUE(b.pipeline.update(stale).real_status.has(UpdateFlag::kTimestampInvalid));
+  stale.stamp = b.in.stamp;  // a repeat of the last stamp
+  EXPECT_TRUE(b.pipeline.update(stale).status.has(RobotFlag::kTimestampRejected));
+  // afterwards both pipelines give the same outputs to the bit
+  a.in.q[0] = b.in.q[0] = 0.01;
+  a.run(50);
+  b.run(50);
+  EXPECT_EQ(a.pipeline.output().real->dcm, b.pipeline.output().real->dcm);
+  EXPECT_EQ(a.pipeline.output().real->pose_covariance, b.pipeline.output().real->pose_covariance);
+  EXPECT_EQ(a.pipeline.attitude().baseOrientation(), b.pipeline.attitude().baseOrientation());
+}
+
+/// Lifts the right foot for 300 ticks, swinging it 0.2 rad forward at the hip and 0.1 rad at the
+/// knee (the left foot carries the robot), then lands it there; `glitch` adds a knee encoder
+/// glitch of that size from 3 ticks before the landing to 5 after. Returns the tick the foot was
+/// re-anchored at (relative to the landing) and the right foot's anchor then.
+struct Landing {
+  int reanchored_at = -1000;
+  Eigen::Vector3d anchor = Eigen::Vector3d::Zero();
+  Eigen::Vector3d kinematic = Eigen::Vector3d::Zero();  // where the kinematics put it on landing
+};
+
+Landing landRightFoot(double glitch) {
+  Standing s;
+  s.run(300);
+  const int land = 300, swing_ticks = 200;
+  Landing out;
+  for (int k = 0; k < land + 200; ++k) {
+    // a smooth swing (half a cosine over 0.2 s) with its joint rates, then held
+    const double x = std::min(1.0, static_cast<double>(k) / swing_ticks);
+    const double phase = 0.5 * (1.0 - std::cos(M_PI * x));
+    const double rate =
+        k < swing_ticks ? 0.5 * M_PI / (1e-3 * swing_ticks) * std::sin(M_PI * x) : 0;
+    s.in.q[0] = -0.2 * phase;  // right hip pitch, foot forward
+    s.in.q[1] = 0.1 * phase;   // right knee
+    s.in.dq[0] = -0.2 * rate;
+    s.in.dq[1] = 0.1 * rate;
+    s.setLoads(1.0, k < land ? 0.0 : 0.4);
+    if (k >= land - 3 && k <= land + 5) s.in.q[1] += glitch;
+    const RobotOutput& o = s.tick();
+    if (o.status.has(RobotFlag::kFootReanchored) && out.reanchored_at == -1000) {
+      out.reanchored_at = k - land;
+      out.anchor = s.pipeline.realOdometry().footPosition(1);
+    }
+    if (k == land + 10) {
+      const Eigen::Matrix4d& T = o.W_T_B;
+      out.kinematic = T.topLeftCorner<3, 3>() * s.pipeline.realOdometry().B_p_foot(1) +
+                      T.topRightCorner<3, 1>();
+    }
+    expectFinite(s.pipeline);
+  }
+  return out;
+}
+
+TEST(RobotPipeline, LandedFootIsReanchoredWhereTheKinematicsPutIt) {
+  const Landing l = landRightFoot(0.0);
+  EXPECT_EQ(l.reanchored_at, 0);
+  // it landed 0.2 rad of hip and 0.1 of knee ahead of where it lifted (≈ 12 cm): there it is
+  // anchored
+  EXPECT_GT(l.anchor.x(), 0.05);
+  EXPECT_LT((l.anchor - l.kinematic).norm(), 1e-6);
+}
+
+TEST(RobotPipeline, ReanchoringWaitsUntilTheCoMMAcceptsTheKinematics) {
+  // a 0.3 rad knee glitch across the landing: the CoMM doubts the kinematics, the foot is
+  // re-anchored only once it accepts them again, and then where the true angles put it
+  const Landing clean = landRightFoot(0.0);
+  const Landing glitched = landRightFoot(0.3);
+  EXPECT_GT(glitched.reanchored_at, 5);
+  EXPECT_LT((glitched.anchor - clean.anchor).norm(), 1e-3);
+}
+
+TEST(RobotPipelineModel, BadDescriptionOrSettingIsNamed) {
+  auto expectThrow = [](const std::function<void(RobotDescription&, RobotPipelineConfig&,
+                                                 std::vector<std::string>&)>& spoil,
+                        const std::string& needle) {
+    RobotDescription d = test::bipedDescription();
+    RobotPipelineConfig c = bipedConfig();
+    std::vector<std::string> joints = test::bipedJoints();
+    spoil(d, c, joints);
+    try {
+      RobotPipelineModel m(test::bipedModel(), d, joints, c);
+      ADD_FAILURE() << "no exception for " << needle;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  using D = RobotDescription;
+  using C = RobotPipelineConfig;
+  using J = std::vector<std::string>;
+  expectThrow([](D& d, C&, J&) { d.feet[1].link = "r_shoe"; }, "r_shoe");
+  expectThrow([](D& d, C&, J&) { d.imu_link = "head"; }, "imu_link");
+  expectThrow([](D& d, C&, J&) { d.feet[0].x_max = d.feet[0].x_min; }, "feet[left]");
+  expectThrow([](D& d, C&, J&) { d.feet[0].F_p_S.z() = -0.1; }, "F_p_S");
+  expectThrow([](D& d, C&, J&) { d.wrench_range[2] = 0.0; }, "wrench_range");
+  expectThrow([](D&, C& c, J&) { c.contacts.stance_load_threshold = -1.0; },
+              "stance_load_threshold");
+  expectThrow([](D&, C& c, J&) { c.joint_angle_variance = nan(""); }, "joint_angle_variance");
+  expectThrow([](D&, C& c, J&) { c.comm.estimator.gravity = 0.0; }, "gravity");
+  expectThrow([](D&, C&, J& j) { j.pop_back(); }, "l_ankle_roll");
+  EXPECT_THROW(
+      RobotPipelineModel(nullptr, test::bipedDescription(), test::bipedJoints(), bipedConfig()),
+      std::invalid_argument);
+}
+
+TEST(RobotStatusNames, EveryFlagHasAName) {
+  char buf[512];
+  for (std::uint32_t bit = 1; bit <= static_cast<std::uint32_t>(RobotFlag::kFeetPlaced);
+       bit <<= 1) {
+    EXPECT_STRNE(toString(static_cast<RobotFlag>(bit)), "unknown") << bit;
+  }
+  RobotStatus s;
+  s.set(RobotFlag::kWrenchRejected);
+  s.set(RobotFlag::kGyroMissing);
+  EXPECT_STREQ(describe(s, buf, sizeof buf), "wrench_rejected,gyro_missing");
+  EXPECT_STREQ(describe(RobotStatus{}, buf, sizeof buf), "ok");
+}
+
+}  // namespace
+}  // namespace ow
