@@ -15,7 +15,13 @@ target_link_libraries(owcomm-test-estimator PRIVATE ow::estimator ow::synthetic 
 gtest_discover_tests(owcomm-test-estimator)
 
 # update() allocates nothing: own executable, because it replaces the global operator new
-add_executable(owcomm-test-estimator-noalloc test_no_alloc.cpp)
+add_executable(owcomm-test-estimator-noalloc test_no_alloc.cpp counting_allocator.cpp)
 target_link_libraries(owcomm-test-estimator-noalloc PRIVATE ow::estimator ow::synthetic
                       GTest::gtest_main ow::warnings)
+if(TARGET owcomm_robot)
+  # ... and so does the whole robot-side pipeline, on the robot tests' inline biped
+  target_link_libraries(owcomm-test-estimator-noalloc PRIVATE ow::robot)
+  target_include_directories(owcomm-test-estimator-noalloc PRIVATE ${PROJECT_SOURCE_DIR}/tests/robot)
+  target_compile_definitions(owcomm-test-estimator-noalloc PRIVATE OWCOMM_TEST_ROBOT=1)
+endif()
 gtest_discover_tests(owcomm-test-estimator-noalloc)

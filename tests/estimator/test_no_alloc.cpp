@@ -1,60 +1,38 @@
-// update() allocates nothing after construction: a counting global operator new in this
-// executable (its own, so no other test runs with the replacement) sees every heap allocation.
+// update() allocates nothing after construction — the CoM estimator's, the module's and the whole
+// robot-side pipeline's (contacts, attitude, leg odometry, both CoMMs). A counting global operator
+// new in this executable (its own, so no other test runs with the replacement) and, under glibc,
+// an interposed malloc (Eigen's dynamic matrices allocate with malloc, not operator new) see
+// every heap allocation.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
 #include <limits>
-#include <new>
 
 #include "ow/estimator/com_module.hpp"
 #include "synthetic_lipm.hpp"
 
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
+#if defined(OWCOMM_TEST_ROBOT)
+#include "biped.hpp"
+#include "ow/robot/robot_pipeline.hpp"
+#endif
 
-void* operator new(std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) {
-  return operator new(n);
-}
-void* operator new(std::size_t n, std::align_val_t a) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  const std::size_t al = static_cast<std::size_t>(a);
-  if (void* p = std::aligned_alloc(al, (n + al - 1) / al * al)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
-  std::free(p);
-}
+#include "counting_allocator.hpp"
 
 namespace {
 
 // the counter itself must see allocations, or a zero below would prove nothing
 TEST(NoAllocation, CounterSeesAllocations) {
-  const long before = g_allocations.load();
+  const long before = ow::test::newCount();
   auto* v = new std::vector<double>(100);
+  ow::test::touch(v);  // escapes: neither allocation may be elided
+  ow::test::touch(v->data());
   delete v;
-  EXPECT_GE(g_allocations.load() - before, 2);
+  EXPECT_GE(ow::test::newCount() - before, 2);
+  if (ow::test::countsMalloc()) {
+    const long mallocs = ow::test::mallocCount();
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(50);  // Eigen: malloc, not operator new
+    ow::test::touch(x.data());
+    EXPECT_GT(ow::test::mallocCount(), mallocs);
+  }
 }
 
 TEST(NoAllocation, EstimatorAndModuleUpdateAllocateNothing) {
@@ -76,15 +54,72 @@ TEST(NoAllocation, EstimatorAndModuleUpdateAllocateNothing) {
   inputs[600].W_T_M(0, 0) = 3.0;                                   // non-orthonormal rotation
   for (int k = 1200; k < 1400; ++k) inputs[k].W_T_M(2, 3) += 0.3;  // outliers → reset
 
-  const long before = g_allocations.load();
+  const long before = ow::test::newCount();
+  const long mallocs_before = ow::test::mallocCount();
   int rejected = 0;
   for (const ow::ComInput& in : inputs) {
     rejected += est.update(in).anyRejected() ? 1 : 0;
     module.update(in, in);
   }
-  const long allocations = g_allocations.load() - before;
+  const long allocations = ow::test::newCount() - before;
   EXPECT_EQ(allocations, 0);
+  EXPECT_EQ(ow::test::mallocCount() - mallocs_before, 0);
   EXPECT_GT(rejected, 200);  // the bad inputs did run through update()
 }
+
+#if defined(OWCOMM_TEST_ROBOT)
+TEST(NoAllocation, RobotPipelineUpdateAllocatesNothing) {
+  // a standing biped, then a swinging leg, a lifted and landed foot (re-anchoring, levelling) and
+  // every kind of bad input, prepared in advance so every path of update() runs while counting
+  ow::RobotPipelineConfig config;
+  config.joint_angle_variance = 1e-7;
+  config.joint_velocity_variance = 0.2;
+  for (ow::BaseOrientationSource source :
+       {ow::BaseOrientationSource::kFused, ow::BaseOrientationSource::kImu,
+        ow::BaseOrientationSource::kStanceFoot}) {
+    config.base_orientation = source;
+    const ow::RobotPipelineModel model(ow::test::bipedModel(), ow::test::bipedDescription(),
+                                       ow::test::bipedJoints(), config);
+    ow::RobotPipeline pipeline(model);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double weight = ow::test::bipedMass() * 9.81;
+    std::vector<ow::RobotInput> inputs(3000, model.makeInput());
+    for (std::size_t k = 0; k < inputs.size(); ++k) {
+      ow::RobotInput& in = inputs[k];
+      in.stamp = 1e-3 * static_cast<double>(k + 1);
+      const bool lifted = k >= 1000 && k < 1300;
+      in.q[0] = lifted ? -0.1 : 0.0;
+      in.ankle_wrench = {ow::test::ankleWrench(lifted ? weight : 0.5 * weight, 0.02),
+                         ow::test::ankleWrench(lifted ? 0.0 : 0.5 * weight, 0.02)};
+      in.q_cmd[2] = 0.01 * std::sin(0.01 * static_cast<double>(k));
+    }
+    inputs[400].q[3] = nan;
+    inputs[500].dq[1] = nan;
+    inputs[600].ankle_wrench[0][2] = nan;
+    inputs[700].imu.angular_velocity.setConstant(nan);
+    inputs[700].imu.orientation = ow::Quaternion(nan, nan, nan, nan);
+    inputs[800].stamp = inputs[799].stamp;
+    inputs[900].q_cmd[0] = nan;
+    for (int k = 1800; k < 1820; ++k)
+      inputs[k].ankle_wrench = {ow::Wrench::Zero(), ow::Wrench::Zero()};
+    for (int k = 2000; k < 2010; ++k) inputs[k].q[1] += 0.3;  // an encoder glitch
+
+    const long before = ow::test::newCount();
+    const long mallocs_before = ow::test::mallocCount();
+    std::uint32_t flags = 0;
+    for (const ow::RobotInput& in : inputs) flags |= pipeline.update(in).status.bits();
+    EXPECT_EQ(ow::test::newCount() - before, 0);
+    EXPECT_EQ(ow::test::mallocCount() - mallocs_before, 0);
+    // the bad inputs and the landing did run through update()
+    for (ow::RobotFlag f : {ow::RobotFlag::kJointPositionRejected, ow::RobotFlag::kWrenchRejected,
+                            ow::RobotFlag::kTimestampRejected, ow::RobotFlag::kNoStanceFoot}) {
+      EXPECT_NE(flags & static_cast<std::uint32_t>(f), 0u) << ow::toString(f);
+    }
+    if (source == ow::BaseOrientationSource::kFused) {
+      EXPECT_NE(flags & static_cast<std::uint32_t>(ow::RobotFlag::kFootReanchored), 0u);
+    }
+  }
+}
+#endif
 
 }  // namespace
