@@ -15,18 +15,39 @@ if(OWCOMM_WITH_MUJOCO)
   target_link_libraries(owcomm PRIVATE mujoco::mujoco ${OWCOMM_TINYXML_LIBRARY})
   target_compile_definitions(owcomm PRIVATE OWCOMM_WITH_MUJOCO=1)
 endif()
-# scenario subcommands (run, sweep, check, list) drive the MuJoCo harness through ow::scenarios;
-# OWCOMM_SOURCE_DIR locates the shipped scenarios/ and the default model
+# scenario subcommands (run, sweep, check, list) drive the MuJoCo harness through ow::scenarios.
+# They take the shipped scenarios/ and the default model from the data folder, found relative to
+# the executable (OWCOMM_DATA_RELPATH, ../share/owcomm) or in $OWCOMM_DATA_DIR: no absolute path
+# is compiled in, so an installed owcomm runs from any prefix, copied or moved.
 if(TARGET owcomm_scenarios)
   target_sources(owcomm PRIVATE scenario_cli.cpp run.cpp sweep.cpp check.cpp list.cpp)
   target_link_libraries(owcomm PRIVATE ow::scenarios)
+  file(RELATIVE_PATH _owcomm_data_relpath ${CMAKE_INSTALL_FULL_BINDIR}
+       ${CMAKE_INSTALL_FULL_DATADIR}/owcomm)
   target_compile_definitions(owcomm PRIVATE OWCOMM_WITH_SCENARIOS=1
-                             OWCOMM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+                             OWCOMM_DATA_RELPATH="${_owcomm_data_relpath}")
+  # the build tree mirrors the installed layout next to this executable: build/apps/share/owcomm
+  # holds links to the sources' scenarios/ and MJCF and to the generated URDF, so
+  # build/apps/owcomm/owcomm finds them exactly as an installed one does (edits to the sources
+  # are seen at once; nothing is copied). cmake/Install.cmake installs the same files.
+  cmake_path(ABSOLUTE_PATH _owcomm_data_relpath BASE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+             NORMALIZE OUTPUT_VARIABLE OWCOMM_BUILD_DATA_DIR)
+  set(OWCOMM_BUILD_DATA_DIR ${OWCOMM_BUILD_DATA_DIR} CACHE INTERNAL "owcomm data (build tree)")
+  file(MAKE_DIRECTORY ${OWCOMM_BUILD_DATA_DIR}/models)
+  foreach(_link IN ITEMS "scenarios|${PROJECT_SOURCE_DIR}/scenarios"
+                         "models/owcomm_humanoid.xml|${OWCOMM_HUMANOID_MJCF}"
+                         "models/owcomm_humanoid.urdf|${OWCOMM_HUMANOID_URDF}")
+    string(REPLACE "|" ";" _link "${_link}")
+    list(GET _link 0 _name)
+    list(GET _link 1 _target)
+    file(REMOVE ${OWCOMM_BUILD_DATA_DIR}/${_name})  # a link left by an earlier configure
+    file(CREATE_LINK ${_target} ${OWCOMM_BUILD_DATA_DIR}/${_name} SYMBOLIC)
+  endforeach()
   # run --render, render DIR, report.html per run and sweep (docs/rendering.md, docs/report.md);
   # renders is built whenever scenarios is (both need MuJoCo)
   target_sources(owcomm PRIVATE run_trajectory.cpp render.cpp)
   target_link_libraries(owcomm PRIVATE ow::renders)
 endif()
-install(TARGETS owcomm RUNTIME DESTINATION bin)
+install(TARGETS owcomm RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # its smoke tests live in tests/kinematics/CMakeLists.txt (apps/ is configured before enable_testing)

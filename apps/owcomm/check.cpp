@@ -1,5 +1,5 @@
-// `owcomm check [SCENARIO...]`: runs every scenario with an expect: block (default: the
-// repository's scenarios/*.yaml) and fails, naming scenario and metric, when any expectation does
+// `owcomm check [SCENARIO...]`: runs every scenario with an expect: block (default: the data
+// folder's scenarios/*.yaml) and fails, naming scenario and metric, when any expectation does
 // not hold.
 #include <algorithm>
 #include <atomic>
@@ -42,7 +42,7 @@ Checked checkOne(const sc::ScenarioSpec& spec, const CheckArgs& a) {
   c.name = spec.name;
   const auto start = std::chrono::steady_clock::now();
   sc::RunOptions options;
-  options.repo_root = repoRoot();
+  options.repo_root = dataDir();
   try {
     if (spec.sweep) {
       // a sweep scenario: its bisection along its direction gives max_recovered_impulse_ns
@@ -66,7 +66,7 @@ int checkMain(const CheckArgs& a) {
   // the scenario files: given, or every *.yaml of the folder, sorted
   std::vector<fs::path> files(a.files.begin(), a.files.end());
   if (files.empty()) {
-    const fs::path dir = a.dir.empty() ? repoRoot() / "scenarios" : fs::path(a.dir);
+    const fs::path dir = a.dir.empty() ? dataDir() / "scenarios" : fs::path(a.dir);
     if (!fs::is_directory(dir)) throw UsageError("--dir: not a folder: " + dir.string());
     for (const auto& e : fs::directory_iterator(dir)) {
       if (e.is_regular_file() && e.path().extension() == ".yaml") files.push_back(e.path());
@@ -136,12 +136,14 @@ void addCheckCommand(CLI::App& app) {
   auto args = std::make_shared<CheckArgs>();
   CLI::App* cmd = app.add_subcommand(
       "check",
-      "Run every scenario that has an expect: block (default: the repository's scenarios/*.yaml)\n"
-      "and print metric / value / threshold / pass for each expectation; exit 1 naming the\n"
-      "scenario and metric of every failed one (the regression gate of scripts/test.sh).\n"
+      "Run every scenario that has an expect: block (default: the data folder's\n"
+      "scenarios/*.yaml) and print metric / value / threshold / pass for each expectation;\n"
+      "exit 1 naming the scenario and metric of every failed one (the regression gate of\n"
+      "scripts/test.sh).\n"
       "Sweep scenarios are checked by their bisection (max_recovered_impulse_ns).");
   cmd->add_option("scenarios", args->files, "scenario files (default: every *.yaml of --dir)");
-  cmd->add_option("--dir", args->dir, "folder of scenarios (default: the repository's scenarios/)");
+  cmd->add_option("--dir", args->dir,
+                  "folder of scenarios (default: the data folder's scenarios/)");
   cmd->add_option("--set", args->sets, "override applied to every scenario, repeatable");
   cmd->add_option("--jobs,-j", args->jobs, "scenarios run at once (threads)")
       ->check(CLI::PositiveNumber);

@@ -1,5 +1,5 @@
-// `owcomm list [DIR]`: the scenarios of a folder (default: the repository's scenarios/), one line
-// each: name, duration, pushes, faults, expectations, sweep, description.
+// `owcomm list [DIR]`: the scenarios of a folder (default: the data folder's scenarios/), one
+// line each: name, duration, pushes, faults, expectations, sweep, description.
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
@@ -16,7 +16,7 @@ namespace sc = ow::scenarios;
 namespace fs = std::filesystem;
 
 int listMain(const std::string& dir_arg) {
-  const fs::path dir = dir_arg.empty() ? repoRoot() / "scenarios" : fs::path(dir_arg);
+  const fs::path dir = dir_arg.empty() ? dataDir() / "scenarios" : fs::path(dir_arg);
   if (!fs::is_directory(dir)) throw UsageError("not a folder: " + dir.string());
   std::vector<fs::path> files;
   for (const auto& e : fs::directory_iterator(dir)) {
@@ -42,7 +42,7 @@ int listMain(const std::string& dir_arg) {
 void addListCommand(CLI::App& app) {
   auto dir = std::make_shared<std::string>();
   CLI::App* cmd = app.add_subcommand(
-      "list", "List the scenarios of a folder (default: the repository's scenarios/).");
+      "list", "List the scenarios of a folder (default: the data folder's scenarios/).");
   cmd->add_option("dir", *dir, "folder of scenario YAML files");
   cmd->footer("Exit codes: 0 ok, 2 usage error, 3 a scenario file is malformed.");
   cmd->callback([dir]() { runCommand("list", [&] { return listMain(*dir); }); });

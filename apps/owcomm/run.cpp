@@ -38,7 +38,7 @@ int runMain(const RunArgs& a) {
   if (a.seed >= 0) overrides.insert(overrides.begin(), "seed=" + std::to_string(a.seed));
   const ow::scenarios::ScenarioSpec spec = ow::scenarios::loadScenarioFile(a.scenario, overrides);
   ow::scenarios::RunOptions options;
-  options.repo_root = repoRoot();
+  options.repo_root = dataDir();
   options.out_dir = a.out;
   options.write_timeseries = !a.no_timeseries;
   ProgressBar bar("run " + spec.name);
@@ -47,7 +47,7 @@ int runMain(const RunArgs& a) {
   // the trajectory for rendering (now or later with `owcomm render DIR`)
   std::optional<TrajectoryRecorder> recorder;
   if (!a.out.empty() && !a.no_trajectory) {
-    recorder.emplace(spec, ow::scenarios::resolveModelPath(spec, repoRoot()));
+    recorder.emplace(spec, ow::scenarios::resolveModelPath(spec, dataDir()));
     options.on_start = [&recorder](const mjModel* m, const mjData* d) { recorder->start(m, d); };
     options.on_step = [&recorder](const ow::sim::StepRecord& r, const mjModel* m, const mjData* d) {
       recorder->step(r, m, d);

@@ -1,10 +1,12 @@
-// Exit codes, repository root, progress bar and error mapping of the scenario subcommands.
+// Exit codes, data folder, progress bar and error mapping of the scenario subcommands.
 #include "scenario_cli.hpp"
 
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
+#include <system_error>
 
 #include "inspect.hpp"
 #include "ow/scenarios/runner.hpp"
@@ -17,8 +19,18 @@ const char* const kExitCodeHelp =
     "2 usage error, 3 scenario file or --set malformed (nothing written), 4 simulation error\n"
     "(a MuJoCo warning; a fall is the metric 'fell', not an error).";
 
-std::filesystem::path repoRoot() {
-  return std::filesystem::path(OWCOMM_SOURCE_DIR);
+std::filesystem::path dataDir() {
+  namespace fs = std::filesystem;
+  if (const char* env = std::getenv("OWCOMM_DATA_DIR"); env != nullptr && *env != '\0') {
+    return fs::path(env);
+  }
+  // the data folder sits at a fixed place relative to the executable: installed, <prefix>/bin →
+  // <prefix>/share/owcomm; in the build tree CMake mirrors that layout with links into the
+  // sources (apps/owcomm/CMakeLists.txt). Nothing absolute is compiled in.
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) return {};  // no /proc: relative model paths resolve against the working folder
+  return (exe.parent_path() / OWCOMM_DATA_RELPATH).lexically_normal();
 }
 
 ProgressBar::ProgressBar(std::string label)

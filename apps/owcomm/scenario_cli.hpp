@@ -1,5 +1,5 @@
-// Shared pieces of the scenario subcommands (run, sweep, check, list): exit codes, the repository
-// root, the progress bar and the error → exit-code mapping.
+// Shared pieces of the scenario subcommands (run, sweep, check, list): exit codes, the data
+// folder, the progress bar and the error → exit-code mapping.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -23,8 +23,10 @@ enum ScenarioExitCode : int {
 /// The exit-code paragraph every scenario subcommand's --help ends with.
 extern const char* const kExitCodeHelp;
 
-/// The repository root (compiled in: OWCOMM_SOURCE_DIR), for model paths and the scenarios/ folder.
-std::filesystem::path repoRoot();
+/// The data folder (scenarios/, models/): $OWCOMM_DATA_DIR if set and not empty, otherwise
+/// <folder of the executable>/OWCOMM_DATA_RELPATH (installed: <prefix>/share/owcomm; build tree:
+/// build/apps/share/owcomm, links into the sources). Relative scenario model paths resolve here.
+std::filesystem::path dataDir();
 
 /// A one-line progress bar on stderr: drawn only when stderr is a terminal and the work has taken
 /// longer than 2 s, redrawn at most 10 times a second, erased by finish(). Thread-safe.

@@ -69,7 +69,7 @@ int capturabilityMain(const SweepArgs& a, const sc::ScenarioSpec& spec, const sc
     if (shard.owns(i)) mine.push_back(i);
   }
   sc::RunOptions options;
-  options.repo_root = repoRoot();
+  options.repo_root = dataDir();
   std::vector<sc::CapturabilityResult> results(mine.size());
   ProgressBar bar("capturability " + spec.name);
   std::atomic<int> done{0};
@@ -106,11 +106,11 @@ int gridMain(const SweepArgs& a, const sc::Shard& shard) {
     std::vector<std::string> overrides = a.sets;
     overrides.insert(overrides.end(), points[i].begin(), points[i].end());
     specs.push_back(sc::loadScenarioFile(a.scenario, overrides));
-    sc::toHarnessConfig(specs.back(), repoRoot());  // the model must exist and fit
+    sc::toHarnessConfig(specs.back(), dataDir());  // the model must exist and fit
     mine.push_back(i);
   }
   sc::RunOptions options;
-  options.repo_root = repoRoot();
+  options.repo_root = dataDir();
   std::vector<std::string> lines(mine.size());
   ProgressBar bar("sweep " + (specs.empty() ? std::string() : specs.front().name));
   std::atomic<int> done{0};
@@ -160,7 +160,7 @@ int sweepMain(const SweepArgs& a) {
           "nothing to sweep: give --grid/--uniform axes, --capturability, or a sweep: block in "
           "the scenario");
     }
-    sc::toHarnessConfig(spec, repoRoot());
+    sc::toHarnessConfig(spec, dataDir());
     return capturabilityMain(a, spec, shard);
   }
   return gridMain(a, shard);
