@@ -3,12 +3,41 @@
 // subcommand's --help says which).
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <string>
 
 #include "inspect.hpp"
+#ifdef OWCOMM_WITH_MUJOCO
+#include <mujoco/mujoco.h>
+#endif
 #ifdef OWCOMM_WITH_SCENARIOS
 #include "render_cli.hpp"
 #include "scenario_cli.hpp"
 #endif
+
+namespace {
+
+#ifdef OWCOMM_WITH_MUJOCO
+/// MuJoCo's version number (222) as text (2.2.2).
+std::string mujocoVersion(int v) {
+  return std::to_string(v / 100) + "." + std::to_string(v / 10 % 10) + "." + std::to_string(v % 10);
+}
+#endif
+
+/// `owcomm --version`: the project version, the MuJoCo it was built against and runs with, and
+/// where the scenario subcommands take their data from.
+std::string versionText() {
+  std::string text = "owcomm " OWCOMM_VERSION;
+#ifdef OWCOMM_WITH_MUJOCO
+  text += "\nMuJoCo " + mujocoVersion(mj_version()) + " (built against " +
+          mujocoVersion(mjVERSION_HEADER) + ")";
+#endif
+#ifdef OWCOMM_WITH_SCENARIOS
+  text += "\ndata: " + ow::cli::dataDir().string();
+#endif
+  return text;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -17,6 +46,7 @@ int main(int argc, char** argv) {
       "4 simulation error (run, sweep, check), 5 no video (run --render, render: OSMesa or\n"
       "ffmpeg missing; everything else is still written)."};
   app.require_subcommand(1);
+  app.set_version_flag("--version", versionText);
   ow::cli::addInspectCommand(app);
 #ifdef OWCOMM_WITH_SCENARIOS
   ow::cli::addRunCommand(app);
