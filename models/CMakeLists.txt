@@ -5,7 +5,8 @@
 add_library(owcomm_mjcf_to_urdf STATIC tools/src/mjcf_to_urdf.cpp)
 add_library(ow::mjcf_to_urdf ALIAS owcomm_mjcf_to_urdf)
 target_include_directories(owcomm_mjcf_to_urdf PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/tools/include>)
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/tools/include>
+  $<INSTALL_INTERFACE:include>)
 target_link_libraries(owcomm_mjcf_to_urdf PUBLIC mujoco::mujoco PRIVATE ow::warnings)
 target_compile_features(owcomm_mjcf_to_urdf PUBLIC cxx_std_20)
 

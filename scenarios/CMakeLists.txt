@@ -15,7 +15,9 @@ set(OWCOMM_SCENARIOS_SOURCES
 
 add_library(owcomm_scenarios ${OWCOMM_SCENARIOS_SOURCES})
 add_library(ow::scenarios ALIAS owcomm_scenarios)
-target_include_directories(owcomm_scenarios PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(owcomm_scenarios PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
 target_link_libraries(owcomm_scenarios PUBLIC Eigen3::Eigen ow::estimator PRIVATE ow::warnings)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)

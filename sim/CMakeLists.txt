@@ -19,7 +19,9 @@ set(OWCOMM_SIM_SOURCES
 
 add_library(owcomm_sim ${OWCOMM_SIM_SOURCES})
 add_library(ow::sim ALIAS owcomm_sim)
-target_include_directories(owcomm_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(owcomm_sim PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
 target_link_libraries(owcomm_sim PUBLIC Eigen3::Eigen ow::estimator mujoco::mujoco
                       PRIVATE ow::warnings)
 target_compile_features(owcomm_sim PUBLIC cxx_std_20)
