@@ -1,0 +1,74 @@
+# Install tests (ctest -L install; install_test.sh says what each does): the build installs into
+# a temporary prefix, an out-of-tree consumer builds against it through the CMake config and
+# through pkg-config, and a copy of the prefix moved elsewhere runs owcomm with the source and
+# build folders hidden. They need the whole build (cmake --install installs everything).
+find_program(OWCOMM_BASH bash REQUIRED)
+set(_driver ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh)
+set(_strict 1)
+if(OWCOMM_SANITIZE OR NOT CMAKE_BUILD_TYPE MATCHES "^(Release|MinSizeRel|RelWithDebInfo)$")
+  set(_strict 0)  # sanitizer source locations, assert() file names are compiled in
+endif()
+set(_sanitize_flags "")
+if(OWCOMM_SANITIZE)
+  set(_sanitize_flags "-fsanitize=address,undefined -fno-omit-frame-pointer")
+endif()
+set(_env
+  OWCOMM_SRC=${PROJECT_SOURCE_DIR}
+  OWCOMM_BUILD=${PROJECT_BINARY_DIR}
+  OWCOMM_STATE=${CMAKE_CURRENT_BINARY_DIR}/install_prefix.txt
+  OWCOMM_CMAKE=${CMAKE_COMMAND}
+  OWCOMM_CXX=${CMAKE_CXX_COMPILER}
+  OWCOMM_LIBDIR=${CMAKE_INSTALL_LIBDIR}
+  OWCOMM_BINDIR=${CMAKE_INSTALL_BINDIR}
+  OWCOMM_DATADIR=${CMAKE_INSTALL_DATADIR}
+  OWCOMM_VERSION=${PROJECT_VERSION}
+  OWCOMM_CONSUMER=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+  OWCOMM_STRICT_STRINGS=${_strict}
+  "OWCOMM_SANITIZE_FLAGS=${_sanitize_flags}")
+
+set(_tests prefix cleanup)
+if(TARGET owcomm_kinematics AND TARGET owcomm_humanoid_urdf)
+  list(APPEND _tests cmake pkgconfig)
+endif()
+if(TARGET owcomm AND TARGET owcomm_scenarios)
+  list(APPEND _tests relocated)
+endif()
+foreach(_mode IN LISTS _tests)
+  add_test(NAME install.${_mode} COMMAND ${OWCOMM_BASH} ${_driver} ${_mode})
+  set_tests_properties(install.${_mode} PROPERTIES LABELS install ENVIRONMENT "${_env}" TIMEOUT 300)
+  if(_mode STREQUAL "prefix")
+    set_tests_properties(install.${_mode} PROPERTIES FIXTURES_SETUP owcomm_install)
+  elseif(_mode STREQUAL "cleanup")
+    set_tests_properties(install.${_mode} PROPERTIES FIXTURES_CLEANUP owcomm_install)
+  else()
+    set_tests_properties(install.${_mode} PROPERTIES FIXTURES_REQUIRED owcomm_install)
+  endif()
+endforeach()
+if(TEST install.relocated)
+  # neither unshare nor a strings check possible (Debug, sanitizers): skipped, saying so
+  set_tests_properties(install.relocated PROPERTIES SKIP_RETURN_CODE 77)
+endif()
+
+# the build-tree owcomm: --version, and the data folder next to it (build/apps/share/owcomm,
+# links into the sources) or in $OWCOMM_DATA_DIR
+if(TARGET owcomm AND TARGET owcomm_scenarios)
+  # the folders as regular expressions
+  string(REGEX REPLACE "([][+.*()^$?|\\])" "\\\\\\1" _data_re "${OWCOMM_BUILD_DATA_DIR}")
+  string(REGEX REPLACE "([][+.*()^$?|\\])" "\\\\\\1" _data_re_env
+         "${CMAKE_CURRENT_BINARY_DIR}/no_data")
+  add_test(NAME owcomm.version COMMAND owcomm --version)
+  set(_version_re "^owcomm ${PROJECT_VERSION}\n"
+                  "MuJoCo [0-9]+\\.[0-9]+\\.[0-9]+ \\(built against [0-9.]+\\)\n"
+                  "data: ${_data_re}\n")
+  string(CONCAT _version_re ${_version_re})
+  set_tests_properties(owcomm.version PROPERTIES ENVIRONMENT "OWCOMM_DATA_DIR="
+    PASS_REGULAR_EXPRESSION "${_version_re}")
+  add_test(NAME owcomm.data_dir.build_tree COMMAND owcomm list)
+  set_tests_properties(owcomm.data_dir.build_tree PROPERTIES ENVIRONMENT "OWCOMM_DATA_DIR="
+    PASS_REGULAR_EXPRESSION "\npush_forward_small +4\\.0 ")
+  # exit 2 with this message (a PASS_REGULAR_EXPRESSION test ignores the exit code)
+  add_test(NAME owcomm.data_dir.env COMMAND owcomm list)
+  set_tests_properties(owcomm.data_dir.env PROPERTIES
+    ENVIRONMENT "OWCOMM_DATA_DIR=${CMAKE_CURRENT_BINARY_DIR}/no_data"
+    PASS_REGULAR_EXPRESSION "owcomm list: not a folder: ${_data_re_env}/scenarios")
+endif()
