@@ -12,6 +12,35 @@ set(_sanitize_flags "")
 if(OWCOMM_SANITIZE)
   set(_sanitize_flags "-fsanitize=address,undefined -fno-omit-frame-pointer")
 endif()
+# what this build must install (relative to the prefix)
+set(_cmakedir ${CMAKE_INSTALL_LIBDIR}/cmake/owcomm)
+set(_expected ${_cmakedir}/owcommConfig.cmake ${_cmakedir}/owcommConfigVersion.cmake
+  ${_cmakedir}/owcommTargets.cmake ${CMAKE_INSTALL_LIBDIR}/pkgconfig/owcomm.pc
+  ${CMAKE_INSTALL_DOCDIR}/LICENSE ${CMAKE_INSTALL_DOCDIR}/README.md
+  ${CMAKE_INSTALL_INCLUDEDIR}/ow/estimator/com_module.hpp)
+if(TARGET owcomm_kinematics)
+  list(APPEND _expected ${CMAKE_INSTALL_INCLUDEDIR}/ow/estimator/kinematics/kinematics.hpp)
+endif()
+if(TARGET owcomm_robot)
+  list(APPEND _expected ${CMAKE_INSTALL_LIBDIR}/libowcomm_robot.a)
+endif()
+if(TARGET owcomm)
+  list(APPEND _expected ${CMAKE_INSTALL_BINDIR}/owcomm)
+endif()
+if(TARGET owcomm_scenarios)
+  set(_data ${CMAKE_INSTALL_DATADIR}/owcomm)
+  list(APPEND _expected ${_data}/models/owcomm_humanoid.xml ${_data}/models/owcomm_humanoid.urdf
+    ${_data}/scenarios/push_forward_small.yaml ${_data}/scenarios/capturability.yaml
+    ${CMAKE_INSTALL_INCLUDEDIR}/ow/sim/harness.hpp ${CMAKE_INSTALL_INCLUDEDIR}/ow/scenarios/runner.hpp
+    ${CMAKE_INSTALL_INCLUDEDIR}/ow/renders/video.hpp
+    ${CMAKE_INSTALL_INCLUDEDIR}/ow/models/mjcf_to_urdf.hpp)
+endif()
+list(JOIN _expected ":" _expected)
+set(_with_harness 0)
+if(TARGET owcomm_scenarios AND TARGET owcomm_renders)
+  set(_with_harness 1)
+endif()
+
 set(_env
   OWCOMM_SRC=${PROJECT_SOURCE_DIR}
   OWCOMM_BUILD=${PROJECT_BINARY_DIR}
@@ -24,6 +53,8 @@ set(_env
   OWCOMM_VERSION=${PROJECT_VERSION}
   OWCOMM_CONSUMER=${CMAKE_CURRENT_SOURCE_DIR}/consumer
   OWCOMM_STRICT_STRINGS=${_strict}
+  OWCOMM_EXPECTED_FILES=${_expected}
+  OWCOMM_WITH_HARNESS=${_with_harness}
   "OWCOMM_SANITIZE_FLAGS=${_sanitize_flags}")
 
 set(_tests prefix cleanup)

@@ -2,13 +2,16 @@
 # Install tests (tests/install/CMakeLists.txt, ctest label "install"). One mode per ctest test:
 #   prefix     cmake --install the build into a fresh temporary prefix (outside the source and
 #              build folders; its path is kept in $OWCOMM_STATE for the other modes)
-#   cmake      configure, build and run consumer/ against the prefix alone (find_package)
+#   cmake      configure, build and run consumer/ against the prefix alone (find_package):
+#              my_controller (estimator, kinematics), my_harness (scenarios, renders)
 #   pkgconfig  compile and link consumer/main.cpp with `pkg-config --cflags --libs owcomm`, run it
 #   relocated  copy the prefix elsewhere, hide the source and build folders (a private mount
 #              namespace with tmpfs over them) and run the copy's owcomm list / run
 #   cleanup    remove the temporary folder
 # Environment (set by CMake): OWCOMM_SRC, OWCOMM_BUILD, OWCOMM_STATE, OWCOMM_CMAKE, OWCOMM_CXX,
 # OWCOMM_LIBDIR, OWCOMM_BINDIR, OWCOMM_DATADIR, OWCOMM_VERSION, OWCOMM_CONSUMER,
+# OWCOMM_EXPECTED_FILES (':'-separated, relative to the prefix), OWCOMM_WITH_HARNESS (1: the
+# package has ow::scenarios and ow::renders),
 # OWCOMM_STRICT_STRINGS (1: the binaries must not contain the folders' paths, see check_strings),
 # OWCOMM_SANITIZE_FLAGS (the sanitizer flags the libraries were built with, for the consumers).
 set -euo pipefail
@@ -67,7 +70,7 @@ mode_prefix() {
     [[ "$old" == */owcomm-install.* ]] && rm -rf "$old"
     rm -f "$OWCOMM_STATE"
   fi
-  local tmp="${TMPDIR:-/tmp}" root prefix
+  local tmp="${TMPDIR:-/tmp}" root prefix expected
   case "$tmp/" in
     "$OWCOMM_SRC"/* | "$OWCOMM_BUILD"/*) fail "TMPDIR $tmp is inside the source or build folder" ;;
   esac
@@ -78,16 +81,11 @@ mode_prefix() {
     { cat "$root/install.log"; fail "cmake --install"; }
   echo "installed $(grep -c '^-- Installing' "$root/install.log") files into $prefix"
   local f
-  for f in "$OWCOMM_LIBDIR/cmake/owcomm/owcommConfig.cmake" \
-    "$OWCOMM_LIBDIR/cmake/owcomm/owcommTargets.cmake" "$OWCOMM_LIBDIR/pkgconfig/owcomm.pc" \
-    "$OWCOMM_BINDIR/owcomm" "$OWCOMM_DATADIR/owcomm/models/owcomm_humanoid.urdf" \
-    "$OWCOMM_DATADIR/owcomm/models/owcomm_humanoid.xml" \
-    "$OWCOMM_DATADIR/owcomm/scenarios/push_forward_small.yaml" \
-    "$OWCOMM_DATADIR/doc/owcomm/LICENSE" include/ow/estimator/com_module.hpp \
-    include/ow/estimator/kinematics/kinematics.hpp include/ow/sim/harness.hpp \
-    include/ow/scenarios/runner.hpp include/ow/renders/video.hpp; do
+  IFS=: read -ra expected <<<"$OWCOMM_EXPECTED_FILES"
+  for f in "${expected[@]}"; do
     [[ -f "$prefix/$f" ]] || fail "not installed: $f"
   done
+  echo "the ${#expected[@]} files this build must install are there"
   grep -q "ow::warnings" "$prefix/$OWCOMM_LIBDIR/cmake/owcomm/owcommTargets.cmake" &&
     fail "ow::warnings is part of the installed interface"
   # CMake files, pkg-config file, headers, data: no path into the trees (binaries: relocated)
@@ -124,6 +122,15 @@ mode_cmake() {
   "$bld/my_controller" "$prefix/$OWCOMM_DATADIR/owcomm/models/owcomm_humanoid.urdf" \
     >"$root/consumer.out" || fail "my_controller exited with $?"
   check_consumer_output "$root/consumer.out"
+  [[ "$OWCOMM_WITH_HARNESS" == 1 ]] || return 0
+  [[ -x "$bld/my_harness" ]] || fail "my_harness was not built (no ow::scenarios, ow::renders?)"
+  (cd "$root" && "$bld/my_harness" "$prefix/$OWCOMM_DATADIR/owcomm" "$root/harness-run") \
+    >"$root/harness.out" || fail "my_harness exited with $?"
+  cat "$root/harness.out"
+  [[ -f "$root/harness-run/summary.json" ]] || fail "my_harness wrote no summary.json"
+  awk '$1 == "dcm_est_rmse_m" && $2 ~ /^[0-9]+\.[0-9]+$/ && $2 < 0.008 { ok = 1 }
+       END { exit !ok }' "$root/harness.out" || fail "my_harness: no finite dcm_est_rmse_m < 8 mm"
+  echo "harness consumer ok: ow::scenarios and ow::renders link and run"
 }
 
 mode_pkgconfig() {

@@ -1,5 +1,6 @@
-# An out-of-tree user of the installed owcomm (tests/install): the README's "Using the library"
-# snippet and nothing else from this project; it must configure against the install prefix only.
+# An out-of-tree user of the installed owcomm (tests/install): my_controller is the README's
+# "Using the library" snippet; my_harness links the harness side where the package has it. Nothing
+# else from this project: it must configure against the install prefix only.
 cmake_minimum_required(VERSION 3.16)
 project(owcomm_consumer LANGUAGES CXX)
 
@@ -14,3 +15,9 @@ add_executable(my_controller main.cpp)
 target_link_libraries(my_controller PRIVATE ow::estimator ow::kinematics)
 # >>> ow::robot: once the robot pipeline exists, link it here too (and run it in main.cpp):
 #   target_link_libraries(my_controller PRIVATE ow::robot)
+
+# the harness side, where the package has it (built with MuJoCo)
+if(TARGET ow::scenarios AND TARGET ow::renders)
+  add_executable(my_harness harness_user.cpp)
+  target_link_libraries(my_harness PRIVATE ow::scenarios ow::renders)
+endif()
