@@ -38,7 +38,9 @@ check_no_tree_paths() {
 }
 
 # The consumer's output: mass 74.2 kg, the CoM of the standing humanoid (zero joints) and a DCM
-# that, the robot being still, equals the CoM within 1 mm.
+# that, the robot being still, equals the CoM within 1 mm; the robot pipeline's kinematic CoM the
+# same CoM in its own world frame (origin 2 cm ahead of the ankles: x − 0.02) to 1e-6 m, and its
+# DCM that CoM within 1 mm.
 check_consumer_output() {
   local out="$1"
   cat "$out"
@@ -48,8 +50,11 @@ check_consumer_output() {
     $1 == "mass" { mass = $2; n++ }
     $1 == "com" { cx = $2; cy = $3; cz = $4; n++ }
     $1 == "dcm" { dx = $2; dy = $3; dz = $4; n++ }
+    $1 == "robot_com" { rx = $2; ry = $3; rz = $4; n++ }
+    $1 == "robot_dcm" { px = $2; py = $3; pz = $4; n++ }
     END {
-      if (n != 3) { print "FAIL: expected mass, com and dcm lines"; exit 1 }
+      if (n != 5) { print "FAIL: expected mass, com, dcm, robot_com and robot_dcm lines"; exit 1 }
+      if (!finite(px) || !finite(py) || !finite(pz)) { print "FAIL: robot DCM not finite"; exit 1 }
       if (!finite(dx) || !finite(dy) || !finite(dz)) { print "FAIL: DCM not finite"; exit 1 }
       if (!near(mass, 74.2, 0.01)) { print "FAIL: mass " mass ", expected 74.2 kg"; exit 1 }
       # measured with the build-tree kinematics: (0.000863, 0, 0.888679) m
@@ -59,7 +64,13 @@ check_consumer_output() {
       if (!near(dx, cx, 0.001) || !near(dy, cy, 0.001) || !near(dz, cz, 0.001)) {
         print "FAIL: DCM " dx " " dy " " dz " is not the still CoM " cx " " cy " " cz; exit 1
       }
-      print "consumer output ok: DCM finite and at the standing CoM"
+      if (!near(rx, cx - 0.02, 1e-6) || !near(ry, cy, 1e-6) || !near(rz, cz, 1e-6)) {
+        print "FAIL: robot-side CoM " rx " " ry " " rz " is not the CoM less 0.02 m in x"; exit 1
+      }
+      if (!near(px, rx, 0.001) || !near(py, ry, 0.001) || !near(pz, rz, 0.001)) {
+        print "FAIL: robot-side DCM " px " " py " " pz " is not its still CoM"; exit 1
+      }
+      print "consumer output ok: DCM finite and at the standing CoM, robot side too"
     }' "$out" || fail "consumer output"
 }
 

@@ -12,9 +12,7 @@ if(NOT IS_DIRECTORY "${owcomm_DATA_DIR}")
 endif()
 
 add_executable(my_controller main.cpp)
-target_link_libraries(my_controller PRIVATE ow::estimator ow::kinematics)
-# >>> ow::robot: once the robot pipeline exists, link it here too (and run it in main.cpp):
-#   target_link_libraries(my_controller PRIVATE ow::robot)
+target_link_libraries(my_controller PRIVATE ow::estimator ow::kinematics ow::robot)
 
 # the harness side, where the package has it (built with MuJoCo)
 if(TARGET ow::scenarios AND TARGET ow::renders)
