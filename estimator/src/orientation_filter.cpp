@@ -6,49 +6,20 @@ namespace ow {
 
 Eigen::Vector3d rotationVector(const Eigen::Quaterniond& q_in) noexcept {
   // shortest rotation: w ≥ 0
-  Eigen::Quaterniond q = q_in.w() < 0.0 ? Eigen::Quaterniond(-q_in.coeffs()) : q_in;
-  const double s2 = q.vec().squaredNorm();
-  // small angles (every correction of a tracking filter): 2·atan2(s, w)/s = (2/w)·atan(x)/x
-  // with x = s/w, whose series 1 − x²/3 + x⁴/5 − x⁶/7 + x⁸/9 stops short by x¹⁰/11 < 1e-16
-  // relative for x² < 1e-3 (angles below 3.6°)
-  const double w2 = q.w() * q.w();
-  if (s2 < 1e-3 * w2) {
-    const double inv_w = 1.0 / q.w();
-    const double x2 = s2 * inv_w * inv_w;
-    const double series =
-        1.0 - x2 * (1.0 / 3.0 - x2 * (1.0 / 5.0 - x2 * (1.0 / 7.0 - x2 * (1.0 / 9.0))));
-    return (2.0 * series * inv_w) * q.vec();
-  }
-  const double s = std::sqrt(s2);
-  const double angle = 2.0 * std::atan2(s, q.w());
-  return q.vec() * (angle / s);
+  const Eigen::Quaterniond q = q_in.w() < 0.0 ? Eigen::Quaterniond(-q_in.coeffs()) : q_in;
+  const double s = q.vec().norm();
+  // small angles: 2·atan2(s, w)/s = 2/w to first order (the next term, s²/w², is below 1e-16
+  // relative for s < 1e-8)
+  if (s < 1e-8) return (2.0 / q.w()) * q.vec();
+  return q.vec() * (2.0 * std::atan2(s, q.w()) / s);
 }
 
 Eigen::Quaterniond quaternionFromRotationVector(const Eigen::Vector3d& v) noexcept {
-  const double angle2 = v.squaredNorm();
-  if (angle2 < 1e-4) {
-    // |v| < 0.01 rad (a gyro step, a correction): cos(a/2) = 1 − a²/8 + a⁴/384 − a⁶/46080 and
-    // sin(a/2)/a = 1/2 − a²/48 + a⁴/3840 − a⁶/645120; the first terms left out are below 1e-23
-    const double a2 = angle2;
-    const double w = 1.0 - a2 * (1.0 / 8.0 - a2 * (1.0 / 384.0 - a2 * (1.0 / 46080.0)));
-    const double k = 0.5 - a2 * (1.0 / 48.0 - a2 * (1.0 / 3840.0 - a2 * (1.0 / 645120.0)));
-    return Eigen::Quaterniond(w, k * v.x(), k * v.y(), k * v.z());
-  }
-  const double angle = std::sqrt(angle2);
-  const double half = 0.5 * angle;
-  const Eigen::Vector3d axis = v / angle;
-  const double s = std::sin(half);
-  return Eigen::Quaterniond(std::cos(half), s * axis.x(), s * axis.y(), s * axis.z());
+  const double angle = v.norm();
+  // small angles: cos(a/2) = 1 and sin(a/2)/a = 1/2 to first order (a² < 1e-16)
+  if (angle < 1e-8) return Eigen::Quaterniond(1.0, 0.5 * v.x(), 0.5 * v.y(), 0.5 * v.z());
+  return Eigen::Quaterniond(Eigen::AngleAxisd(angle, v / angle));
 }
-
-namespace {
-
-// q / |q| with one division (Eigen's normalize() divides each coefficient)
-void normalize(Eigen::Quaterniond& q) noexcept {
-  q.coeffs() *= 1.0 / std::sqrt(q.coeffs().squaredNorm());
-}
-
-}  // namespace
 
 void OrientationFilter::configure(const OrientationNoise& noise, double gate3) noexcept {
   noise_ = noise;
@@ -67,7 +38,7 @@ void OrientationFilter::reset(const Eigen::Quaterniond& W_q_I, double sigma_thet
 void OrientationFilter::predict(const Eigen::Vector3d& I_omega_measured, double dt) noexcept {
   // nominal state: W_R_I ← W_R_I exp((ω_m − b) dt)
   q_ = q_ * quaternionFromRotationVector((I_omega_measured - bias_) * dt);
-  normalize(q_);
+  q_.normalize();
   // error state per axis: δθ̇ = −δb − n_g, δḃ = n_b (prediction 2.1, 2.2; the mean stays 0)
   const double qg = noise_.gyro_noise_density * noise_.gyro_noise_density;
   const double qb = noise_.gyro_bias_random_walk * noise_.gyro_bias_random_walk;
@@ -133,7 +104,7 @@ OrientationCorrection OrientationFilter::correct(
   const Eigen::Vector3d dbias_W = K(1) * z;
   bias_ += q_.conjugate() * dbias_W;
   q_ = quaternionFromRotationVector(dtheta) * q_;
-  normalize(q_);
+  q_.normalize();
   kf_.mutableState().setZero();
   return out;
 }

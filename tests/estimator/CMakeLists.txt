@@ -6,7 +6,7 @@ set(OWCOMM_ESTIMATOR_TEST_SOURCES
   test_process_model.cpp
   test_consistency.cpp
   test_com_estimator.cpp
-  test_fast_math.cpp
+  test_rotation.cpp
 )
 
 add_executable(owcomm-test-estimator ${OWCOMM_ESTIMATOR_TEST_SOURCES})

@@ -4,7 +4,8 @@
 #include <cassert>
 #include <cmath>
 
-#include "ow/estimator/fast_math.hpp"
+#include <Eigen/Geometry>
+
 #include "ow/estimator/kinematics/kinematics_data.hpp"
 #include "ow/estimator/kinematics/robot_model.hpp"
 
@@ -12,47 +13,6 @@ namespace ow::kin_detail {
 
 /// how far a pass goes: link poses; + CoM; + CoM Jacobian
 enum class Pass { kPoses, kCom, kJacobian };
-
-/// Rotation by `angle` (rad) about the unit axis `a` (Rodrigues), elementary axes fast.
-inline Eigen::Matrix3d axisRotation(const Eigen::Vector3d& a, double angle) noexcept {
-  double s, c;
-  sinCos(angle, s, c);
-  const double t = 1.0 - c;
-  Eigen::Matrix3d R;
-  R << t * a.x() * a.x() + c, t * a.x() * a.y() - s * a.z(), t * a.x() * a.z() + s * a.y(),
-      t * a.x() * a.y() + s * a.z(), t * a.y() * a.y() + c, t * a.y() * a.z() - s * a.x(),
-      t * a.x() * a.z() - s * a.y(), t * a.y() * a.z() + s * a.x(), t * a.z() * a.z() + c;
-  return R;
-}
-
-/// W_R_J · axisRotation(a, angle) into `out`. For the unit axes x, y, z (every joint of the
-/// project's humanoid) only the non-zero terms of the product are formed: the zero entries of the
-/// elementary rotation contribute exact zeros to Eigen's sums, so the result is the same to the
-/// bit (up to the sign of an exact zero) at a third of the multiplications; other axes take
-/// the general product.
-/// Returns the unit axis' index (0, 1, 2), −1 for another axis.
-inline int rotateAboutAxis(const Eigen::Matrix3d& W_R_J, const Eigen::Vector3d& a, double angle,
-                           Eigen::Matrix3d& out) noexcept {
-  const int unit = a.x() == 1.0 && a.y() == 0.0 && a.z() == 0.0   ? 0
-                   : a.x() == 0.0 && a.y() == 1.0 && a.z() == 0.0 ? 1
-                   : a.x() == 0.0 && a.y() == 0.0 && a.z() == 1.0 ? 2
-                                                                  : -1;
-  if (unit < 0) {
-    out.noalias() = W_R_J * axisRotation(a, angle);
-    return unit;
-  }
-  double s, c;
-  sinCos(angle, s, c);
-  // the axis entry of axisRotation: t·1·1 + c with t = 1 − c (not 1: the same rounding)
-  const double d = (1.0 - c) + c;
-  // columns (u, v) spanning the plane of rotation, in the right-handed order of the axis
-  const int u = (unit + 1) % 3;
-  const int v = (unit + 2) % 3;
-  out.col(unit) = W_R_J.col(unit) * d;
-  out.col(u) = W_R_J.col(u) * c + W_R_J.col(v) * s;
-  out.col(v) = W_R_J.col(u) * (-s) + W_R_J.col(v) * c;
-  return unit;
-}
 
 /// Link poses in W (forward, parents first), then subtree Σ m·c (backward), CoM, and Jacobian
 /// columns ∂c/∂q_i = a_i × (Σ_sub m·c − m_sub p_i) / M (revolute), a_i m_sub / M (prismatic).
@@ -91,16 +51,10 @@ inline void comPass(const RobotModel& model, KinematicsData& data, const Eigen::
         break;
       case JointType::kRevolute:
       case JointType::kContinuous: {
-        [[maybe_unused]] const int unit =
-            rotateAboutAxis(W_R_J, link.J_axis, q[link.q_index], W_R_L[k]);
-        // the axis in W, W_R_J J_axis: for a unit axis the column of W_R_J
-        if constexpr (kPass == Pass::kJacobian) {
-          if (unit >= 0) {
-            data.W_axis[k] = W_R_J.col(unit);
-          } else {
-            data.W_axis[k].noalias() = W_R_J * link.J_axis;
-          }
-        }
+        // the joint's rotation about its unit axis, and that axis in W
+        W_R_L[k].noalias() =
+            W_R_J * Eigen::AngleAxisd(q[link.q_index], link.J_axis).toRotationMatrix();
+        if constexpr (kPass == Pass::kJacobian) data.W_axis[k].noalias() = W_R_J * link.J_axis;
         break;
       }
       case JointType::kPrismatic: {

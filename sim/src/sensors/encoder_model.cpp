@@ -1,7 +1,5 @@
 #include "ow/sim/sensors/encoder_model.hpp"
 
-#include "ow/estimator/fast_math.hpp"
-
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -57,7 +55,7 @@ double EncoderModel::sample(double q_true) noexcept {
   // is quantization only, and 0·N(0, 1) would add nothing but the cost of the draw)
   double q = q_true;
   if (noise_sigma_ != 0.0) q += noise_sigma_ * rng_.gaussian();
-  if (lsb_ > 0.0) q = lsb_ * ow::roundNearest(q * inv_lsb_);
+  if (lsb_ > 0.0) q = lsb_ * std::nearbyint(q * inv_lsb_);
   // velocity as the drive computes it: backward difference of readings, optional low-pass
   if (has_previous_) {
     const double raw = (q - q_) * rate_;

@@ -1,7 +1,5 @@
 #include "ow/sim/sensors/inertial_channel.hpp"
 
-#include "ow/estimator/fast_math.hpp"
-
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -42,7 +40,7 @@ void InertialChannelConfig::validate(const std::string& what) const {
 double saturateAndQuantize(double value, double range, double lsb) noexcept {
   // clamp (NaN stays NaN: the compares are false), then the nearest code
   double out = value < -range ? -range : (value > range ? range : value);
-  if (lsb > 0.0) out = lsb * ow::roundNearest(out / lsb);
+  if (lsb > 0.0) out = lsb * std::nearbyint(out / lsb);
   return out;
 }
 
