@@ -17,56 +17,6 @@ enum class KalmanUpdateResult {
   kEmpty,     ///< every measurement component was masked out; nothing changed
 };
 
-/// LDLᵀ factorization without pivoting of a small fixed-size symmetric matrix, for the innovation
-/// covariance S = H P Hᵀ + R (positive definite whenever R is, so no pivoting is needed). Fully
-/// unrolled for the sizes the filters use, where Eigen::LDLT's pivoting and transpositions cost
-/// more than the factorization itself. ok() is false unless every pivot D is positive and finite.
-template <int N>
-class SmallLdlt {
- public:
-  using Matrix = Eigen::Matrix<double, N, N>;
-  using Vector = Eigen::Matrix<double, N, 1>;
-
-  void compute(const Matrix& S) noexcept {
-    ok_ = true;
-    L_.setIdentity();
-    for (int j = 0; j < N; ++j) {
-      double d = S(j, j);
-      for (int k = 0; k < j; ++k) d -= L_(j, k) * L_(j, k) * D_(k);
-      D_(j) = d;
-      if (!(d > 0.0) || !std::isfinite(d)) {
-        ok_ = false;
-        return;
-      }
-      D_inv_(j) = 1.0 / d;
-      for (int i = j + 1; i < N; ++i) {
-        double v = S(i, j);
-        for (int k = 0; k < j; ++k) v -= L_(i, k) * L_(j, k) * D_(k);
-        L_(i, j) = v * D_inv_(j);
-      }
-    }
-  }
-  bool ok() const noexcept { return ok_; }
-  /// x with S x = b
-  Vector solve(const Vector& b) const noexcept {
-    Vector x = b;
-    for (int i = 0; i < N; ++i) {
-      for (int k = 0; k < i; ++k) x(i) -= L_(i, k) * x(k);
-    }
-    for (int i = 0; i < N; ++i) x(i) *= D_inv_(i);  // the pivots' reciprocals: no division
-    for (int i = N - 1; i >= 0; --i) {
-      for (int k = i + 1; k < N; ++k) x(i) -= L_(k, i) * x(k);
-    }
-    return x;
-  }
-
- private:
-  Matrix L_ = Matrix::Identity();
-  Vector D_ = Vector::Ones();
-  Vector D_inv_ = Vector::Ones();
-  bool ok_ = false;
-};
-
 /// Linear Kalman filter with compile-time sizes: NX states, NU inputs, NZ measurements.
 ///
 /// Holds x̂ and P and the workspace of the last update (innovation, its covariance, the gain, the
@@ -109,7 +59,6 @@ class KalmanFilter {
     y_post_.setZero();
     nis_ = 0.0;
     dof_ = 0;
-    leading_ = false;
   }
 
   /// Prediction x̂ₖ|ₖ₋₁ = F x̂ₖ₋₁|ₖ₋₁ + B u (2.1, corrected) and Pₖ|ₖ₋₁ = F P Fᵀ + Q (2.2).
@@ -117,9 +66,9 @@ class KalmanFilter {
                const StateMatrix& Q) noexcept {
     // state prediction (2.1)
     x_ = F * x_ + B * u;
-    // covariance prediction (2.2), kept symmetric (lazy products: small fixed sizes)
-    const StateMatrix FP = F.lazyProduct(P_);
-    P_.noalias() = FP.lazyProduct(F.transpose());
+    // covariance prediction (2.2), kept symmetric
+    const StateMatrix FP = F * P_;
+    P_.noalias() = FP * F.transpose();
     P_ += Q;
     symmetrize(P_);
   }
@@ -133,24 +82,16 @@ class KalmanFilter {
     dof_ = 0;
     for (bool m : mask) dof_ += m ? 1 : 0;
     if (dof_ == 0) return KalmanUpdateResult::kEmpty;
-    leading_ = dof_ == NZ && selectsLeadingStates(H);
-    if (leading_) {
-      // H = [I 0]: H x̂, H P and H P Hᵀ are the leading entries of x̂ and P
-      y_ = zm_ - x_.template head<NZ>();
-      HP_ = P_.template topRows<NZ>();
-      S_ = P_.template topLeftCorner<NZ, NZ>() + Rm_;
-    } else {
-      // innovation (2.3)
-      y_ = zm_ - Hm_ * x_;
-      // innovation covariance (2.4)
-      HP_.noalias() = Hm_.lazyProduct(P_);
-      S_.noalias() = HP_.lazyProduct(Hm_.transpose());
-      S_ += Rm_;
-    }
+    // innovation (2.3)
+    y_ = zm_ - Hm_ * x_;
+    // innovation covariance (2.4)
+    HP_.noalias() = Hm_ * P_;
+    S_.noalias() = HP_ * Hm_.transpose();
+    S_ += Rm_;
     symmetrize(S_);
     ldlt_.compute(S_);
     innovate_mask_ = mask;
-    if (!ldlt_.ok()) return KalmanUpdateResult::kSingular;
+    if (!positiveDefinite()) return KalmanUpdateResult::kSingular;
     nis_ = y_.dot(ldlt_.solve(y_));
     return KalmanUpdateResult::kAccepted;
   }
@@ -186,38 +127,19 @@ class KalmanFilter {
       }
       ldlt_.compute(S_);
       innovate_mask_ = mask;
-      leading_ = false;
     }
-    // gain (2.5): K = P Hᵀ S⁻¹  ⇔  Kᵀ = S⁻¹ H P  (S and P symmetric), one LDLT solve per
-    // column (vector solves stay unrolled for fixed sizes; a matrix right-hand side would take
-    // Eigen's blocked dynamic-size path)
-    for (int j = 0; j < NX; ++j) {
-      const Measurement col = HP_.col(j);
-      K_.row(j) = ldlt_.solve(col).transpose();
-    }
+    // gain (2.5): K = P Hᵀ S⁻¹  ⇔  Kᵀ = S⁻¹ H P  (S and P symmetric), one LDLT solve per column
+    // of H P (a matrix right-hand side takes Eigen's blocked triangular solve, made for large
+    // systems: half the filter's time at these sizes)
+    for (int j = 0; j < NX; ++j) K_.row(j) = ldlt_.solve(Measurement(HP_.col(j))).transpose();
     // state update (2.6)
     x_ += K_ * y_;
     // covariance update (2.7), Joseph form (I−KH) P (I−KH)ᵀ + K R Kᵀ
-    const Gain KR = K_.lazyProduct(Rm_);
-    if (leading_) {
-      // H = [I 0], so K H = [K 0]: with A = I − K H, A P = P − K (H P) and
-      // A P Aᵀ + K R Kᵀ = A P + (K R − (A P)(:, 0:NZ)) Kᵀ, the same expression with H's zeros
-      // and ones multiplied out (half the products of the general path)
-      StateMatrix AP = P_;
-      AP.noalias() -= K_.lazyProduct(HP_);
-      const Gain G = KR - AP.template leftCols<NZ>();
-      P_ = AP;
-      P_.noalias() += G.lazyProduct(K_.transpose());
-      symmetrize(P_);
-      // post-fit residual (2.8)
-      y_post_ = zm_ - x_.template head<NZ>();
-      return;
-    }
     StateMatrix I_KH = StateMatrix::Identity();
-    I_KH.noalias() -= K_.lazyProduct(Hm_);
-    const StateMatrix AP = I_KH.lazyProduct(P_);
-    P_.noalias() = AP.lazyProduct(I_KH.transpose());
-    P_.noalias() += KR.lazyProduct(K_.transpose());
+    I_KH.noalias() -= K_ * Hm_;
+    const StateMatrix AP = I_KH * P_;
+    P_.noalias() = AP * I_KH.transpose();
+    P_.noalias() += K_ * Rm_ * K_.transpose();
     symmetrize(P_);
     // post-fit residual (2.8)
     y_post_ = zm_ - Hm_ * x_;
@@ -282,18 +204,15 @@ class KalmanFilter {
   }
 
  private:
-  /// true if H = [I 0]: measurement component i is state i (both of the project's filters)
-  static bool selectsLeadingStates(const MeasurementMatrix& H) noexcept {
-    if constexpr (NZ > NX) {
-      return false;
-    } else {
-      for (int i = 0; i < NZ; ++i) {
-        for (int k = 0; k < NX; ++k) {
-          if (H(i, k) != (i == k ? 1.0 : 0.0)) return false;
-        }
-      }
-      return true;
+  /// true if the last factorized S is positive definite: every pivot of its LDLᵀ positive and
+  /// finite (Eigen's LDLT pivots, so a pivot of 0 or below means S was not)
+  bool positiveDefinite() const noexcept {
+    if (ldlt_.info() != Eigen::Success) return false;
+    const auto& d = ldlt_.vectorD();
+    for (int i = 0; i < NZ; ++i) {
+      if (!(d(i) > 0.0) || !std::isfinite(d(i))) return false;
     }
+    return true;
   }
 
   void applyMask(const Measurement& z, const MeasurementMatrix& H, const MeasurementCovariance& R,
@@ -320,13 +239,11 @@ class KalmanFilter {
   MeasurementCovariance Rm_ = MeasurementCovariance::Identity();
   Eigen::Matrix<double, NZ, NX> HP_ = Eigen::Matrix<double, NZ, NX>::Zero();
   Mask innovate_mask_{};
-  // the last innovate() had every component and H = [I 0] (its structure is used in correct())
-  bool leading_ = false;
   Measurement y_;
   MeasurementCovariance S_;
   Gain K_;
   Measurement y_post_;
-  SmallLdlt<NZ> ldlt_;
+  Eigen::LDLT<MeasurementCovariance> ldlt_;
   double nis_ = 0.0;
   int dof_ = 0;
 };
