@@ -27,13 +27,6 @@ bool finite(double v) {
   return std::isfinite(v);
 }
 
-// true if every entry is finite: 0·x is 0 for a finite x and NaN for an infinite or NaN one, so
-// the sum of the products is exactly 0 iff all entries are finite (no branch per entry)
-template <typename Derived>
-bool allFinite(const Eigen::DenseBase<Derived>& x) noexcept {
-  return (x.derived().array() * 0.0).sum() == 0.0;
-}
-
 // Axis i's measurement covariance of the kinematic [c, ċ]: the input's when it carries one, else
 // the configured standard deviations.
 Eigen::Matrix2d kinematicAxisCovariance(const ComInput& in, bool given_cov, int i,
@@ -229,19 +222,18 @@ void ComEstimator::resetTranslation(const ComInput& in, const Eigen::Vector3d& W
   }
 }
 
-bool ComEstimator::initialize(const ComInput& in, const Eigen::Quaterniond* q_imu,
-                              const Eigen::Quaterniond* q_kin, UpdateStatus& st) noexcept {
+bool ComEstimator::initialize(const ComInput& in, const Screened& sc, UpdateStatus& st) noexcept {
   const ComEstimatorConfig& c = model_->config();
   const Eigen::Vector3d p = in.W_T_M.topRightCorner<3, 1>();
   const Eigen::Vector3d v = in.W_v_M.head<3>();
-  if (!p.allFinite() || !v.allFinite() || (q_imu == nullptr && q_kin == nullptr)) return false;
+  if (!p.allFinite() || !v.allFinite() || (!sc.has_q_imu && !sc.has_q_kin)) return false;
   // translation: state from the kinematics, zero bias
   resetTranslation(in, Eigen::Vector3d::Zero());
   // orientation: from the IMU's attitude if usable, else from the kinematics
-  if (q_imu != nullptr) {
-    orientation_.reset(*q_imu, c.imu_orientation_stddev);
+  if (sc.has_q_imu) {
+    orientation_.reset(sc.q_imu, c.imu_orientation_stddev);
   } else {
-    orientation_.reset(*q_kin, c.kinematic_orientation_stddev);
+    orientation_.reset(sc.q_kin, c.kinematic_orientation_stddev);
   }
   const Eigen::Matrix3d R = orientation_.orientation().toRotationMatrix();
   if (in.imu.linear_acceleration.allFinite() && c.use_imu) {
@@ -265,6 +257,15 @@ bool ComEstimator::initialize(const ComInput& in, const Eigen::Quaterniond* q_im
   return true;
 }
 
+struct ComEstimator::Snapshot {
+  std::array<AxisKf::State, 3> x;
+  std::array<AxisKf::StateMatrix, 3> P;
+  OrientationFilter::Snapshot orientation;
+  Eigen::Vector3d last_omega_W, omega_dot_W, last_r, last_f, last_gyro;
+  TwoPoleLowPass relative_velocity, accel_input;
+  bool accel_input_started;
+};
+
 UpdateStatus ComEstimator::update(const ComInput& in) noexcept {
   const ComEstimatorConfig& c = model_->config();
   UpdateStatus st;
@@ -272,64 +273,17 @@ UpdateStatus ComEstimator::update(const ComInput& in) noexcept {
     st.set(UpdateFlag::kTimestampInvalid);
     return st;
   }
-
-  // screen the IMU sample: NaN/Inf components and the quaternion norm
-  const ImuSensor& imu = in.imu;
-  const bool accel_ok = c.use_imu && imu.linear_acceleration.allFinite();
-  const bool gyro_ok = c.use_imu && imu.angular_velocity.allFinite();
-  if (c.use_imu && !accel_ok) st.set(UpdateFlag::kImuAccelRejected);
-  if (c.use_imu && !gyro_ok) st.set(UpdateFlag::kImuGyroRejected);
-  Eigen::Quaterniond q_imu_value;
-  const Eigen::Quaterniond* q_imu = nullptr;
-  if (c.use_imu) {
-    const double n = imu.orientation.norm();
-    if (!imu.orientation.allFinite() || !(std::abs(n - 1.0) <= c.quaternion_norm_tolerance)) {
-      st.set(UpdateFlag::kImuOrientationRejected);
-    } else {
-      if (std::abs(n - 1.0) > 1e-9) st.set(UpdateFlag::kImuOrientationNormalized);
-      q_imu_value = imu.orientation.toEigen();
-      q_imu_value.coeffs() *= 1.0 / n;
-      q_imu = &q_imu_value;
-    }
-  }
-
-  // screen the kinematic pose: rotation orthonormal, position/velocity components finite
-  const Eigen::Matrix3d W_R_M_kin = in.W_T_M.topLeftCorner<3, 3>();
-  const Eigen::Quaterniond& M_q_I = model_->M_q_I();
-  Eigen::Quaterniond q_kin_value;
-  const Eigen::Quaterniond* q_kin = nullptr;
-  if (W_R_M_kin.allFinite() &&
-      (W_R_M_kin.transpose() * W_R_M_kin - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() <=
-          c.rotation_orthonormality_tolerance &&
-      W_R_M_kin.determinant() > 0.0) {
-    q_kin_value = Eigen::Quaterniond(W_R_M_kin).normalized() * M_q_I;
-    q_kin = &q_kin_value;
-  } else {
-    st.set(UpdateFlag::kPoseRotationRejected);
-  }
-  std::array<AxisKf::Mask, 3> mask{};
-  bool pos_bad = false;
-  bool vel_bad = false;
-  for (int i = 0; i < 3; ++i) {
-    mask[i][0] = finite(in.W_T_M(i, 3));
-    mask[i][1] = finite(in.W_v_M(i));
-    pos_bad = pos_bad || !mask[i][0];
-    vel_bad = vel_bad || !mask[i][1];
-  }
-  if (pos_bad) st.set(UpdateFlag::kPositionNonFinite);
-  if (vel_bad) st.set(UpdateFlag::kVelocityNonFinite);
+  // screen: the IMU's channels and attitude, the kinematic pose's rotation and components
+  const Screened sc = screen(in, st);
 
   // first valid tick initializes
   if (!initialized_) {
-    if (initialize(in, q_imu, q_kin, st)) {
-      st.set(UpdateFlag::kInitialized);
-    } else {
-      st.set(UpdateFlag::kNotInitialized);
-    }
+    st.set(initialize(in, sc, st) ? UpdateFlag::kInitialized : UpdateFlag::kNotInitialized);
     return st;
   }
 
-  // timestamps: reject non-increasing, reset after a timeout, flag a jump
+  // time: reject non-increasing, reset after a timeout (without valid measurements the old
+  // state is kept and the next valid tick resets), flag a jump
   const double dt = in.stamp - last_stamp_;
   if (!(dt > 0.0)) {
     st.set(UpdateFlag::kTimestampNotIncreasing);
@@ -337,121 +291,200 @@ UpdateStatus ComEstimator::update(const ComInput& in) noexcept {
   }
   if (dt > c.max_period) st.set(UpdateFlag::kTimestampJump);
   if (dt > c.reset_timeout) {
-    if (initialize(in, q_imu, q_kin, st)) st.set(UpdateFlag::kReset);
-    // without valid measurements the old state is kept and the next valid tick resets
+    if (initialize(in, sc, st)) st.set(UpdateFlag::kReset);
     return st;
   }
   last_stamp_ = in.stamp;
 
-  // keep the state to restore it should anything turn non-finite
-  std::array<AxisKf::State, 3> x_saved;
-  std::array<AxisKf::StateMatrix, 3> P_saved;
-  for (int i = 0; i < 3; ++i) {
-    x_saved[i] = axes_[i].state();
-    P_saved[i] = axes_[i].covariance();
-  }
-  const OrientationFilter::Snapshot orientation_saved = orientation_.snapshot();
+  // keep every piece of state, to put it back should anything turn non-finite
+  const Snapshot saved{{axes_[0].state(), axes_[1].state(), axes_[2].state()},
+                       {axes_[0].covariance(), axes_[1].covariance(), axes_[2].covariance()},
+                       orientation_.snapshot(),
+                       last_omega_W_,
+                       omega_dot_W_,
+                       last_r_,
+                       last_f_,
+                       last_gyro_,
+                       relative_velocity_,
+                       accel_input_,
+                       accel_input_started_};
 
   // orientation: gyro propagation, corrected by the IMU attitude and the kinematic rotation
-  Eigen::Vector3d gyro = gyro_ok ? imu.angular_velocity : last_gyro_;
+  const Eigen::Vector3d gyro = propagateOrientation(in, sc, dt, st);
+  // what depends on dt alone, computed again only when dt changes (to the bit)
+  updateStepConstants(dt);
+  // translation, one filter per axis (the bias lives in W, so the axes decouple): predict with
+  // the IMU-derived CoM acceleration (2.1, 2.2)
+  const Eigen::Vector3d f = sc.accel_ok ? in.imu.linear_acceleration : last_f_;
+  if (sc.accel_ok) last_f_ = f;
+  Eigen::Vector3d lever_acc = Eigen::Vector3d::Zero();
+  const Eigen::Vector3d a_in = inputAcceleration(in, f, gyro, lever_acc);
+  for (int i = 0; i < 3; ++i) {
+    axes_[i].predict(process_.F, process_.B, AxisKf::Input(a_in(i)), process_.Q);
+  }
+  // correct with the kinematic CoM position and velocity (2.3-2.8), each group gated on the
+  // normalized innovation squared summed over the three axes
+  const bool gated = correctPerAxis(in, sc.mask, in.kinematic_covariance.allFinite(), st);
+  // recover: a non-finite result undone, repeated rejections reset the position
+  recover(saved, gated, in, st);
+
+  // outputs
+  computeOutputs(f, gyro, lever_acc, st);
+  const Eigen::Vector3d velocity = out_.twist.head<3>();
   if (!c.use_imu) {
+    // kinematics only: acceleration from the filtered velocity
+    out_.acceleration = (velocity - last_velocity_) * step_.rate;
+    out_.dcm_velocity = velocity + out_.dcm_time_constant * out_.acceleration;
+  }
+  last_velocity_ = velocity;
+  out_.stamp = in.stamp;
+  return st;
+}
+
+ComEstimator::Screened ComEstimator::screen(const ComInput& in, UpdateStatus& st) const noexcept {
+  const ComEstimatorConfig& c = model_->config();
+  Screened sc;
+  // the IMU sample: NaN/Inf components and the quaternion norm
+  const ImuSensor& imu = in.imu;
+  sc.accel_ok = c.use_imu && imu.linear_acceleration.allFinite();
+  sc.gyro_ok = c.use_imu && imu.angular_velocity.allFinite();
+  if (c.use_imu && !sc.accel_ok) st.set(UpdateFlag::kImuAccelRejected);
+  if (c.use_imu && !sc.gyro_ok) st.set(UpdateFlag::kImuGyroRejected);
+  if (c.use_imu) {
+    const double n = imu.orientation.norm();
+    if (!imu.orientation.allFinite() || !(std::abs(n - 1.0) <= c.quaternion_norm_tolerance)) {
+      st.set(UpdateFlag::kImuOrientationRejected);
+    } else {
+      if (std::abs(n - 1.0) > 1e-9) st.set(UpdateFlag::kImuOrientationNormalized);
+      sc.q_imu = imu.orientation.toEigen();
+      sc.q_imu.coeffs() /= n;
+      sc.has_q_imu = true;
+    }
+  }
+  // the kinematic pose: rotation orthonormal, position/velocity components finite
+  const Eigen::Matrix3d R = in.W_T_M.topLeftCorner<3, 3>();
+  if (R.allFinite() &&
+      (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() <=
+          c.rotation_orthonormality_tolerance &&
+      R.determinant() > 0.0) {
+    sc.q_kin = Eigen::Quaterniond(R).normalized() * model_->M_q_I();
+    sc.has_q_kin = true;
+  } else {
+    st.set(UpdateFlag::kPoseRotationRejected);
+  }
+  sc.position_ok = sc.velocity_ok = true;
+  for (int i = 0; i < 3; ++i) {
+    sc.mask[i][0] = finite(in.W_T_M(i, 3));
+    sc.mask[i][1] = finite(in.W_v_M(i));
+    sc.position_ok = sc.position_ok && sc.mask[i][0];
+    sc.velocity_ok = sc.velocity_ok && sc.mask[i][1];
+  }
+  if (!sc.position_ok) st.set(UpdateFlag::kPositionNonFinite);
+  if (!sc.velocity_ok) st.set(UpdateFlag::kVelocityNonFinite);
+  return sc;
+}
+
+Eigen::Vector3d ComEstimator::propagateOrientation(const ComInput& in, const Screened& sc,
+                                                   double dt, UpdateStatus& st) noexcept {
+  // the gyro (the last good sample when rejected); kinematics only: the kinematic rate
+  Eigen::Vector3d gyro = sc.gyro_ok ? in.imu.angular_velocity : last_gyro_;
+  if (!model_->config().use_imu) {
     const Eigen::Vector3d W_w = in.W_v_M.tail<3>();
     gyro = W_w.allFinite() ? Eigen::Vector3d(orientation_.orientation().conjugate() * W_w)
                            : Eigen::Vector3d::Zero();
   }
-  if (gyro_ok) last_gyro_ = gyro;
+  if (sc.gyro_ok) last_gyro_ = gyro;
   orientation_.predict(gyro, dt);
-  const OrientationCorrection oc = orientation_.correct(q_imu, q_kin);
+  const OrientationCorrection oc =
+      orientation_.correct(sc.has_q_imu ? &sc.q_imu : nullptr, sc.has_q_kin ? &sc.q_kin : nullptr);
   if (oc.gated) st.set(UpdateFlag::kOrientationGated);
   if (oc.singular) st.set(UpdateFlag::kNumericalFailure);
-  const Eigen::Matrix3d W_R_I = orientation_.orientation().toRotationMatrix();
+  return gyro;
+}
 
-  // angular velocity in W and its low-passed derivative (for ω̇ × r)
-  const Eigen::Vector3d omega_W = W_R_I * (gyro - orientation_.gyroBias());
-  // everything that depends on dt alone, computed again only when dt changes (to the bit)
-  if (dt != step_.dt) {
-    step_.dt = dt;
-    step_.rate = 1.0 / dt;
-    step_.angular_accel_gain = lowPassGain(dt, c.angular_accel_cutoff_hz);
-    step_.relative_motion_gain =
-        c.relative_motion_cutoff_hz > 0.0 ? lowPassGain(dt, c.relative_motion_cutoff_hz) : 0.0;
-    step_.accel_input_gain =
-        c.accel_input_cutoff_hz > 0.0 ? lowPassGain(dt, c.accel_input_cutoff_hz) : 0.0;
-    if (c.use_imu) {
-      const double q_a = c.accel_noise_density * c.accel_noise_density +
-                         c.unmodeled_accel_density * c.unmodeled_accel_density;
-      const double q_b = c.accel_bias_random_walk * c.accel_bias_random_walk;
-      discretizeComAxis(dt, q_a, q_b, process_);
-    } else {
-      // kinematics only: constant velocity driven by white acceleration, bias decoupled
-      const double q_a = c.kinematics_only_accel_density * c.kinematics_only_accel_density;
-      discretizeComAxis(dt, q_a, 0.0, process_);
-      process_.F.col(2).head<2>().setZero();
-    }
-  }
-  const double alpha = step_.angular_accel_gain;
-  const double rate = step_.rate;  // 1/dt: the rates below are differences times it
-  omega_dot_W_ += alpha * ((omega_W - last_omega_W_) * rate - omega_dot_W_);
-  last_omega_W_ = omega_W;
-
-  // translation, one filter per axis (the bias lives in W, so the axes decouple):
-  // predict with the IMU-derived CoM acceleration (2.1, 2.2)
-  const Eigen::Vector3d f = accel_ok ? imu.linear_acceleration : last_f_;
-  if (accel_ok) last_f_ = f;
-  Eigen::Vector3d lever_acc = Eigen::Vector3d::Zero();
-  Eigen::Vector3d a_in = Eigen::Vector3d::Zero();
+void ComEstimator::updateStepConstants(double dt) noexcept {
+  if (dt == step_.dt) return;
+  const ComEstimatorConfig& c = model_->config();
+  step_.dt = dt;
+  step_.rate = 1.0 / dt;
+  step_.angular_accel_gain = lowPassGain(dt, c.angular_accel_cutoff_hz);
+  step_.relative_motion_gain =
+      c.relative_motion_cutoff_hz > 0.0 ? lowPassGain(dt, c.relative_motion_cutoff_hz) : 0.0;
+  step_.accel_input_gain =
+      c.accel_input_cutoff_hz > 0.0 ? lowPassGain(dt, c.accel_input_cutoff_hz) : 0.0;
   if (c.use_imu) {
-    Eigen::Vector3d r = in.W_r_IM;
-    if (!r.allFinite()) r = -(W_R_I * model_->I_R_M()) * c.M_p_I;
-    if (c.lever_arm_terms) lever_acc = omega_dot_W_.cross(r) + omega_W.cross(omega_W.cross(r));
-    // the CoM's motion relative to the IMU from the kinematics (2ω×ṙ_B + r̈_B in W): the lever
-    // arm's rate minus its rigid part, low-passed (encoder quantization makes the raw rate
-    // impulsive), differentiated by the filter's input
-    if (c.relative_motion_cutoff_hz > 0.0 && in.W_r_IM.allFinite()) {
-      if (last_r_.allFinite()) {
-        const Eigen::Vector3d v_rel = (in.W_r_IM - last_r_) * rate - omega_W.cross(in.W_r_IM);
-        const Eigen::Vector3d before = relative_velocity_.out;
-        lever_acc += (relative_velocity_.step(v_rel, step_.relative_motion_gain) - before) * rate;
-      }
-      last_r_ = in.W_r_IM;
-    }
-    // a = W_R_I f + g + ω̇×r + ω×(ω×r); the bias term −b is in F
-    a_in = W_R_I * f + Eigen::Vector3d(0.0, 0.0, -c.gravity) + lever_acc;
-    if (c.accel_input_cutoff_hz > 0.0) {
-      if (!accel_input_started_) {
-        accel_input_.reset(a_in);
-        accel_input_started_ = true;
-      }
-      a_in = accel_input_.step(a_in, step_.accel_input_gain);
-    }
-  }
-  if (c.lock_step_translation) {
-    predictLockStep(a_in);
+    const double q_a = c.accel_noise_density * c.accel_noise_density +
+                       c.unmodeled_accel_density * c.unmodeled_accel_density;
+    const double q_b = c.accel_bias_random_walk * c.accel_bias_random_walk;
+    discretizeComAxis(dt, q_a, q_b, process_);
   } else {
-    for (int i = 0; i < 3; ++i) {
-      axes_[i].predict(process_.F, process_.B, AxisKf::Input(a_in(i)), process_.Q);
+    // kinematics only: constant velocity driven by white acceleration, bias decoupled
+    const double q_a = c.kinematics_only_accel_density * c.kinematics_only_accel_density;
+    discretizeComAxis(dt, q_a, 0.0, process_);
+    process_.F.col(2).head<2>().setZero();
+  }
+}
+
+Eigen::Vector3d ComEstimator::inputAcceleration(const ComInput& in, const Eigen::Vector3d& f,
+                                                const Eigen::Vector3d& gyro,
+                                                Eigen::Vector3d& lever_acc) noexcept {
+  const ComEstimatorConfig& c = model_->config();
+  const double rate = step_.rate;  // 1/dt: the rates below are differences times it
+  // angular velocity in W and its low-passed derivative (for ω̇ × r)
+  const Eigen::Matrix3d W_R_I = orientation_.orientation().toRotationMatrix();
+  const Eigen::Vector3d omega_W = W_R_I * (gyro - orientation_.gyroBias());
+  omega_dot_W_ += step_.angular_accel_gain * ((omega_W - last_omega_W_) * rate - omega_dot_W_);
+  last_omega_W_ = omega_W;
+  lever_acc.setZero();
+  if (!c.use_imu) return Eigen::Vector3d::Zero();
+  Eigen::Vector3d r = in.W_r_IM;
+  if (!r.allFinite()) r = -(W_R_I * model_->I_R_M()) * c.M_p_I;
+  if (c.lever_arm_terms) lever_acc = omega_dot_W_.cross(r) + omega_W.cross(omega_W.cross(r));
+  // the CoM's motion relative to the IMU from the kinematics (2ω×ṙ_B + r̈_B in W): the lever
+  // arm's rate minus its rigid part, low-passed (encoder quantization makes the raw rate
+  // impulsive), differentiated by the filter's input
+  if (c.relative_motion_cutoff_hz > 0.0 && in.W_r_IM.allFinite()) {
+    if (last_r_.allFinite()) {
+      const Eigen::Vector3d v_rel = (in.W_r_IM - last_r_) * rate - omega_W.cross(in.W_r_IM);
+      const Eigen::Vector3d before = relative_velocity_.out;
+      lever_acc += (relative_velocity_.step(v_rel, step_.relative_motion_gain) - before) * rate;
     }
+    last_r_ = in.W_r_IM;
   }
-
-  // correction with the kinematic CoM position and velocity (2.3-2.8), each group gated on the
-  // normalized innovation squared summed over the three axes
-  const bool given_cov = allFinite(in.kinematic_covariance);
-  bool gated = false;
-  if (!(c.lock_step_translation && !pos_bad && !vel_bad && correctLockStep(in, given_cov, st))) {
-    gated = correctPerAxis(in, mask, given_cov, st);
+  // a = W_R_I f + g + ω̇×r + ω×(ω×r); the bias term −b is in F; then the input low-pass
+  Eigen::Vector3d a_in = W_R_I * f + Eigen::Vector3d(0.0, 0.0, -c.gravity) + lever_acc;
+  if (c.accel_input_cutoff_hz > 0.0) {
+    if (!accel_input_started_) {
+      accel_input_.reset(a_in);
+      accel_input_started_ = true;
+    }
+    a_in = accel_input_.step(a_in, step_.accel_input_gain);
   }
+  return a_in;
+}
 
-  // never let a non-finite value into the state
-  bool finite_state = allFinite(orientation_.orientation().coeffs());
+void ComEstimator::recover(const Snapshot& saved, bool gated, const ComInput& in,
+                           UpdateStatus& st) noexcept {
+  const ComEstimatorConfig& c = model_->config();
+  // never let a non-finite value into the state: every piece of it back as it was
+  bool finite_state = orientation_.orientation().coeffs().allFinite() && omega_dot_W_.allFinite() &&
+                      accel_input_.out.allFinite() && relative_velocity_.out.allFinite();
   for (const AxisKf& a : axes_) {
-    finite_state = finite_state && allFinite(a.state()) && allFinite(a.covariance());
+    finite_state = finite_state && a.state().allFinite() && a.covariance().allFinite();
   }
   if (!finite_state) {
-    for (int i = 0; i < 3; ++i) axes_[i].reset(x_saved[i], P_saved[i]);
-    orientation_.restore(orientation_saved);
+    for (int i = 0; i < 3; ++i) axes_[i].reset(saved.x[i], saved.P[i]);
+    orientation_.restore(saved.orientation);
+    last_omega_W_ = saved.last_omega_W;
+    omega_dot_W_ = saved.omega_dot_W;
+    last_r_ = saved.last_r;
+    last_f_ = saved.last_f;
+    last_gyro_ = saved.last_gyro;
+    relative_velocity_ = saved.relative_velocity;
+    accel_input_ = saved.accel_input;
+    accel_input_started_ = saved.accel_input_started;
     st.set(UpdateFlag::kNumericalFailure);
   }
-
   // repeated rejections: re-initialize the position from the kinematics, its variance from the
   // measurement noise (bias, velocity and the velocity's variance kept: one finite-difference
   // velocity sample is far noisier than the IMU-propagated velocity; resetting to it threw the
@@ -466,153 +499,6 @@ UpdateStatus ComEstimator::update(const ComInput& in) noexcept {
     st.set(UpdateFlag::kReset);
     rejections_ = 0;
   }
-
-  computeOutputs(f, gyro, lever_acc, st);
-  const Eigen::Vector3d velocity = out_.twist.head<3>();
-  if (!c.use_imu) {
-    // kinematics only: acceleration from the filtered velocity
-    out_.acceleration = (velocity - last_velocity_) * step_.rate;
-    out_.dcm_velocity = velocity + out_.dcm_time_constant * out_.acceleration;
-  }
-  last_velocity_ = velocity;
-  out_.stamp = in.stamp;
-  return st;
-}
-
-// The three axes in one pass: the per-axis filter's formulas with F and H multiplied out, in
-// scalars (F = [1 f01 f02; 0 1 f12; 0 0 1] from discretizeComAxis, H = [I 0], P symmetric: six
-// entries). The axes are independent, so the CPU overlaps them.
-namespace {
-
-struct AxisState {
-  double x0, x1, x2;                    // c, ċ, b
-  double p00, p01, p02, p11, p12, p22;  // P (symmetric)
-};
-
-AxisState load(const ComEstimator::AxisKf& kf) noexcept {
-  const auto& x = kf.state();
-  const auto& P = kf.covariance();
-  return {x(0), x(1), x(2), P(0, 0), P(0, 1), P(0, 2), P(1, 1), P(1, 2), P(2, 2)};
-}
-
-void store(const AxisState& a, ComEstimator::AxisKf& kf) noexcept {
-  auto& x = kf.mutableState();
-  x << a.x0, a.x1, a.x2;
-  auto& P = kf.mutableCovariance();
-  P << a.p00, a.p01, a.p02,  //
-      a.p01, a.p11, a.p12,   //
-      a.p02, a.p12, a.p22;
-}
-
-}  // namespace
-
-void ComEstimator::predictLockStep(const Eigen::Vector3d& a_in) noexcept {
-  const auto& F = process_.F;
-  const auto& B = process_.B;
-  const auto& Q = process_.Q;
-  const double f01 = F(0, 1), f02 = F(0, 2), f12 = F(1, 2);
-  for (int i = 0; i < 3; ++i) {
-    AxisState a = load(axes_[i]);
-    const double u = a_in(i);
-    // x̂ ← F x̂ + B u
-    a.x0 += f01 * a.x1 + f02 * a.x2 + B(0) * u;
-    a.x1 += f12 * a.x2 + B(1) * u;
-    // P ← F P Fᵀ + Q: the rows of F P, then their products with the rows of F
-    const double r00 = a.p00 + f01 * a.p01 + f02 * a.p02;
-    const double r01 = a.p01 + f01 * a.p11 + f02 * a.p12;
-    const double r02 = a.p02 + f01 * a.p12 + f02 * a.p22;
-    const double r11 = a.p11 + f12 * a.p12;
-    const double r12 = a.p12 + f12 * a.p22;
-    a.p00 = r00 + f01 * r01 + f02 * r02 + Q(0, 0);
-    a.p01 = r01 + f12 * r02 + Q(0, 1);
-    a.p02 = r02 + Q(0, 2);
-    a.p11 = r11 + f12 * r12 + Q(1, 1);
-    a.p12 = r12 + Q(1, 2);
-    a.p22 += Q(2, 2);
-    store(a, axes_[i]);
-  }
-}
-
-bool ComEstimator::correctLockStep(const ComInput& in, bool given_cov, UpdateStatus& st) noexcept {
-  const ComEstimatorConfig& c = model_->config();
-  std::array<AxisState, 3> a;
-  // R per axis (position, cross, velocity), the innovation (2.3) and the groups' NIS
-  std::array<double, 3> r00, r01, r11, y0, y1;
-  double nis_pos = 0.0, nis_vel = 0.0;
-  for (int i = 0; i < 3; ++i) {
-    a[i] = load(axes_[i]);
-    const Eigen::Matrix2d R = kinematicAxisCovariance(in, given_cov, i, c);
-    r00[i] = R(0, 0);
-    r01[i] = 0.5 * (R(0, 1) + R(1, 0));
-    r11[i] = R(1, 1);
-    y0[i] = in.W_T_M(i, 3) - a[i].x0;
-    y1[i] = in.W_v_M(i) - a[i].x1;
-    nis_pos += y0[i] * y0[i] / (a[i].p00 + r00[i]);
-    nis_vel += y1[i] * y1[i] / (a[i].p11 + r11[i]);
-  }
-  const GroupGate pos = gateGroup(nis_pos, 3, model_->gateThreshold(), c.gate_downweight_factor);
-  const GroupGate vel = gateGroup(nis_vel, 3, model_->gateThreshold(), c.gate_downweight_factor);
-  // a rejected group or a non-finite NIS: the per-axis path (nothing changed here yet)
-  if (pos.rejected || vel.rejected || !std::isfinite(nis_pos) || !std::isfinite(nis_vel)) {
-    return false;
-  }
-  const bool pos_soft = pos.downweighted;
-  const bool vel_soft = vel.downweighted;
-  // S' = s S per group: R' = s R + (s − 1) P (diagonal), the correlation kept
-  const double sp = pos.scale;
-  const double sv = vel.scale;
-  const double sc = std::sqrt(sp * sv);
-  // S = P(0:2, 0:2) + R (2.4) = L D Lᵀ per axis; positive definite iff both pivots are
-  std::array<double, 3> l, inv_d0, inv_d1;
-  for (int i = 0; i < 3; ++i) {
-    if (pos_soft) r00[i] = sp * r00[i] + (sp - 1.0) * a[i].p00;
-    if (vel_soft) r11[i] = sv * r11[i] + (sv - 1.0) * a[i].p11;
-    r01[i] *= sc;
-    const double s00 = a[i].p00 + r00[i], s01 = a[i].p01 + r01[i], s11 = a[i].p11 + r11[i];
-    l[i] = s01 / s00;
-    const double d1 = s11 - l[i] * s01;
-    if (!(s00 > 0.0 && d1 > 0.0 && std::isfinite(s00) && std::isfinite(d1))) return false;
-    inv_d0[i] = 1.0 / s00;
-    inv_d1[i] = 1.0 / d1;
-  }
-  // every S is positive definite: from here on the state changes
-  if (pos_soft) st.set(UpdateFlag::kPositionDownweighted);
-  if (vel_soft) st.set(UpdateFlag::kVelocityDownweighted);
-  for (int i = 0; i < 3; ++i) {
-    AxisState& x = a[i];
-    const double R00 = r00[i], R01 = r01[i], R11 = r11[i];
-    const double L = l[i], D0 = inv_d0[i], D1 = inv_d1[i];
-    // gain (2.5): row j of K solves S k = (P_j0, P_j1) by the LDLT
-    const double k01 = (x.p01 - L * x.p00) * D1, k00 = x.p00 * D0 - L * k01;
-    const double k11 = (x.p11 - L * x.p01) * D1, k10 = x.p01 * D0 - L * k11;
-    const double k21 = (x.p12 - L * x.p02) * D1, k20 = x.p02 * D0 - L * k21;
-    // state (2.6)
-    x.x0 += k00 * y0[i] + k01 * y1[i];
-    x.x1 += k10 * y0[i] + k11 * y1[i];
-    x.x2 += k20 * y0[i] + k21 * y1[i];
-    // Joseph form (2.7) with H = [I 0]: A P = P − K (H P), then A P + (K R − (A P)(:, 0:2)) Kᵀ
-    const double ap00 = x.p00 - k00 * x.p00 - k01 * x.p01;
-    const double ap01 = x.p01 - k00 * x.p01 - k01 * x.p11;
-    const double ap02 = x.p02 - k00 * x.p02 - k01 * x.p12;
-    const double ap10 = x.p01 - k10 * x.p00 - k11 * x.p01;
-    const double ap11 = x.p11 - k10 * x.p01 - k11 * x.p11;
-    const double ap12 = x.p12 - k10 * x.p02 - k11 * x.p12;
-    const double ap20 = x.p02 - k20 * x.p00 - k21 * x.p01;
-    const double ap21 = x.p12 - k20 * x.p01 - k21 * x.p11;
-    const double ap22 = x.p22 - k20 * x.p02 - k21 * x.p12;
-    const double g00 = k00 * R00 + k01 * R01 - ap00, g01 = k00 * R01 + k01 * R11 - ap01;
-    const double g10 = k10 * R00 + k11 * R01 - ap10, g11 = k10 * R01 + k11 * R11 - ap11;
-    const double g20 = k20 * R00 + k21 * R01 - ap20, g21 = k20 * R01 + k21 * R11 - ap21;
-    // P(j, m) = AP(j, m) + G(j, :) K(m, :)ᵀ, symmetrized
-    x.p00 = ap00 + g00 * k00 + g01 * k01;
-    x.p11 = ap11 + g10 * k10 + g11 * k11;
-    x.p22 = ap22 + g20 * k20 + g21 * k21;
-    x.p01 = 0.5 * ((ap01 + g00 * k10 + g01 * k11) + (ap10 + g10 * k00 + g11 * k01));
-    x.p02 = 0.5 * ((ap02 + g00 * k20 + g01 * k21) + (ap20 + g20 * k00 + g21 * k01));
-    x.p12 = 0.5 * ((ap12 + g10 * k20 + g11 * k21) + (ap21 + g20 * k10 + g21 * k11));
-    store(x, axes_[i]);
-  }
-  return true;
 }
 
 bool ComEstimator::correctPerAxis(const ComInput& in, const std::array<AxisKf::Mask, 3>& mask,

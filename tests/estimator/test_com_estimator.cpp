@@ -195,62 +195,6 @@ TEST(ComEstimatorAccuracy, AccelerometerBiasIsEstimated) {
       << est.estimate().accel_bias.transpose();
 }
 
-// The lock-step translation filter (the default) against the per-axis KalmanFilter path on a
-// synthetic push with outliers that trip the soft and the hard gate, NaN components and, for the
-// second half, a correlated kinematic covariance: the same flags every tick and the same
-// estimates to rounding (measured 5e-15 relative; 1e-12: both are a few dozen operations per
-// tick on well-conditioned 3×3 matrices, and the filter forgets its rounding)
-TEST(ComEstimatorLockStep, EqualsThePerAxisFilter) {
-  ow::synthetic::LipmScenario s;
-  s.seed = 4;
-  const auto run = ow::synthetic::simulate(s);
-  ComEstimatorConfig per_axis_config = configFor(s);
-  per_axis_config.lock_step_translation = false;
-  const ComEstimatorModel lock_model(configFor(s)), axis_model(per_axis_config);
-  ComEstimator lock(lock_model), axis(axis_model);
-  int soft = 0, hard = 0, masked = 0;
-  double worst = 0.0;
-  for (std::size_t k = 0; k < run.size(); ++k) {
-    ComInput in = run[k].input;
-    if (k % 400 == 200) in.W_T_M(0, 3) += 0.004;  // a few σ: down-weighted
-    if (k % 400 == 300) in.W_v_M(1) += 2.0;       // far beyond the gate: rejected
-    if (k % 500 == 450) in.W_T_M(2, 3) = kNaN;    // one component missing
-    if (k >= run.size() / 2) {
-      Eigen::Matrix<double, 6, 6> cov = Eigen::Matrix<double, 6, 6>::Zero();
-      for (int i = 0; i < 3; ++i) {
-        cov(i, i) = 4e-8;
-        cov(3 + i, 3 + i) = 2e-4;
-        cov(i, 3 + i) = cov(3 + i, i) = 1e-6;
-      }
-      in.kinematic_covariance = cov;
-    }
-    const UpdateStatus a = lock.update(in);
-    const UpdateStatus b = axis.update(in);
-    ASSERT_EQ(a.bits(), b.bits()) << k;
-    soft += a.has(UpdateFlag::kPositionDownweighted) ? 1 : 0;
-    hard += a.has(UpdateFlag::kVelocityGated) ? 1 : 0;
-    masked += a.has(UpdateFlag::kPositionNonFinite) ? 1 : 0;
-    const ow::ComEstimate& x = lock.estimate();
-    const ow::ComEstimate& y = axis.estimate();
-    worst = std::max(worst, (x.dcm - y.dcm).norm() / (1.0 + y.dcm.norm()));
-    ASSERT_LT((x.dcm - y.dcm).norm(), 1e-12 * (1.0 + y.dcm.norm())) << k;
-    ASSERT_LT((x.twist - y.twist).norm(), 1e-12 * (1.0 + y.twist.norm())) << k;
-    for (int i = 0; i < 3; ++i) {
-      ASSERT_LT((lock.axisCovariance(i) - axis.axisCovariance(i)).norm(),
-                1e-12 * axis.axisCovariance(i).norm())
-          << k << " axis " << i;
-    }
-  }
-  std::printf(
-      "lock-step vs per-axis: %d down-weighted, %d gated, %d masked ticks; worst DCM "
-      "difference %.1e (relative)\n",
-      soft, hard, masked, worst);
-  // the run went through every path
-  EXPECT_GT(soft, 0);
-  EXPECT_GT(hard, 0);
-  EXPECT_GT(masked, 0);
-}
-
 // --- bad inputs (DESIGN.md table) ----------------------------------------------------------------
 
 TEST_F(WarmEstimator, NanPositionComponentIsLeftOutOthersUsed) {

@@ -123,24 +123,42 @@ class ComEstimator {
   const ComEstimatorModel& model() const noexcept { return *model_; }
 
  private:
-  bool initialize(const ComInput& in, const Eigen::Quaterniond* q_imu,
-                  const Eigen::Quaterniond* q_kin, UpdateStatus& st) noexcept;
+  // what screen() found usable in one tick's input
+  struct Screened {
+    bool accel_ok = false;
+    bool gyro_ok = false;
+    bool has_q_imu = false;  // the IMU attitude (normalized), as W_q_I
+    bool has_q_kin = false;  // the kinematic rotation, as W_q_I through the mounting
+    Eigen::Quaterniond q_imu = Eigen::Quaterniond::Identity();
+    Eigen::Quaterniond q_kin = Eigen::Quaterniond::Identity();
+    std::array<AxisKf::Mask, 3> mask{};  // finite kinematic components per axis
+    bool position_ok = false;            // every position component finite
+    bool velocity_ok = false;            // every velocity component finite
+  };
+  // everything a failed tick puts back: the filters, the rates and the low-passes' memories
+  struct Snapshot;
+
+  // stages of update()
+  Screened screen(const ComInput& in, UpdateStatus& st) const noexcept;
+  Eigen::Vector3d propagateOrientation(const ComInput& in, const Screened& sc, double dt,
+                                       UpdateStatus& st) noexcept;
+  void updateStepConstants(double dt) noexcept;
+  Eigen::Vector3d inputAcceleration(const ComInput& in, const Eigen::Vector3d& f,
+                                    const Eigen::Vector3d& gyro,
+                                    Eigen::Vector3d& lever_acc) noexcept;
+  // correction with the kinematic CoM position and velocity (2.3-2.8), axis by axis, the masked
+  // components left out; returns whether a group was gated
+  bool correctPerAxis(const ComInput& in, const std::array<AxisKf::Mask, 3>& mask, bool given_cov,
+                      UpdateStatus& st) noexcept;
+  void recover(const Snapshot& saved, bool gated, const ComInput& in, UpdateStatus& st) noexcept;
+
+  bool initialize(const ComInput& in, const Screened& sc, UpdateStatus& st) noexcept;
   // position from the kinematics; velocity (and its variance) kept from the current state if
   // W_velocity is given, else from the kinematics
   void resetTranslation(const ComInput& in, const Eigen::Vector3d& W_bias,
                         const Eigen::Vector3d* W_velocity = nullptr) noexcept;
   void computeOutputs(const Eigen::Vector3d& I_f, const Eigen::Vector3d& I_omega,
                       const Eigen::Vector3d& lever_acc, UpdateStatus& st) noexcept;
-  // correction with the kinematic CoM position and velocity (2.3-2.8), axis by axis, the masked
-  // components left out; returns whether a group was gated
-  bool correctPerAxis(const ComInput& in, const std::array<AxisKf::Mask, 3>& mask, bool given_cov,
-                      UpdateStatus& st) noexcept;
-  // the three axes' prediction (2.1, 2.2) in lock-step; F, B, Q are process_'s
-  void predictLockStep(const Eigen::Vector3d& a_in) noexcept;
-  // innovation, group gates and Joseph-form correction of the three axes in lock-step, every
-  // component present (H = [I 0]); false (nothing changed) when a group is gated or an S is
-  // not positive definite, for the per-axis path to handle
-  bool correctLockStep(const ComInput& in, bool given_cov, UpdateStatus& st) noexcept;
 
   const ComEstimatorModel* model_;
   std::array<AxisKf, 3> axes_;

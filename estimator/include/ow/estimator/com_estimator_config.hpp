@@ -63,11 +63,6 @@ struct ComEstimatorConfig {
   Eigen::Vector3d M_p_I = Eigen::Vector3d::Zero();
   /// add the rigid-body lever-arm terms ω̇×r + ω×(ω×r) to the IMU acceleration
   bool lever_arm_terms = true;
-  /// run the three axes' translation filters in lock-step, the structure of F and H multiplied
-  /// out in scalar formulas (a quarter of the general filter's operations), whenever every
-  /// kinematic component is present and no group is gated; false: the per-axis KalmanFilter for
-  /// every tick (the reference the lock-step path is tested against)
-  bool lock_step_translation = true;
   /// cut-off (Hz) of the two-pole low-pass on the CoM's motion relative to the IMU (the
   /// non-rigid part of the differentiated lever arm, ṙ − ω×r, when the input carries W_r_IM);
   /// its derivative is added to the IMU acceleration. 0 = not modelled (process noise only)
