@@ -197,20 +197,8 @@ void LegOdometry::propagateCovariance(const Eigen::Matrix3d& R,
       J_rel_.col(f.chain[k].q_index) -= w[i] * f.B_J_v[k];
     }
   }
-  // J Jᵀ (3×3, symmetric): its six distinct entries summed over the joints
-  double m00 = 0.0, m01 = 0.0, m02 = 0.0, m11 = 0.0, m12 = 0.0, m22 = 0.0;
-  for (Eigen::Index k = 0; k < J_rel_.cols(); ++k) {
-    const double a = J_rel_(0, k), b = J_rel_(1, k), c = J_rel_(2, k);
-    m00 += a * a;
-    m01 += a * b;
-    m02 += a * c;
-    m11 += b * b;
-    m12 += b * c;
-    m22 += c * c;
-  }
-  Eigen::Matrix3d M;
-  M << m00, m01, m02, m01, m11, m12, m02, m12, m22;
-  const Eigen::Matrix3d JJt = R * M * R.transpose();
+  // J Jᵀ (3×3; a coefficient-wise product: no temporary, no allocation)
+  const Eigen::Matrix3d JJt = R * J_rel_.lazyProduct(J_rel_.transpose()) * R.transpose();
   out_.covariance.setZero();
   out_.covariance.topLeftCorner<3, 3>() = config_.joint_angle_variance * JJt;
   out_.covariance.bottomRightCorner<3, 3>() = config_.joint_velocity_variance * JJt;
