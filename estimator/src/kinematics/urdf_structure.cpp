@@ -107,11 +107,13 @@ XmlJoint readJoint(const TiXmlElement* element, const std::string& file) {
   return joint;
 }
 
-}  // namespace
+/// name → index in XmlTree::links (or joints)
+using NameIndex = std::map<std::string, int>;
 
-XmlTree parseUrdfStructure(const std::string& xml, const std::string& file) {
-  // xml syntax
-  TiXmlDocument doc;
+/// Parses `xml` into `doc` and returns its root element, <robot>; throws on a syntax error or
+/// another root.
+const TiXmlElement* parseRobotElement(TiXmlDocument& doc, const std::string& xml,
+                                      const std::string& file) {
   doc.Parse(xml.c_str(), nullptr, TIXML_ENCODING_UTF8);
   if (doc.Error()) {
     throw ModelLoadError(file, doc.ErrorRow(), std::string("XML syntax error: ") + doc.ErrorDesc());
@@ -123,56 +125,57 @@ XmlTree parseUrdfStructure(const std::string& xml, const std::string& file) {
         std::string("expected the root element <robot>, found ") +
             (robot != nullptr ? "<" + std::string(robot->Value()) + ">" : "nothing"));
   }
+  return robot;
+}
 
-  // links and joints, names unique
-  XmlTree tree;
-  tree.robot_name = robot->Attribute("name") != nullptr ? robot->Attribute("name") : "";
-  std::map<std::string, int> link_index;
-  std::map<std::string, int> joint_index;
-  for (const TiXmlElement* e = robot->FirstChildElement("link"); e != nullptr;
-       e = e->NextSiblingElement("link")) {
-    XmlLink link = readLink(e, file);
-    if (auto it = link_index.find(link.name); it != link_index.end()) {
-      throw ModelLoadError(file, link.line,
-                           "link '" + link.name + "' is defined twice (first at line " +
-                               std::to_string(tree.links[it->second].line) + ")");
+/// Reads the <`tag`> children of <robot> with `read` into `items`, their names unique; returns
+/// their index by name.
+template <typename Item, typename Read>
+NameIndex readUnique(const TiXmlElement* robot, const char* tag, const std::string& file, Read read,
+                     std::vector<Item>& items) {
+  NameIndex index;
+  for (const TiXmlElement* e = robot->FirstChildElement(tag); e != nullptr;
+       e = e->NextSiblingElement(tag)) {
+    Item item = read(e, file);
+    if (auto it = index.find(item.name); it != index.end()) {
+      throw ModelLoadError(file, item.line,
+                           std::string(tag) + " '" + item.name +
+                               "' is defined twice (first at line " +
+                               std::to_string(items[it->second].line) + ")");
     }
-    link_index[link.name] = static_cast<int>(tree.links.size());
-    tree.links.push_back(std::move(link));
+    index[item.name] = static_cast<int>(items.size());
+    items.push_back(std::move(item));
   }
-  if (tree.links.empty()) throw ModelLoadError(file, robot->Row(), "<robot> has no <link>");
-  for (const TiXmlElement* e = robot->FirstChildElement("joint"); e != nullptr;
-       e = e->NextSiblingElement("joint")) {
-    XmlJoint joint = readJoint(e, file);
-    if (auto it = joint_index.find(joint.name); it != joint_index.end()) {
+  return index;
+}
+
+/// Checks that the parent and child links of `joint` are defined and not the same link.
+void checkJointEnds(const XmlJoint& joint, const NameIndex& link_index, const std::string& file) {
+  for (const std::string* end : {&joint.parent, &joint.child}) {
+    if (link_index.count(*end) == 0) {
       throw ModelLoadError(file, joint.line,
-                           "joint '" + joint.name + "' is defined twice (first at line " +
-                               std::to_string(tree.joints[it->second].line) + ")");
+                           "joint '" + joint.name + "' names " +
+                               (end == &joint.parent ? "parent" : "child") + " link '" + *end +
+                               "', which is not defined");
     }
-    joint_index[joint.name] = static_cast<int>(tree.joints.size());
-    tree.joints.push_back(std::move(joint));
   }
+  if (joint.parent == joint.child) {
+    throw ModelLoadError(
+        file, joint.line,
+        "joint '" + joint.name + "' connects link '" + joint.parent + "' to itself (a loop)");
+  }
+}
 
-  // parents and children exist; each link has at most one parent joint
-  const int nlinks = static_cast<int>(tree.links.size());
-  tree.parent_joint.assign(nlinks, -1);
-  std::vector<std::vector<int>> child_joints(nlinks);
+/// Connects the links through the joints (ends defined, at most one parent joint per link):
+/// sets tree.parent_joint and returns each link's child joints in file order.
+std::vector<std::vector<int>> connectLinks(XmlTree& tree, const NameIndex& link_index,
+                                           const std::string& file) {
+  tree.parent_joint.assign(tree.links.size(), -1);
+  std::vector<std::vector<int>> child_joints(tree.links.size());
   for (int j = 0; j < static_cast<int>(tree.joints.size()); ++j) {
     const XmlJoint& joint = tree.joints[j];
-    for (const std::string* end : {&joint.parent, &joint.child}) {
-      if (link_index.count(*end) == 0) {
-        throw ModelLoadError(file, joint.line,
-                             "joint '" + joint.name + "' names " +
-                                 (end == &joint.parent ? "parent" : "child") + " link '" + *end +
-                                 "', which is not defined");
-      }
-    }
-    if (joint.parent == joint.child) {
-      throw ModelLoadError(
-          file, joint.line,
-          "joint '" + joint.name + "' connects link '" + joint.parent + "' to itself (a loop)");
-    }
-    const int child = link_index[joint.child];
+    checkJointEnds(joint, link_index, file);
+    const int child = link_index.at(joint.child);
     if (tree.parent_joint[child] >= 0) {
       const XmlJoint& first = tree.joints[tree.parent_joint[child]];
       throw ModelLoadError(file, joint.line,
@@ -181,12 +184,16 @@ XmlTree parseUrdfStructure(const std::string& xml, const std::string& file) {
                                "': a URDF must be a tree");
     }
     tree.parent_joint[child] = j;
-    child_joints[link_index[joint.parent]].push_back(j);
+    child_joints[link_index.at(joint.parent)].push_back(j);
   }
+  return child_joints;
+}
 
-  // exactly one root
+/// The one link without a parent joint; throws if there are several (not one connected tree)
+/// or none (the joints form a loop).
+int findRoot(const XmlTree& tree, const std::string& file) {
   std::vector<int> roots;
-  for (int k = 0; k < nlinks; ++k) {
+  for (int k = 0; k < static_cast<int>(tree.links.size()); ++k) {
     if (tree.parent_joint[k] < 0) roots.push_back(k);
   }
   if (roots.size() > 1) {
@@ -200,20 +207,38 @@ XmlTree parseUrdfStructure(const std::string& xml, const std::string& file) {
     throw ModelLoadError(file, tree.joints.front().line,
                          "no root link: every link has a parent joint, so the joints form a loop");
   }
-  tree.root = roots.front();
+  return roots.front();
+}
 
-  // depth-first order from the root; whatever is not reached hangs in a loop
+/// The links reached depth-first from the root, children in file order; marks them in `reached`.
+std::vector<int> depthFirstOrder(const XmlTree& tree,
+                                 const std::vector<std::vector<int>>& child_joints,
+                                 const NameIndex& link_index, std::vector<bool>& reached) {
+  std::vector<int> order;
   std::vector<int> stack{tree.root};
-  std::vector<bool> reached(nlinks, false);
+  reached.assign(tree.links.size(), false);
   while (!stack.empty()) {
     const int k = stack.back();
     stack.pop_back();
     reached[k] = true;
-    tree.order.push_back(k);
+    order.push_back(k);
     for (auto it = child_joints[k].rbegin(); it != child_joints[k].rend(); ++it) {
-      stack.push_back(link_index[tree.joints[*it].child]);
+      stack.push_back(link_index.at(tree.joints[*it].child));
     }
   }
+  return order;
+}
+
+/// The parent link of link `k` (which has a parent joint).
+int parentLink(const XmlTree& tree, const NameIndex& link_index, int k) {
+  return link_index.at(tree.joints[tree.parent_joint[k]].parent);
+}
+
+/// Throws naming the loop of the first link not reached from the root, if there is one: the
+/// parents of such a link, walked up, repeat a link.
+void rejectLoops(const XmlTree& tree, const std::vector<bool>& reached, const NameIndex& link_index,
+                 const std::string& file) {
+  const int nlinks = static_cast<int>(tree.links.size());
   for (int k = 0; k < nlinks; ++k) {
     if (reached[k]) continue;
     // walk up the parents until a link repeats: that is the loop
@@ -221,12 +246,12 @@ XmlTree parseUrdfStructure(const std::string& xml, const std::string& file) {
     int cur = k;
     while (!on_path[cur]) {
       on_path[cur] = true;
-      cur = link_index[tree.joints[tree.parent_joint[cur]].parent];
+      cur = parentLink(tree, link_index, cur);
     }
     std::string cycle = tree.links[cur].name;
     int walk = cur;
     do {
-      walk = link_index[tree.joints[tree.parent_joint[walk]].parent];
+      walk = parentLink(tree, link_index, walk);
       cycle += " <- " + tree.links[walk].name;
     } while (walk != cur);
     const XmlJoint& joint = tree.joints[tree.parent_joint[cur]];
@@ -234,6 +259,28 @@ XmlTree parseUrdfStructure(const std::string& xml, const std::string& file) {
                          "joints form a loop (" + cycle + "), through joint '" + joint.name +
                              "': a URDF must be a tree");
   }
+}
+
+}  // namespace
+
+XmlTree parseUrdfStructure(const std::string& xml, const std::string& file) {
+  // xml syntax, root element <robot>
+  TiXmlDocument doc;
+  const TiXmlElement* robot = parseRobotElement(doc, xml, file);
+  // links and joints, names unique
+  XmlTree tree;
+  tree.robot_name = robot->Attribute("name") != nullptr ? robot->Attribute("name") : "";
+  const NameIndex link_index = readUnique(robot, "link", file, readLink, tree.links);
+  if (tree.links.empty()) throw ModelLoadError(file, robot->Row(), "<robot> has no <link>");
+  readUnique(robot, "joint", file, readJoint, tree.joints);
+  // parents and children exist; each link has at most one parent joint
+  const std::vector<std::vector<int>> child_joints = connectLinks(tree, link_index, file);
+  // exactly one root
+  tree.root = findRoot(tree, file);
+  // depth-first order from the root; whatever is not reached hangs in a loop
+  std::vector<bool> reached;
+  tree.order = depthFirstOrder(tree, child_joints, link_index, reached);
+  rejectLoops(tree, reached, link_index, file);
   return tree;
 }
 
