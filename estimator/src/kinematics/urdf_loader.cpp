@@ -112,6 +112,93 @@ void addTrapNotes(const kin_detail::XmlTree& tree, RobotModel& model) {
   }
 }
 
+/// The inertial of a link from urdfdom: mass, CoM in the link frame, inertia rotated into the
+/// link frame.
+void readInertial(const urdf::LinkConstSharedPtr& u_link, Link& link) {
+  if (!u_link || !u_link->inertial) return;
+  const urdf::Inertial& in = *u_link->inertial;
+  link.has_inertial = true;
+  link.mass = in.mass;
+  link.L_p_C = toVector(in.origin.position);
+  Eigen::Matrix3d I;
+  I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+  const Eigen::Matrix3d R = toMatrix(in.origin.rotation);
+  link.L_I_C = R * I * R.transpose();
+}
+
+JointType jointType(const std::string& type) {
+  return type == "fixed"        ? JointType::kFixed
+         : type == "revolute"   ? JointType::kRevolute
+         : type == "continuous" ? JointType::kContinuous
+                                : JointType::kPrismatic;
+}
+
+/// The joint from the parent of `link` (its urdfdom values): type, origin, axis (a movable joint
+/// gets the next q index) and limits.
+void readParentJoint(const kin_detail::XmlJoint& xml_joint, const urdf::Joint& u_joint,
+                     const std::string& source_name, RobotModel& model, Link& link) {
+  link.joint_name = xml_joint.name;
+  link.joint_type = jointType(xml_joint.type);
+  link.P_p_J = toVector(u_joint.parent_to_joint_origin_transform.position);
+  link.P_R_J = toMatrix(u_joint.parent_to_joint_origin_transform.rotation);
+  link.has_origin_rotation = !link.P_R_J.isIdentity(0.0);
+  if (link.joint_type != JointType::kFixed) {
+    const Eigen::Vector3d axis = toVector(u_joint.axis);
+    if (!(axis.norm() > 1e-9)) {
+      throw ModelLoadError(source_name, xml_joint.line,
+                           "joint '" + xml_joint.name + "': <axis xyz> must not be zero");
+    }
+    link.J_axis = axis.normalized();
+    link.P_axis = link.P_R_J * link.J_axis;
+    link.q_index = static_cast<int>(model.movable_links.size());
+    model.movable_links.push_back(static_cast<int>(model.links.size()));
+  }
+  if (u_joint.limits) {
+    link.limits.velocity = u_joint.limits->velocity;
+    link.limits.effort = u_joint.limits->effort;
+    if (link.joint_type == JointType::kRevolute || link.joint_type == JointType::kPrismatic) {
+      link.limits.has_position_limits = true;
+      link.limits.lower = u_joint.limits->lower;
+      link.limits.upper = u_joint.limits->upper;
+    }
+  }
+}
+
+/// The links in the tree's depth-first order (parents first), each with its inertial and the
+/// joint from its parent.
+void addLinks(const kin_detail::XmlTree& tree, const urdf::ModelInterface& urdf_model,
+              const std::string& source_name, RobotModel& model) {
+  std::vector<int> new_index(tree.links.size(), -1);
+  std::map<std::string, int> xml_index;
+  for (std::size_t k = 0; k < tree.links.size(); ++k) xml_index[tree.links[k].name] = int(k);
+  for (int k : tree.order) {
+    Link link;
+    link.name = tree.links[k].name;
+    new_index[k] = static_cast<int>(model.links.size());
+    readInertial(urdf_model.getLink(link.name), link);
+    if (const int pj = tree.parent_joint[k]; pj >= 0) {
+      const kin_detail::XmlJoint& xml_joint = tree.joints[pj];
+      link.parent = new_index[xml_index.at(xml_joint.parent)];  // parents come first
+      readParentJoint(xml_joint, *urdf_model.getJoint(xml_joint.name), source_name, model, link);
+    }
+    model.links.push_back(std::move(link));
+  }
+}
+
+/// Subtree and total masses (children come after parents); throws if the total is not positive.
+void sumMasses(const std::string& source_name, RobotModel& model) {
+  for (Link& link : model.links) link.subtree_mass = link.mass;
+  for (int k = model.nlinks() - 1; k > 0; --k) {
+    model.links[model.links[k].parent].subtree_mass += model.links[k].subtree_mass;
+  }
+  model.total_mass = model.links.front().subtree_mass;
+  if (!(model.total_mass > 0.0)) {
+    throw ModelLoadError(source_name, 0,
+                         "total mass is zero: no link has an <inertial> with a positive <mass>, "
+                         "so the CoM is undefined");
+  }
+}
+
 }  // namespace
 
 ModelLoadError::ModelLoadError(std::string file, int line, const std::string& message)
@@ -130,7 +217,6 @@ RobotModel loadUrdfFile(const std::string& path) {
 RobotModel loadUrdfString(const std::string& xml, const std::string& source_name) {
   // structure first: syntax, names, one tree — with line numbers
   const kin_detail::XmlTree tree = kin_detail::parseUrdfStructure(xml, source_name);
-
   // values from urdfdom
   std::string errors;
   const urdf::ModelInterfaceSharedPtr urdf_model = parseWithUrdfdom(xml, errors);
@@ -138,82 +224,14 @@ RobotModel loadUrdfString(const std::string& xml, const std::string& source_name
     throw ModelLoadError(source_name, 0,
                          "urdfdom rejected the file: " + (errors.empty() ? "no reason" : errors));
   }
-
+  // the links, parents first, with their inertials and joints
   RobotModel model;
   model.name = tree.robot_name;
   model.source = source_name;
-  std::vector<int> new_index(tree.links.size(), -1);
-  std::map<std::string, int> xml_index;
-  for (std::size_t k = 0; k < tree.links.size(); ++k) xml_index[tree.links[k].name] = int(k);
-  for (int k : tree.order) {
-    const kin_detail::XmlLink& xml_link = tree.links[k];
-    Link link;
-    link.name = xml_link.name;
-    new_index[k] = static_cast<int>(model.links.size());
-
-    // inertial: mass, CoM in the link frame, inertia rotated into the link frame
-    const urdf::LinkConstSharedPtr u_link = urdf_model->getLink(link.name);
-    if (u_link && u_link->inertial) {
-      const urdf::Inertial& in = *u_link->inertial;
-      link.has_inertial = true;
-      link.mass = in.mass;
-      link.L_p_C = toVector(in.origin.position);
-      Eigen::Matrix3d I;
-      I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
-      const Eigen::Matrix3d R = toMatrix(in.origin.rotation);
-      link.L_I_C = R * I * R.transpose();
-    }
-
-    // the joint from the parent
-    const int pj = tree.parent_joint[k];
-    if (pj >= 0) {
-      const kin_detail::XmlJoint& xml_joint = tree.joints[pj];
-      const urdf::JointConstSharedPtr u_joint = urdf_model->getJoint(xml_joint.name);
-      link.parent = new_index[xml_index.at(xml_joint.parent)];  // parents come first
-      link.joint_name = xml_joint.name;
-      const std::string& type = xml_joint.type;
-      link.joint_type = type == "fixed"        ? JointType::kFixed
-                        : type == "revolute"   ? JointType::kRevolute
-                        : type == "continuous" ? JointType::kContinuous
-                                               : JointType::kPrismatic;
-      link.P_p_J = toVector(u_joint->parent_to_joint_origin_transform.position);
-      link.P_R_J = toMatrix(u_joint->parent_to_joint_origin_transform.rotation);
-      link.has_origin_rotation = !link.P_R_J.isIdentity(0.0);
-      if (link.joint_type != JointType::kFixed) {
-        const Eigen::Vector3d axis = toVector(u_joint->axis);
-        if (!(axis.norm() > 1e-9)) {
-          throw ModelLoadError(source_name, xml_joint.line,
-                               "joint '" + xml_joint.name + "': <axis xyz> must not be zero");
-        }
-        link.J_axis = axis.normalized();
-        link.P_axis = link.P_R_J * link.J_axis;
-        link.q_index = static_cast<int>(model.movable_links.size());
-        model.movable_links.push_back(static_cast<int>(model.links.size()));
-      }
-      if (u_joint->limits) {
-        link.limits.velocity = u_joint->limits->velocity;
-        link.limits.effort = u_joint->limits->effort;
-        if (link.joint_type == JointType::kRevolute || link.joint_type == JointType::kPrismatic) {
-          link.limits.has_position_limits = true;
-          link.limits.lower = u_joint->limits->lower;
-          link.limits.upper = u_joint->limits->upper;
-        }
-      }
-    }
-    model.links.push_back(std::move(link));
-  }
-
-  // subtree and total masses (children come after parents)
-  for (Link& link : model.links) link.subtree_mass = link.mass;
-  for (int k = model.nlinks() - 1; k > 0; --k) {
-    model.links[model.links[k].parent].subtree_mass += model.links[k].subtree_mass;
-  }
-  model.total_mass = model.links.front().subtree_mass;
-  if (!(model.total_mass > 0.0)) {
-    throw ModelLoadError(source_name, 0,
-                         "total mass is zero: no link has an <inertial> with a positive <mass>, "
-                         "so the CoM is undefined");
-  }
+  addLinks(tree, *urdf_model, source_name, model);
+  // subtree and total masses
+  sumMasses(source_name, model);
+  // notes on the URDF traps the file has
   addTrapNotes(tree, model);
   return model;
 }
