@@ -27,6 +27,79 @@ std::string formatNumber(double value) {
   return text;
 }
 
+/// The encoder's ends: the socket pair carrying the frames (ours, ffmpeg's stdin) and ffmpeg's
+/// log.
+struct EncoderFds {
+  int ours = -1;
+  int ffmpeg_stdin = -1;
+  int log = -1;
+};
+
+/// Opens the socket pair and the log. ffmpeg reads raw frames from a socket: send(MSG_NOSIGNAL)
+/// reports a dead reader as EPIPE instead of raising SIGPIPE in the whole process.
+EncoderFds openEncoderFds(const std::filesystem::path& log) {
+  int fds[2];
+  if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, fds) != 0) {
+    throw RenderError(std::string("VideoEncoder: socketpair failed: ") + std::strerror(errno));
+  }
+  const int log_fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (log_fd < 0) {
+    const int err = errno;
+    ::close(fds[0]);
+    ::close(fds[1]);
+    throw RenderError("VideoEncoder: cannot write '" + log.string() + "': " + std::strerror(err));
+  }
+  return {fds[0], fds[1], log_fd};
+}
+
+/// The command: raw rgb24 frames in, H.264 (libx264, yuv420p) MP4 out.
+std::vector<std::string> ffmpegArguments(const std::string& program, int width, int height,
+                                         double fps, const EncoderSettings& settings,
+                                         const std::filesystem::path& partial) {
+  const std::string size = std::to_string(width) + "x" + std::to_string(height);
+  const std::string rate = formatNumber(fps);
+  const std::string crf = std::to_string(settings.crf);
+  return {program,      "-nostdin", "-hide_banner",
+          "-loglevel",  "error",    "-y",
+          "-f",         "rawvideo", "-pix_fmt",
+          "rgb24",      "-s",       size,
+          "-framerate", rate,       "-i",
+          "pipe:0",     "-an",      "-c:v",
+          "libx264",    "-preset",  settings.preset,
+          "-crf",       crf,        "-pix_fmt",
+          "yuv420p",    "-r",       rate,
+          "-f",         "mp4",      partial.string()};
+}
+
+/// Starts ffmpeg with `args`, stdin from fds.ffmpeg_stdin and stdout and stderr into the log,
+/// and closes our copies of those two; on failure closes fds.ours too, removes the log and
+/// throws, naming the program and its Debian package.
+pid_t spawnFfmpeg(std::vector<std::string> args, const EncoderFds& fds,
+                  const std::filesystem::path& log) {
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, fds.ffmpeg_stdin, STDIN_FILENO);
+  posix_spawn_file_actions_adddup2(&actions, fds.log, STDOUT_FILENO);
+  posix_spawn_file_actions_adddup2(&actions, fds.log, STDERR_FILENO);
+  pid_t pid = -1;
+  const int rc = posix_spawnp(&pid, args.front().c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  ::close(fds.ffmpeg_stdin);
+  ::close(fds.log);
+  if (rc != 0) {
+    ::close(fds.ours);
+    std::error_code ec;
+    std::filesystem::remove(log, ec);
+    throw RenderError("video encoding needs ffmpeg (Debian package ffmpeg): cannot run '" +
+                      args.front() + "': " + std::strerror(rc) + " (set " + kFfmpegEnv +
+                      " to its path if it is installed elsewhere)");
+  }
+  return pid;
+}
+
 }  // namespace
 
 std::string ffmpegProgram(const EncoderSettings& settings) {
@@ -38,6 +111,7 @@ std::string ffmpegProgram(const EncoderSettings& settings) {
 VideoEncoder::VideoEncoder(std::filesystem::path output, int width, int height, double fps,
                            const EncoderSettings& settings)
     : output_(std::move(output)) {
+  // the frame format: even positive width and height (yuv420p), positive rate
   if (width <= 0 || height <= 0 || width % 2 != 0 || height % 2 != 0 || !(fps > 0.0)) {
     throw RenderError(
         "VideoEncoder: expected even positive width and height (yuv420p) and "
@@ -49,64 +123,16 @@ VideoEncoder::VideoEncoder(std::filesystem::path output, int width, int height, 
   partial_ += ".partial";
   log_ = output_;
   log_ += ".ffmpeg.log";
-
   // no stale video from an earlier run may survive a failure of this one
   std::error_code ec;
   std::filesystem::remove(output_, ec);
   std::filesystem::remove(partial_, ec);
-
-  // ffmpeg reads raw frames from a socket: send(MSG_NOSIGNAL) reports a dead reader as EPIPE
-  // instead of raising SIGPIPE in the whole process
-  int fds[2];
-  if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, fds) != 0) {
-    throw RenderError(std::string("VideoEncoder: socketpair failed: ") + std::strerror(errno));
-  }
-  const int log_fd = ::open(log_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (log_fd < 0) {
-    const int err = errno;
-    ::close(fds[0]);
-    ::close(fds[1]);
-    throw RenderError("VideoEncoder: cannot write '" + log_.string() + "': " + std::strerror(err));
-  }
-
-  // the command: raw rgb24 frames in, H.264 (libx264, yuv420p) MP4 out
+  // the frames' socket pair and ffmpeg's log
+  const EncoderFds fds = openEncoderFds(log_);
+  // ffmpeg, reading raw frames from the socket and writing the MP4 to the partial file
   const std::string program = ffmpegProgram(settings);
-  const std::string size = std::to_string(width) + "x" + std::to_string(height);
-  const std::string rate = formatNumber(fps);
-  const std::string crf = std::to_string(settings.crf);
-  std::vector<std::string> args = {program,      "-nostdin", "-hide_banner",
-                                   "-loglevel",  "error",    "-y",
-                                   "-f",         "rawvideo", "-pix_fmt",
-                                   "rgb24",      "-s",       size,
-                                   "-framerate", rate,       "-i",
-                                   "pipe:0",     "-an",      "-c:v",
-                                   "libx264",    "-preset",  settings.preset,
-                                   "-crf",       crf,        "-pix_fmt",
-                                   "yuv420p",    "-r",       rate,
-                                   "-f",         "mp4",      partial_.string()};
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, fds[1], STDIN_FILENO);
-  posix_spawn_file_actions_adddup2(&actions, log_fd, STDOUT_FILENO);
-  posix_spawn_file_actions_adddup2(&actions, log_fd, STDERR_FILENO);
-  pid_t pid = -1;
-  const int rc = posix_spawnp(&pid, program.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  ::close(fds[1]);
-  ::close(log_fd);
-  if (rc != 0) {
-    ::close(fds[0]);
-    std::filesystem::remove(log_, ec);
-    throw RenderError("video encoding needs ffmpeg (Debian package ffmpeg): cannot run '" +
-                      program + "': " + std::strerror(rc) + " (set " + kFfmpegEnv +
-                      " to its path if it is installed elsewhere)");
-  }
-  pid_ = pid;
-  socket_ = fds[0];
+  pid_ = spawnFfmpeg(ffmpegArguments(program, width, height, fps, settings, partial_), fds, log_);
+  socket_ = fds.ours;
 }
 
 VideoEncoder::~VideoEncoder() {
