@@ -91,101 +91,142 @@ std::vector<Vec2> convexHull(std::vector<Vec2> p) {
   return h;
 }
 
-}  // namespace
+/// The model at its "stand" keyframe, the pose the joint PD holds and the body that is pushed.
+struct Demo {
+  mjModel* m = nullptr;
+  mjData* d = nullptr;
+  std::vector<double> q_key;  ///< qpos of the "stand" keyframe
+  int torso = 1;
+};
 
-int main(int argc, char** argv) {
-  const Options opt = parse(argc, argv);
+/// Loads the model and puts it in its "stand" keyframe (the first one if none is named so);
+/// false, having said why, if MuJoCo cannot load it.
+bool loadDemo(const Options& opt, Demo& demo) {
   char error[1000] = "";
   mjModel* m = mj_loadXML(opt.model.c_str(), nullptr, error, sizeof(error));
   if (m == nullptr) {
     std::fprintf(stderr, "owcomm-render-demo: %s: %s\n", opt.model.c_str(), error);
-    return 1;
+    return false;
   }
   mjData* d = mj_makeData(m);
   const int key = std::max(mj_name2id(m, mjOBJ_KEY, "stand"), 0);
   mj_resetDataKeyframe(m, d, key);
   mj_forward(m, d);
-  const std::vector<double> q_key(m->key_qpos + key * m->nq, m->key_qpos + (key + 1) * m->nq);
-  const int torso = std::max(mj_name2id(m, mjOBJ_BODY, "torso"), 1);
+  demo.m = m;
+  demo.d = d;
+  demo.q_key.assign(m->key_qpos + key * m->nq, m->key_qpos + (key + 1) * m->nq);
+  demo.torso = std::max(mj_name2id(m, mjOBJ_BODY, "torso"), 1);
+  return true;
+}
 
-  // simulate and record at the physics rate
-  const auto t_start = std::chrono::steady_clock::now();
-  const double g = 9.81;
-  const double z0 = d->subtree_com[2];
-  const double omega = std::sqrt(g / z0);  // LIPM natural frequency at the initial height
-  const double push_start = 1.0;
-  const double push_duration = 0.1;
-  const double sigma = 0.004;  // stand-in estimate error per axis (m)
-  std::mt19937 rng(7);
-  std::normal_distribution<double> noise(0.0, 1.0);
+constexpr double kGravity = 9.81;
+constexpr double kPushStart = 1.0;     // s
+constexpr double kPushDuration = 0.1;  // s
+constexpr double kSigma = 0.004;       // stand-in estimate error per axis (m)
+
+/// What the overlay carries from step to step: the CoM before (for its velocity) and the
+/// stand-in estimate's random walk.
+struct OverlayState {
+  explicit OverlayState(const mjData* d)
+      : omega(std::sqrt(kGravity / d->subtree_com[2])),
+        com_prev{d->subtree_com[0], d->subtree_com[1], d->subtree_com[2]} {}
+
+  double omega;  // LIPM natural frequency at the initial height
+  std::mt19937 rng{7};
+  std::normal_distribution<double> noise{0.0, 1.0};
   Vec2 est_offset{0.0, 0.0};
-  Vec3 com_prev{d->subtree_com[0], d->subtree_com[1], d->subtree_com[2]};
+  Vec3 com_prev;
+};
 
+/// Sets the push (sideways on the torso during the push window) and the joint PD holding the
+/// keyframe (legs stiff, arms soft); true while the push acts.
+bool pushAndHold(const Demo& demo, const Options& opt) {
+  const mjModel* m = demo.m;
+  mjData* d = demo.d;
+  const bool pushing = d->time >= kPushStart && d->time < kPushStart + kPushDuration;
+  mju_zero(d->xfrc_applied, 6 * m->nbody);
+  if (pushing) d->xfrc_applied[6 * demo.torso + 1] = opt.push;
+  for (int a = 0; a < m->nu; ++a) {
+    const int j = m->actuator_trnid[2 * a];
+    const int qa = m->jnt_qposadr[j];
+    const int va = m->jnt_dofadr[j];
+    const bool arm = a >= 13;
+    d->ctrl[a] =
+        (arm ? 100.0 : 3000.0) * (demo.q_key[qa] - d->qpos[qa]) - (arm ? 2.0 : 50.0) * d->qvel[va];
+  }
+  return pushing;
+}
+
+/// The CoM, the true DCM and capture point (CoM velocity by differences), and the stand-in
+/// estimate: a bounded random walk around the truth, its covariance sigma² I.
+void dcmOverlay(const Demo& demo, int step, OverlayState& s, ow::renders::FrameOverlay& o) {
+  const mjData* d = demo.d;
+  const Vec3 c{d->subtree_com[0], d->subtree_com[1], d->subtree_com[2]};
+  const double dt = demo.m->opt.timestep;
+  const Vec3 v = step == 0 ? Vec3{0, 0, 0}
+                           : Vec3{(c[0] - s.com_prev[0]) / dt, (c[1] - s.com_prev[1]) / dt,
+                                  (c[2] - s.com_prev[2]) / dt};
+  s.com_prev = c;
+  const double b = std::sqrt(std::max(c[2], 1e-3) / kGravity);  // DCM time constant
+  o.com_W = c;
+  o.dcm_true_W = Vec3{c[0] + b * v[0], c[1] + b * v[1], c[2] + b * v[2]};
+  o.capture_point_W = Vec3{c[0] + v[0] / s.omega, c[1] + v[1] / s.omega, 0.0};
+  for (double& e : s.est_offset) e = 0.995 * e + 0.1 * kSigma * s.noise(s.rng);
+  o.dcm_est_W = Vec3{(*o.dcm_true_W)[0] + s.est_offset[0], (*o.dcm_true_W)[1] + s.est_offset[1],
+                     (*o.dcm_true_W)[2]};
+  o.dcm_est_cov_xy = std::array<double, 4>{kSigma * kSigma, 0.0, 0.0, kSigma * kSigma};
+  o.dcm_error = std::hypot(s.est_offset[0], s.est_offset[1]);
+}
+
+/// CoP and support polygon from the floor contacts.
+void contactOverlay(const Demo& demo, ow::renders::FrameOverlay& o) {
+  const mjData* d = demo.d;
+  double fz_sum = 0.0;
+  Vec3 cop{0, 0, 0};
+  std::vector<Vec2> points;
+  for (int i = 0; i < d->ncon; ++i) {
+    const mjContact& con = d->contact[i];
+    mjtNum f[6];
+    mj_contactForce(demo.m, d, i, f);
+    if (f[0] <= 0.0) continue;
+    for (int k = 0; k < 3; ++k) cop[k] += f[0] * con.pos[k];
+    fz_sum += f[0];
+    points.push_back({con.pos[0], con.pos[1]});
+  }
+  if (fz_sum > 0.0) o.cop_W = Vec3{cop[0] / fz_sum, cop[1] / fz_sum, 0.0};
+  o.support_polygon_W = convexHull(points);
+}
+
+/// Simulates the pushed stand and records qpos and the overlay at the physics rate.
+ow::renders::Trajectory simulate(const Demo& demo, const Options& opt) {
+  mjData* d = demo.d;
+  OverlayState state(d);
   ow::renders::Trajectory traj;
-  const int steps = static_cast<int>(std::lround(opt.duration / m->opt.timestep));
+  const int steps = static_cast<int>(std::lround(opt.duration / demo.m->opt.timestep));
   for (int step = 0; step <= steps; ++step) {
-    // push and joint PD (legs stiff, arms soft), then record the state this step starts from
-    const bool pushing = d->time >= push_start && d->time < push_start + push_duration;
-    mju_zero(d->xfrc_applied, 6 * m->nbody);
-    if (pushing) d->xfrc_applied[6 * torso + 1] = opt.push;
-    for (int a = 0; a < m->nu; ++a) {
-      const int j = m->actuator_trnid[2 * a];
-      const int qa = m->jnt_qposadr[j];
-      const int va = m->jnt_dofadr[j];
-      const bool arm = a >= 13;
-      d->ctrl[a] =
-          (arm ? 100.0 : 3000.0) * (q_key[qa] - d->qpos[qa]) - (arm ? 2.0 : 50.0) * d->qvel[va];
-    }
-    mj_forward(m, d);
-
+    // push and joint PD, then record the state this step starts from
+    const bool pushing = pushAndHold(demo, opt);
+    mj_forward(demo.m, d);
     ow::renders::FrameOverlay o;
     o.time = d->time;
-    const Vec3 c{d->subtree_com[0], d->subtree_com[1], d->subtree_com[2]};
-    const double dt = m->opt.timestep;
-    const Vec3 v = step == 0 ? Vec3{0, 0, 0}
-                             : Vec3{(c[0] - com_prev[0]) / dt, (c[1] - com_prev[1]) / dt,
-                                    (c[2] - com_prev[2]) / dt};
-    com_prev = c;
-    const double b = std::sqrt(std::max(c[2], 1e-3) / g);  // DCM time constant
-    o.com_W = c;
-    o.dcm_true_W = Vec3{c[0] + b * v[0], c[1] + b * v[1], c[2] + b * v[2]};
-    o.capture_point_W = Vec3{c[0] + v[0] / omega, c[1] + v[1] / omega, 0.0};
-    // stand-in estimate: a bounded random walk around the truth, its covariance sigma² I
-    for (double& e : est_offset) e = 0.995 * e + 0.1 * sigma * noise(rng);
-    o.dcm_est_W = Vec3{(*o.dcm_true_W)[0] + est_offset[0], (*o.dcm_true_W)[1] + est_offset[1],
-                       (*o.dcm_true_W)[2]};
-    o.dcm_est_cov_xy = std::array<double, 4>{sigma * sigma, 0.0, 0.0, sigma * sigma};
-    o.dcm_error = std::hypot(est_offset[0], est_offset[1]);
-
-    // CoP and support polygon from the floor contacts
-    double fz_sum = 0.0;
-    Vec3 cop{0, 0, 0};
-    std::vector<Vec2> points;
-    for (int i = 0; i < d->ncon; ++i) {
-      const mjContact& con = d->contact[i];
-      mjtNum f[6];
-      mj_contactForce(m, d, i, f);
-      if (f[0] <= 0.0) continue;
-      for (int k = 0; k < 3; ++k) cop[k] += f[0] * con.pos[k];
-      fz_sum += f[0];
-      points.push_back({con.pos[0], con.pos[1]});
-    }
-    if (fz_sum > 0.0) o.cop_W = Vec3{cop[0] / fz_sum, cop[1] / fz_sum, 0.0};
-    o.support_polygon_W = convexHull(points);
-
+    dcmOverlay(demo, step, state, o);
+    contactOverlay(demo, o);
     o.push.active = pushing;
-    o.push.point_W = {d->xipos[3 * torso], d->xipos[3 * torso + 1], d->xipos[3 * torso + 2]};
+    o.push.point_W = {d->xipos[3 * demo.torso], d->xipos[3 * demo.torso + 1],
+                      d->xipos[3 * demo.torso + 2]};
     o.push.force_W = {0.0, opt.push, 0.0};
-
     traj.time.push_back(d->time);
-    traj.qpos.emplace_back(d->qpos, d->qpos + m->nq);
+    traj.qpos.emplace_back(d->qpos, d->qpos + demo.m->nq);
     traj.overlay.push_back(std::move(o));
-    if (step < steps) mj_step(m, d);
+    if (step < steps) mj_step(demo.m, d);
   }
-  const double physics_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  return traj;
+}
 
-  // render and encode
+/// Renders and encodes the trajectory to opt.out and prints what it took; false, having said
+/// why, if that fails.
+bool render(const mjModel* m, const ow::renders::Trajectory& traj, const Options& opt,
+            double physics_seconds) {
   ow::renders::RenderSettings settings;
   settings.width = opt.width;
   settings.height = opt.height;
@@ -200,11 +241,26 @@ int main(int argc, char** argv) {
         s.total_seconds, s.fps(), s.render_seconds, physics_seconds);
   } catch (const ow::renders::RenderError& e) {
     std::fprintf(stderr, "owcomm-render-demo: %s\n", e.what());
-    mj_deleteData(d);
-    mj_deleteModel(m);
-    return 1;
+    return false;
   }
-  mj_deleteData(d);
-  mj_deleteModel(m);
-  return 0;
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Options opt = parse(argc, argv);
+  // the model, at its "stand" keyframe
+  Demo demo;
+  if (!loadDemo(opt, demo)) return 1;
+  // simulate and record at the physics rate
+  const auto t_start = std::chrono::steady_clock::now();
+  const ow::renders::Trajectory traj = simulate(demo, opt);
+  const double physics_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  // render and encode
+  const bool rendered = render(demo.m, traj, opt, physics_seconds);
+  mj_deleteData(demo.d);
+  mj_deleteModel(demo.m);
+  return rendered ? 0 : 1;
 }
