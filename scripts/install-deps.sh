@@ -10,6 +10,7 @@ packages=(
   libmujoco-dev libqhull-dev libosmesa6-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev
   ffmpeg gnuplot-nox
+  clang-tidy
 )
 
 missing=()

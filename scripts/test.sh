@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Quick start, command 2: install what is missing, build (Release), run every test, then the
 # scenario regression gate (`owcomm check`: every scenarios/*.yaml with an expect: block; exit 1
-# naming the scenario and metric of any regression).
+# naming the scenario and metric of any regression), then the function-size gate
+# (scripts/check-function-size.sh: exit 1 naming every function over 80 lines).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$here/scripts/install-deps.sh"
@@ -10,3 +11,5 @@ build_dir="${OWCOMM_BUILD_DIR:-$here/build}"
 jobs="${OWCOMM_JOBS:-$(nproc)}"
 ctest --test-dir "$build_dir" --output-on-failure -j "$jobs"
 "$build_dir/apps/owcomm/owcomm" check --jobs "$jobs"
+# no function over 80 lines (clang-tidy, which install-deps.sh above installs where missing)
+OWCOMM_JOBS="$jobs" "$here/scripts/check-function-size.sh" "$build_dir"
