@@ -15,3 +15,7 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/install/CMakeLists.txt)
   add_subdirectory(install)
 endif()
+# layering: the robot side (estimator/) knows no simulator — no file under it names mujoco (a
+# header, a target, an identifier); grep's exit status 1 means "no match", 2 an error
+add_test(NAME layout.estimator_names_no_mujoco
+  COMMAND sh -c "grep -rn mujoco \"$1\"; test $? -eq 1" sh ${PROJECT_SOURCE_DIR}/estimator)
