@@ -2,20 +2,26 @@
 //   BM_MujocoStep: mj_step on the humanoid from "stand", torques of a joint PD on the true state
 //     (19 multiply-adds, so the robot keeps standing and the contact set stays that of standing;
 //     zero torques would collapse it and change the cost); reset to the keyframe every 5000 steps.
-//   BM_HarnessStep: Harness::step() = physics + ground truth + IMU/encoder/F/T models + two FKMs +
-//     both CoMMs + balance controller, same robot, same reset period (a fresh Harness).
+//   BM_HarnessStep: Harness::step() = physics + ground truth + IMU/encoder/F/T models + the robot
+//     side (contacts, fused attitude, two leg odometries, both CoMMs) + balance controller, same
+//     robot, same reset period (a fresh Harness).
 // BM_HarnessStep reports ratio_vs_mujoco (target ≤ 1.15) and real_time_factor (target ≥ 20);
 // BM_HarnessVsMujocoInterleaved measures the same ratio from alternating blocks (below).
+// BM_GaussianZiggurat / BM_GaussianStdNormal: the sensors' normal draws against the plain ones.
 #include <benchmark/benchmark.h>
 #include <mujoco/mujoco.h>
 
 #include <chrono>
+#include <cstdint>
+#include <limits>
 #include <memory>
+#include <random>
 #include <vector>
 
 #include "bare_mujoco_step.hpp"
 #include "block_pairs.hpp"
 #include "ow/sim/harness.hpp"
+#include "ow/sim/sensors/rng.hpp"
 
 namespace {
 
@@ -111,6 +117,31 @@ void BM_HarnessVsMujocoInterleaved(benchmark::State& state) {
 
 }  // namespace
 
+// The sensor models' Gaussian draws (≈ 28 per harness step): the ziggurat that sim/ keeps for
+// speed, against the standard library's normal distribution (libstdc++: Marsaglia's polar
+// method) on the same generator, the plain version it replaced.
+void BM_GaussianZiggurat(benchmark::State& state) {
+  ow::sim::Rng rng(7);
+  for (auto _ : state) benchmark::DoNotOptimize(rng.gaussian());
+}
+
+/// ow::sim::Rng as a standard uniform random bit generator.
+struct RngBits {
+  using result_type = std::uint64_t;
+  static constexpr result_type min() { return 0; }
+  static constexpr result_type max() { return std::numeric_limits<result_type>::max(); }
+  result_type operator()() { return rng.next(); }
+  ow::sim::Rng rng;
+};
+
+void BM_GaussianStdNormal(benchmark::State& state) {
+  RngBits bits{ow::sim::Rng(7)};
+  std::normal_distribution<double> normal(0.0, 1.0);
+  for (auto _ : state) benchmark::DoNotOptimize(normal(bits));
+}
+
+BENCHMARK(BM_GaussianZiggurat);
+BENCHMARK(BM_GaussianStdNormal);
 BENCHMARK(BM_MujocoStep)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
 BENCHMARK(BM_HarnessStep)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
 BENCHMARK(BM_HarnessVsMujocoInterleaved)->Unit(benchmark::kMillisecond)->MinTime(6.0);
