@@ -84,6 +84,18 @@ std::string checkConfig(const RobotPipelineConfig& c) {
   return c.comm.estimator.validate();
 }
 
+// The CoMM's input from a leg odometry's output and the IMU sample at `stamp`.
+ComInput comInput(double stamp, const LegOdometryOutput& odometry, const ImuSensor& imu) noexcept {
+  ComInput in;
+  in.stamp = stamp;
+  in.W_T_M = odometry.W_T_M;
+  in.W_v_M = odometry.W_v_M;
+  in.imu = imu;
+  in.W_r_IM = odometry.W_r_IM;
+  in.kinematic_covariance = odometry.covariance;
+  return in;
+}
+
 LegOdometryConfig odometryConfig(const RobotPipelineModel& m, bool with_noise) {
   LegOdometryConfig c;
   c.left_foot_link = m.description().feet[0].link;
@@ -426,23 +438,11 @@ void RobotPipeline::commandedOdometryStep(const RobotInput& in) noexcept {
 }
 
 void RobotPipeline::estimateCom(const RobotInput& in) noexcept {
-  // the odometry's own values (NaN where the joints were): the CoMM leaves those out itself
-  const LegOdometryOutput& r = real_.output();
-  const LegOdometryOutput& c = commanded_.output();
-  ComInput real;
-  real.stamp = in.stamp;
-  real.W_T_M = r.W_T_M;
-  real.W_v_M = r.W_v_M;
-  real.imu = in.imu;
-  real.W_r_IM = r.W_r_IM;
-  real.kinematic_covariance = r.covariance;
-  ComInput commanded;
-  commanded.stamp = in.stamp;
-  commanded.W_T_M = c.W_T_M;
-  commanded.W_v_M = c.W_v_M;
-  commanded.imu = in.imu;
-  commanded.W_r_IM = c.W_r_IM;
-  const ComModuleOutput o = comm_.update(real, commanded);
+  // each odometry's own values (NaN where the joints were: the CoMM leaves those out itself);
+  // the commanded odometry has no joint noise, so its covariance is NaN and the CoMM's
+  // configured standard deviations apply
+  const ComModuleOutput o = comm_.update(comInput(in.stamp, real_.output(), in.imu),
+                                         comInput(in.stamp, commanded_.output(), in.imu));
   out_.real = o.real;
   out_.commanded = o.commanded;
   out_.real_status = o.real_status;
