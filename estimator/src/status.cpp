@@ -44,7 +44,7 @@ bool UpdateStatus::anyRejected() const noexcept {
       static_cast<std::uint32_t>(UpdateFlag::kPositionGated) |
       static_cast<std::uint32_t>(UpdateFlag::kVelocityGated) |
       static_cast<std::uint32_t>(UpdateFlag::kOrientationGated);
-  return (bits_ & rejected) != 0;
+  return (bits() & rejected) != 0;
 }
 
 const char* toString(UpdateFlag f) noexcept {

@@ -31,23 +31,34 @@ enum class UpdateFlag : std::uint32_t {
   kVelocityDownweighted = 1u << 19,  ///< kinematic velocity beyond the gate: used, noise inflated
 };
 
-/// Set of UpdateFlag returned by ComEstimator::update().
-class UpdateStatus {
+/// A set of the flags of the enum `Flag`, whose values are distinct bits of a 32-bit word (a
+/// status of the estimator, of the robot pipeline).
+template <typename Flag>
+class FlagSet {
  public:
-  constexpr UpdateStatus() = default;
-  /// the status whose bits() these are (a status stored as its bits, e.g. in a record)
-  constexpr explicit UpdateStatus(std::uint32_t bits) noexcept : bits_(bits) {}
-  constexpr void set(UpdateFlag f) noexcept { bits_ |= static_cast<std::uint32_t>(f); }
-  constexpr bool has(UpdateFlag f) const noexcept {
-    return (bits_ & static_cast<std::uint32_t>(f)) != 0;
-  }
+  constexpr FlagSet() = default;
+  /// the set whose bits() these are (a status stored as its bits, e.g. in a record)
+  constexpr explicit FlagSet(std::uint32_t bits) noexcept : bits_(bits) {}
+  constexpr void set(Flag f) noexcept { bits_ |= static_cast<std::uint32_t>(f); }
+  constexpr bool has(Flag f) const noexcept { return (bits_ & static_cast<std::uint32_t>(f)) != 0; }
+  constexpr std::uint32_t bits() const noexcept { return bits_; }
+  constexpr void merge(FlagSet o) noexcept { bits_ |= o.bits_; }
+
+ private:
+  std::uint32_t bits_ = 0;
+};
+
+/// Set of UpdateFlag returned by ComEstimator::update().
+class UpdateStatus : public FlagSet<UpdateFlag> {
+ public:
+  using FlagSet<UpdateFlag>::FlagSet;
   /// true if the tick was processed (not rejected for its timestamp)
   constexpr bool accepted() const noexcept {
     return !has(UpdateFlag::kTimestampNotIncreasing) && !has(UpdateFlag::kTimestampInvalid);
   }
   /// true if every input was used as given (no flag besides kInitialized)
   constexpr bool clean() const noexcept {
-    return (bits_ & ~static_cast<std::uint32_t>(UpdateFlag::kInitialized)) == 0;
+    return (bits() & ~static_cast<std::uint32_t>(UpdateFlag::kInitialized)) == 0;
   }
   /// true if any input was left out (rejected, gated or non-finite)
   bool anyRejected() const noexcept;
@@ -57,11 +68,6 @@ class UpdateStatus {
     return has(UpdateFlag::kPositionGated) || has(UpdateFlag::kVelocityGated) ||
            has(UpdateFlag::kPositionDownweighted) || has(UpdateFlag::kVelocityDownweighted);
   }
-  constexpr std::uint32_t bits() const noexcept { return bits_; }
-  constexpr void merge(UpdateStatus o) noexcept { bits_ |= o.bits_; }
-
- private:
-  std::uint32_t bits_ = 0;
 };
 
 /// A flag's bit and its short name: one row of a flag table, from which the names and

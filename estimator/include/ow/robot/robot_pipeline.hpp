@@ -145,20 +145,11 @@ enum class RobotFlag : std::uint32_t {
 };
 
 /// Set of RobotFlag returned by RobotPipeline::update().
-class RobotStatus {
+class RobotStatus : public FlagSet<RobotFlag> {
  public:
-  constexpr RobotStatus() = default;
-  constexpr explicit RobotStatus(std::uint32_t bits) noexcept : bits_(bits) {}
-  constexpr void set(RobotFlag f) noexcept { bits_ |= static_cast<std::uint32_t>(f); }
-  constexpr bool has(RobotFlag f) const noexcept {
-    return (bits_ & static_cast<std::uint32_t>(f)) != 0;
-  }
+  using FlagSet<RobotFlag>::FlagSet;
   /// true if the tick was processed (not rejected for its stamp)
   constexpr bool accepted() const noexcept { return !has(RobotFlag::kTimestampRejected); }
-  constexpr std::uint32_t bits() const noexcept { return bits_; }
-
- private:
-  std::uint32_t bits_ = 0;
 };
 
 /// Short name of a flag, e.g. "wrench_rejected".
