@@ -15,7 +15,9 @@ target_link_libraries(owcomm-test-estimator PRIVATE ow::estimator ow::synthetic 
 gtest_discover_tests(owcomm-test-estimator)
 
 # update() allocates nothing: own executable, because it replaces the global operator new
-add_executable(owcomm-test-estimator-noalloc test_no_alloc.cpp counting_allocator.cpp)
+add_executable(owcomm-test-estimator-noalloc test_no_alloc.cpp
+  ${PROJECT_SOURCE_DIR}/tests/support/counting_allocator.cpp)
+target_include_directories(owcomm-test-estimator-noalloc PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_link_libraries(owcomm-test-estimator-noalloc PRIVATE ow::estimator ow::synthetic
                       GTest::gtest_main ow::warnings)
 if(TARGET owcomm_robot)

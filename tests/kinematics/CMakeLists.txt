@@ -8,7 +8,10 @@ set(OWCOMM_KIN_TEST_SOURCES
 if(OWCOMM_WITH_MUJOCO)
   list(APPEND OWCOMM_KIN_TEST_SOURCES mujoco_urdf.cpp test_mujoco_agreement.cpp)
 endif()
-add_executable(owcomm-test-kinematics ${OWCOMM_KIN_TEST_SOURCES})
+# test_allocation counts every allocation of the executable (tests/support)
+add_executable(owcomm-test-kinematics ${OWCOMM_KIN_TEST_SOURCES}
+  ${PROJECT_SOURCE_DIR}/tests/support/counting_allocator.cpp)
+target_include_directories(owcomm-test-kinematics PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_link_libraries(owcomm-test-kinematics PRIVATE ow::kinematics GTest::gtest_main ow::warnings)
 target_compile_definitions(owcomm-test-kinematics PRIVATE
   OWCOMM_SHARED_DIR="${OWCOMM_SHARED_DIR}")

@@ -10,7 +10,10 @@ add_executable(owcomm-test-sim
   test_controller.cpp
   test_harness.cpp
   test_base_attitude.cpp
+  # test_no_allocation counts every allocation of the executable
+  ${PROJECT_SOURCE_DIR}/tests/support/counting_allocator.cpp
 )
+target_include_directories(owcomm-test-sim PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_link_libraries(owcomm-test-sim PRIVATE ow::sim GTest::gtest_main ow::warnings)
 # the world/harness tests load the project humanoid (MJCF source, URDF generated at build time)
 target_compile_definitions(owcomm-test-sim PRIVATE

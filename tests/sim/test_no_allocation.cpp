@@ -1,43 +1,21 @@
-// The per-step paths of every sensor model allocate nothing. Eigen allocates with malloc, not
-// operator new, so this test interposes malloc itself (glibc's __libc_malloc does the work)
-// and counts calls while the sensors step.
+// The per-step paths of every sensor model allocate nothing: every operator new and malloc /
+// calloc / realloc of the executable is counted (tests/support/counting_allocator.cpp; Eigen
+// allocates with malloc, not operator new) while the sensors step.
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
 #include <vector>
 
+#include "counting_allocator.hpp"
 #include "ow/sim/sensors/encoder_model.hpp"
 #include "ow/sim/sensors/force_torque_model.hpp"
 #include "ow/sim/sensors/imu_presets.hpp"
-
-#if defined(__SANITIZE_ADDRESS__)
-#define OW_TEST_COUNT_MALLOC 0  // the sanitizer owns malloc
-#elif defined(__GLIBC__)
-#define OW_TEST_COUNT_MALLOC 1
-#else
-#define OW_TEST_COUNT_MALLOC 0
-#endif
-
-namespace {
-std::atomic<long> g_allocations{0};
-std::atomic<bool> g_counting{false};
-}  // namespace
-
-#if OW_TEST_COUNT_MALLOC
-extern "C" void* __libc_malloc(std::size_t size);
-extern "C" void* malloc(std::size_t size) noexcept {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
-  return __libc_malloc(size);
-}
-#endif
 
 namespace ow::sim {
 namespace {
 
 TEST(NoAllocation, SensorStepsAllocateNothing) {
-  if (!OW_TEST_COUNT_MALLOC)
+  if (!ow::test::countsMalloc())
     GTEST_SKIP() << "malloc cannot be interposed in this build (AddressSanitizer owns it, or the C "
                     "library is not glibc): allocation counting is off";
   ImuConfig imu_config = imu_presets::bmi088();
@@ -57,26 +35,24 @@ TEST(NoAllocation, SensorStepsAllocateNothing) {
   const Wrench w = Wrench::Constant(1.0);
 
   // the counter must see both kinds of allocation, or a zero below would prove nothing
-  g_allocations = 0;
-  g_counting = true;
+  const auto allocations = [] { return ow::test::newCount() + ow::test::mallocCount(); };
+  long before = allocations();
   {
     const Eigen::VectorXd eigen_probe = Eigen::VectorXd::Zero(100);
     const std::vector<int> std_probe(100, 1);
-    EXPECT_EQ(eigen_probe.size() + static_cast<long>(std_probe.size()), 200);
+    ow::test::touch(eigen_probe.data());
+    ow::test::touch(std_probe.data());
   }
-  g_counting = false;
-  ASSERT_GE(g_allocations.load(), 2) << "the counting malloc is not in use";
+  ASSERT_GE(allocations() - before, 2) << "the counting malloc is not in use";
 
-  g_allocations = 0;
-  g_counting = true;
+  before = allocations();
   double sink = 0.0;
   for (int k = 0; k < 1000; ++k) {
     sink += imu.step(k * 1e-3, truth).I_f.z();
     sink += encoders.step(k * 1e-3, q).q[0];
     sink += ft.step(k * 1e-3, w).S_wrench[0];
   }
-  g_counting = false;
-  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_EQ(allocations() - before, 0);
   EXPECT_TRUE(std::isfinite(sink));
 }
 

@@ -1,4 +1,5 @@
-// Counts of every heap allocation of the test executable: counting_allocator.cpp replaces the
+// Counts of every heap allocation of a test executable that links counting_allocator.cpp (the
+// allocation tests of estimator, kinematics and sim): it replaces the
 // global operator new/delete and, under glibc, interposes malloc, calloc and realloc (Eigen's
 // dynamic matrices allocate with malloc, not operator new). Its own file, so the compiler neither
 // inlines the replacements into the tests nor elides the allocations it counts.
