@@ -6,6 +6,8 @@ set(OWCOMM_SCENARIOS_SOURCES
   src/butterworth.cpp
   src/metrics.cpp
   src/outputs.cpp
+  src/yaml_reader.cpp
+  src/scenario_schema.cpp
   src/scenario_loader.cpp
   src/scenario_spec.cpp
   src/runner.cpp

@@ -98,7 +98,7 @@ void TrajectoryRecorder::step(const ow::sim::StepRecord& r, const mjModel* m, co
   for (std::size_t i = 0; i < spec_.pushes.size(); ++i) {
     const auto& p = spec_.pushes[i];
     const int body = push_body_[i];
-    if (body < 0 || r.t < p.start_s || r.t >= p.start_s + p.duration_s) continue;
+    if (body < 0 || r.t < p.start || r.t >= p.start + p.duration) continue;
     Eigen::Vector3d point;
     mju_rotVecMat(point.data(), p.point.data(), d->xmat + 9 * body);
     point += Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * body);

@@ -83,7 +83,7 @@ int capturabilityMain(const SweepArgs& a, const sc::ScenarioSpec& spec, const sc
   for (const auto& r : results) lines.push_back(sc::capturabilityJsonLine(spec, r));
   if (!a.out.empty()) emit(a.out, lines);
   std::cout << "capturability of " << spec.name << " (push " << (spec.sweep ? spec.sweep->push : 0)
-            << ", " << spec.pushes.front().duration_s << " s; recovered = not fallen within "
+            << ", " << spec.pushes.front().duration << " s; recovered = not fallen within "
             << spec.duration_s << " s)\n"
             << sc::formatCapturabilityTable(results);
   if (a.out.empty()) emit("", lines);

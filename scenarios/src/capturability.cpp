@@ -51,7 +51,7 @@ CapturabilityResult bisectRecoverableImpulse(const ScenarioSpec& spec,
     ScenarioSpec s = spec;
     s.sweep.reset();
     s.expect.clear();
-    s.pushes[static_cast<std::size_t>(sweep.push)].setImpulse(magnitude * r.direction);
+    setImpulse(s.pushes[static_cast<std::size_t>(sweep.push)], magnitude * r.direction);
     RunResult run = runScenario(s, quiet);
     const bool recovered = !run.sim.fell;
     r.trials.emplace_back(magnitude, recovered);
@@ -81,7 +81,7 @@ CapturabilityResult bisectRecoverableImpulse(const ScenarioSpec& spec,
   if (r.support_polygon.size() >= 3) {
     const ow::lipm::ConvexPolygon polygon(r.support_polygon);
     const Eigen::Vector2d d = r.direction.head<2>().normalized();
-    const double duration = spec.pushes[static_cast<std::size_t>(sweep.push)].duration_s;
+    const double duration = spec.pushes[static_cast<std::size_t>(sweep.push)].duration;
     if (const auto j =
             ow::lipm::recoverableImpulse(polygon, r.dcm0.head<2>(), d, r.mass, r.omega, duration)) {
       r.lipm_limit_ns = *j;

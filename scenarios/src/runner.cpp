@@ -94,47 +94,6 @@ std::shared_ptr<const ow::RobotModel> mismatchedModel(const ScenarioSpec& spec,
   return model;
 }
 
-ow::sim::ImuConfig imuConfigOf(const ImuSpec& s) {
-  ow::sim::ImuConfig c = s.preset == "mpu6050" ? ow::sim::imu_presets::mpu6050()
-                         : s.preset == "ideal" ? ow::sim::imu_presets::ideal()
-                                               : ow::sim::imu_presets::bmi088();
-  if (s.accel_noise_density) c.accelerometer.noise_density = *s.accel_noise_density;
-  if (s.accel_bias_random_walk) c.accelerometer.bias_random_walk = *s.accel_bias_random_walk;
-  if (s.gyro_noise_density) c.gyroscope.noise_density = *s.gyro_noise_density;
-  if (s.gyro_bias_random_walk) c.gyroscope.bias_random_walk = *s.gyro_bias_random_walk;
-  if (s.accel_constant_bias) c.accelerometer.constant_bias = *s.accel_constant_bias;
-  if (s.gyro_constant_bias) c.gyroscope.constant_bias = *s.gyro_constant_bias;
-  if (s.rate_hz) c.output_rate_hz = *s.rate_hz;
-  if (s.latency_steps) c.latency_steps = *s.latency_steps;
-  return c;
-}
-
-ow::sim::EncoderConfig encoderConfigOf(const EncoderSpec& s) {
-  ow::sim::EncoderConfig c = s.preset == "absolute_19bit"
-                                 ? ow::sim::encoder_presets::absolute19bit()
-                             : s.preset == "ideal" ? ow::sim::encoder_presets::ideal()
-                                                   : ow::sim::encoder_presets::icubAea12bit();
-  if (s.bits) c.bits_per_revolution = *s.bits;
-  if (s.noise_rad) c.noise_sigma = *s.noise_rad;
-  if (s.velocity_filter_cutoff_hz) c.velocity_filter_cutoff_hz = *s.velocity_filter_cutoff_hz;
-  if (s.rate_hz) c.output_rate_hz = *s.rate_hz;
-  if (s.latency_steps) c.latency_steps = *s.latency_steps;
-  return c;
-}
-
-ow::sim::SensorFault faultOf(const FaultSpec& f) {
-  ow::sim::SensorFault out;
-  out.type = f.type == FaultType::kImuDropout     ? ow::sim::SensorFault::Type::kImuDropout
-             : f.type == FaultType::kGyroBiasStep ? ow::sim::SensorFault::Type::kGyroBiasStep
-                                                  : ow::sim::SensorFault::Type::kEncoderGlitch;
-  out.start = f.start_s;
-  out.duration = f.duration_s;
-  out.magnitude = f.magnitude;
-  out.axis = f.axis;
-  out.joint = f.joint;
-  return out;
-}
-
 /// Numbers in summary.json: NaN becomes null.
 nlohmann::ordered_json number(double x) {
   return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(nullptr);
@@ -163,39 +122,16 @@ ow::sim::HarnessConfig toHarnessConfig(const ScenarioSpec& spec, const fs::path&
   c.seed = spec.seed;
   c.keyframe = spec.initial.keyframe;
   c.initial_joints = spec.initial.joints;
-
-  // controller
-  const ControllerSpec& cs = spec.controller;
-  c.dcm_source = cs.dcm_source;
-  c.controller.dcm_gain = cs.dcm_gain;
-  c.controller.hip_gain = cs.hip_gain;
-  c.controller.cop_margin = cs.cop_margin;
-  c.controller.velocity_cutoff_hz = cs.velocity_cutoff_hz;
-  c.controller.leg_kp = cs.legs.kp;
-  c.controller.leg_kd = cs.legs.kd;
-  c.controller.ankle_kp = cs.ankles.kp;
-  c.controller.ankle_kd = cs.ankles.kd;
-  c.controller.arm_kp = cs.arms.kp;
-  c.controller.arm_kd = cs.arms.kd;
-
-  // pushes, sensors, faults
-  for (const PushSpec& p : spec.pushes) {
-    c.pushes.push_back(ow::sim::Push{p.body, p.point, p.start_s, p.duration_s, p.force_n});
-  }
-  c.imu = imuConfigOf(spec.sensors.imu);
-  c.encoders = encoderConfigOf(spec.sensors.encoders);
-  c.force_torque = spec.sensors.ft.preset == "ideal" ? ow::sim::ft_presets::ideal()
-                                                     : ow::sim::ft_presets::atiAxia80M20();
-  for (const FaultSpec& f : spec.sensors.faults) c.faults.push_back(faultOf(f));
-
-  // robot side: estimator, FKM, model (with its mass errors)
+  c.dcm_source = spec.dcm_source;
+  c.controller = spec.controller;
+  c.pushes = spec.pushes;
+  c.imu = spec.sensors.imu.config;
+  c.encoders = spec.sensors.encoders.config;
+  c.force_torque = spec.sensors.ft.config;
+  c.faults = spec.sensors.faults;
+  // the robot side, its estimators with the control period; the model with its mass errors
+  c.robot = spec.robot;
   c.robot.comm.estimator = toEstimatorConfig(spec);
-  c.robot.comm.commanded_uses_imu = spec.estimator.commanded_uses_imu;
-  c.robot.base_orientation = spec.fkm.base_orientation;
-  c.robot.attitude.kinematic_orientation_stddev = spec.fkm.kinematic_orientation_stddev;
-  c.robot.contacts.cop_edge_margin = spec.fkm.cop_edge_margin;
-  c.robot.contacts.sole_compliance = spec.fkm.sole_compliance;
-  c.robot.contacts.sole_time_constant = spec.fkm.sole_time_constant_s;
   const std::shared_ptr<const ow::RobotModel> exact = robotModelOf(mjcf);
   const std::shared_ptr<const ow::RobotModel> perturbed = mismatchedModel(spec, *exact);
   c.robot_model = perturbed ? perturbed : exact;
@@ -374,8 +310,8 @@ RunResult runScenario(const ScenarioSpec& spec, const RunOptions& options) {
   x["source"] = spec.source_path.string();
   x["overrides"] = spec.overrides;
   x["duration_s"] = spec.duration_s;
-  x["dcm_source"] = toString(spec.controller.dcm_source);
-  x["fkm_base_orientation"] = toString(spec.fkm.base_orientation);
+  x["dcm_source"] = toString(spec.dcm_source);
+  x["fkm_base_orientation"] = toString(spec.robot.base_orientation);
   x["imu"] = config.imu.name;
   x["encoders"] = config.encoders.name;
   x["force_torque"] = config.force_torque.name;

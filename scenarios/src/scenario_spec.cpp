@@ -4,8 +4,18 @@
 
 namespace ow::scenarios {
 
+void setImpulse(Push& push, const Eigen::Vector3d& impulse_ns) {
+  push.force = impulse_ns / push.duration;
+}
+
+ow::RobotPipelineConfig defaultRobotConfig() {
+  ow::RobotPipelineConfig c;
+  c.comm.estimator.nominal_com_height = kHumanoidComHeight;
+  return c;
+}
+
 ComEstimatorConfig toEstimatorConfig(const ScenarioSpec& spec) {
-  ComEstimatorConfig c = spec.estimator.config;
+  ComEstimatorConfig c = spec.robot.comm.estimator;
   c.nominal_period = spec.control_period_s;
   const std::string error = c.validate();
   if (!error.empty()) {
@@ -17,7 +27,7 @@ ComEstimatorConfig toEstimatorConfig(const ScenarioSpec& spec) {
 
 ComEstimatorConfig toCommandedEstimatorConfig(const ScenarioSpec& spec) {
   ComEstimatorConfig c = toEstimatorConfig(spec);
-  c.use_imu = spec.estimator.commanded_uses_imu;
+  c.use_imu = spec.robot.comm.commanded_uses_imu;
   return c;
 }
 

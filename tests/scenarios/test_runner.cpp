@@ -173,7 +173,7 @@ TEST(Runner, BaseOrientationOptionChangesTheKinematics) {
     return loadScenarioString(
         std::string("duration_s: 1.5\nfkm: {base_orientation: ") + source + "}\n", "stand.yaml");
   };
-  EXPECT_EQ(spec("imu").fkm.base_orientation, BaseOrientation::kImu);
+  EXPECT_EQ(spec("imu").robot.base_orientation, BaseOrientation::kImu);
   EXPECT_THROW(spec("gyro"), ScenarioError);
   const RunResult foot = runScenario(spec("stance_foot"), options());
   const RunResult imu = runScenario(spec("imu"), options());

@@ -111,41 +111,41 @@ TEST(ScenarioLoader, FullExampleIsReadCompletely) {
   EXPECT_DOUBLE_EQ(s.control_period_s, 0.001);
   EXPECT_DOUBLE_EQ(s.max_lag_s, 0.05);
   EXPECT_DOUBLE_EQ(s.initial.joints.at("torso_pitch"), 0.05);
-  EXPECT_EQ(s.controller.dcm_source, DcmSource::kEstimated);
+  EXPECT_EQ(s.dcm_source, DcmSource::kEstimated);
   EXPECT_DOUBLE_EQ(s.controller.hip_gain, 0.5);
   EXPECT_DOUBLE_EQ(s.controller.cop_margin, 0.02);
   EXPECT_DOUBLE_EQ(s.controller.velocity_cutoff_hz, 25.0);
-  EXPECT_DOUBLE_EQ(s.controller.ankles.kp, 2500.0);
-  EXPECT_DOUBLE_EQ(s.controller.arms.kd, 2.0);
+  EXPECT_DOUBLE_EQ(s.controller.ankle_kp, 2500.0);
+  EXPECT_DOUBLE_EQ(s.controller.arm_kd, 2.0);
 
   ASSERT_EQ(s.pushes.size(), 2u);
   // impulse → force = J / duration: 40 N s over 0.1 s = 400 N (exact in binary to 1 ulp)
-  EXPECT_NEAR(s.pushes[0].force_n.x(), 400.0, 1e-12);
-  EXPECT_TRUE(s.pushes[0].given_as_impulse);
+  EXPECT_NEAR(s.pushes[0].force.x(), 400.0, 1e-12);
   EXPECT_NEAR(s.pushes[0].impulse().x(), 40.0, 1e-12);
   EXPECT_DOUBLE_EQ(s.pushes[0].point.z(), 0.05);
   EXPECT_EQ(s.pushes[1].body, "torso");
-  EXPECT_DOUBLE_EQ(s.pushes[1].duration_s, 0.1);  // default
-  EXPECT_DOUBLE_EQ(s.pushes[1].force_n.y(), -150.0);
-  EXPECT_FALSE(s.pushes[1].given_as_impulse);
+  EXPECT_DOUBLE_EQ(s.pushes[1].duration, 0.1);  // default
+  EXPECT_DOUBLE_EQ(s.pushes[1].force.y(), -150.0);
 
   EXPECT_EQ(s.sensors.imu.preset, "mpu6050");
-  EXPECT_DOUBLE_EQ(*s.sensors.imu.accel_noise_density, 0.004);
-  EXPECT_FALSE(s.sensors.imu.gyro_noise_density.has_value());  // unset = preset value
-  EXPECT_DOUBLE_EQ(s.sensors.imu.gyro_constant_bias->x(), 0.001);
-  EXPECT_EQ(*s.sensors.imu.latency_steps, 2);
+  EXPECT_DOUBLE_EQ(s.sensors.imu.config.accelerometer.noise_density, 0.004);
+  EXPECT_DOUBLE_EQ(s.sensors.imu.config.gyroscope.noise_density,  // unset = preset value
+                   ow::sim::imu_presets::mpu6050().gyroscope.noise_density);
+  EXPECT_DOUBLE_EQ(s.sensors.imu.config.gyroscope.constant_bias.x(), 0.001);
+  EXPECT_EQ(s.sensors.imu.config.latency_steps, 2);
+  EXPECT_DOUBLE_EQ(s.sensors.encoders.config.noise_sigma, 1.0e-5);
   EXPECT_EQ(s.sensors.encoders.preset, "absolute_19bit");
   EXPECT_EQ(s.sensors.ft.preset, "ideal");
   ASSERT_EQ(s.sensors.faults.size(), 3u);
   EXPECT_EQ(s.sensors.faults[1].type, FaultType::kGyroBiasStep);
-  EXPECT_TRUE(std::isinf(s.sensors.faults[1].duration_s));  // a step lasts to the end
+  EXPECT_TRUE(std::isinf(s.sensors.faults[1].duration));  // a step lasts to the end
   EXPECT_EQ(s.sensors.faults[1].axis, 1);
   EXPECT_EQ(s.sensors.faults[2].joint, "l_knee");
 
-  EXPECT_DOUBLE_EQ(s.estimator.config.accel_noise_density, 0.004);
-  EXPECT_EQ(s.estimator.config.dcm_height_mode, ow::DcmHeightMode::kFilteredHeight);
-  EXPECT_DOUBLE_EQ(s.estimator.config.M_p_I.z(), 0.05);
-  EXPECT_EQ(s.estimator.config.max_consecutive_rejections, 50);
+  EXPECT_DOUBLE_EQ(s.robot.comm.estimator.accel_noise_density, 0.004);
+  EXPECT_EQ(s.robot.comm.estimator.dcm_height_mode, ow::DcmHeightMode::kFilteredHeight);
+  EXPECT_DOUBLE_EQ(s.robot.comm.estimator.M_p_I.z(), 0.05);
+  EXPECT_EQ(s.robot.comm.estimator.max_consecutive_rejections, 50);
   EXPECT_DOUBLE_EQ(s.model_mismatch.link_mass_scale.at("l_foot"), 0.95);
   EXPECT_EQ(s.model_mismatch.seed, 7u);  // defaults to the scenario seed
   EXPECT_EQ(s.seed, 7u);
@@ -176,22 +176,41 @@ TEST(ScenarioLoader, EmptyDocumentGivesTheDocumentedDefaults) {
   EXPECT_DOUBLE_EQ(s.settle_s, 0.5);
   EXPECT_DOUBLE_EQ(s.max_lag_s, 0.1);
   EXPECT_EQ(s.initial.keyframe, "stand");
-  EXPECT_EQ(s.controller.dcm_source, DcmSource::kEstimated);
+  EXPECT_EQ(s.dcm_source, DcmSource::kEstimated);
   EXPECT_DOUBLE_EQ(s.controller.dcm_gain, 3.0);
   EXPECT_DOUBLE_EQ(s.controller.hip_gain, 0.0);
   EXPECT_DOUBLE_EQ(s.controller.velocity_cutoff_hz, 20.0);
-  EXPECT_DOUBLE_EQ(s.controller.legs.kp, 3000.0);
-  EXPECT_DOUBLE_EQ(s.controller.ankles.kd, 50.0);
+  EXPECT_DOUBLE_EQ(s.controller.leg_kp, 3000.0);
+  EXPECT_DOUBLE_EQ(s.controller.ankle_kd, 50.0);
   EXPECT_TRUE(s.pushes.empty());
   EXPECT_EQ(s.sensors.imu.preset, "bmi088");
   EXPECT_EQ(s.sensors.encoders.preset, "icub_aea_12bit");
   EXPECT_EQ(s.sensors.ft.preset, "ati_axia80_m20");
-  EXPECT_DOUBLE_EQ(s.estimator.config.accel_noise_density, library_defaults.accel_noise_density);
+  EXPECT_DOUBLE_EQ(s.robot.comm.estimator.accel_noise_density,
+                   library_defaults.accel_noise_density);
   EXPECT_DOUBLE_EQ(s.lpf_cutoff_hz, 5.0);
   EXPECT_EQ(s.lpf_order, 2);
   EXPECT_EQ(s.seed, 1u);
   EXPECT_TRUE(s.expect.empty());
   EXPECT_FALSE(s.sweep.has_value());
+}
+
+TEST(ScenarioLoader, SensorPresetComesFirstWhateverTheKeyOrder) {
+  const ScenarioSpec s = loadScenarioString(
+      "sensors:\n  imu: {accel_noise_density: 0.004, preset: mpu6050}\n"
+      "  encoders: {bits: 14, preset: ideal}\n",
+      "s.yaml");
+  EXPECT_EQ(s.sensors.imu.preset, "mpu6050");
+  EXPECT_EQ(s.sensors.imu.config.name, ow::sim::imu_presets::mpu6050().name);
+  EXPECT_DOUBLE_EQ(s.sensors.imu.config.accelerometer.noise_density, 0.004);
+  EXPECT_DOUBLE_EQ(s.sensors.imu.config.gyroscope.noise_density,
+                   ow::sim::imu_presets::mpu6050().gyroscope.noise_density);
+  EXPECT_EQ(s.sensors.encoders.config.bits_per_revolution, 14);
+  // an override of the preset keeps the file's overrides
+  const ScenarioSpec t = loadScenarioString("sensors:\n  imu: {gyro_noise_density: 0.001}\n",
+                                            "t.yaml", {"sensors.imu.preset=ideal"});
+  EXPECT_EQ(t.sensors.imu.config.name, ow::sim::imu_presets::ideal().name);
+  EXPECT_DOUBLE_EQ(t.sensors.imu.config.gyroscope.noise_density, 0.001);
 }
 
 TEST(ScenarioLoader, ControlPeriodDefaultsToTheTimestep) {
@@ -290,13 +309,13 @@ TEST(ScenarioLoader, OverridesChangeTheTreeBeforeValidation) {
       {"pushes[0].impulse_ns=[30,0,0]", "estimator.accel_noise_density=0.002", "seed=4",
        "controller.dcm_source=raw", "pushes[2]={start_s: 3.5, impulse_ns: [0, 5, 0]}",
        "sensors.imu.preset=ideal", "expect.fell=true"});
-  EXPECT_NEAR(s.pushes[0].force_n.x(), 300.0, 1e-12);  // 30 N s / 0.1 s
-  EXPECT_DOUBLE_EQ(s.estimator.config.accel_noise_density, 0.002);
+  EXPECT_NEAR(s.pushes[0].force.x(), 300.0, 1e-12);  // 30 N s / 0.1 s
+  EXPECT_DOUBLE_EQ(s.robot.comm.estimator.accel_noise_density, 0.002);
   EXPECT_EQ(s.seed, 4u);
-  EXPECT_EQ(s.controller.dcm_source, DcmSource::kRaw);
+  EXPECT_EQ(s.dcm_source, DcmSource::kRaw);
   ASSERT_EQ(s.pushes.size(), 3u);
   EXPECT_EQ(s.pushes[2].body, "pelvis");  // default
-  EXPECT_NEAR(s.pushes[2].force_n.y(), 50.0, 1e-12);
+  EXPECT_NEAR(s.pushes[2].force.y(), 50.0, 1e-12);
   EXPECT_EQ(s.sensors.imu.preset, "ideal");
   EXPECT_EQ(s.expect.back().threshold, 1.0);
   EXPECT_EQ(s.overrides.size(), 7u);
@@ -304,7 +323,7 @@ TEST(ScenarioLoader, OverridesChangeTheTreeBeforeValidation) {
   // sections the file does not have are created
   const ScenarioSpec t = loadScenarioString("duration_s: 1\n", "t.yaml",
                                             {"estimator.gravity=9.8", "initial.joints.l_knee=0.6"});
-  EXPECT_DOUBLE_EQ(t.estimator.config.gravity, 9.8);
+  EXPECT_DOUBLE_EQ(t.robot.comm.estimator.gravity, 9.8);
   EXPECT_DOUBLE_EQ(t.initial.joints.at("l_knee"), 0.6);
 }
 

@@ -1,7 +1,10 @@
 // A push-recovery scenario as plain data: what the YAML file says, defaults filled in, SI units.
-// docs/scenarios.md is the schema (every key, type, default and range); the loader is in
-// scenario_loader.hpp. Nothing here knows MuJoCo: body, joint and link names are checked later by
-// the harness against the model.
+// Where a section maps onto a configuration of the harness or the robot side, the spec holds that
+// struct itself (ow::sim::ControllerConfig, ow::sim::Push, the sensor configs, SensorFault,
+// ow::RobotPipelineConfig), so toHarnessConfig() (runner.hpp) only assembles; the rest is
+// scenario-level (metric windows, expectations, sweep, model mismatch, provenance). The schema
+// (every key, type, default and range) is the loader's tables, scenario_schema.hpp, which
+// docs/scenarios.md shows. Body, joint and link names are checked later by the harness.
 #pragma once
 
 #include <Eigen/Core>
@@ -17,20 +20,17 @@
 #include "ow/estimator/com_estimator_config.hpp"
 #include "ow/robot/robot_pipeline.hpp"
 #include "ow/sim/controller.hpp"
+#include "ow/sim/harness.hpp"
+#include "ow/sim/push.hpp"
+#include "ow/sim/sensors/encoder_model.hpp"
+#include "ow/sim/sensors/force_torque_model.hpp"
+#include "ow/sim/sensors/imu_presets.hpp"
 
 namespace ow::scenarios {
 
 /// Which DCM the balancer is fed with: the harness's own type (true, estimated, raw); its names
 /// come from ow::sim::toString.
 using DcmSource = ow::sim::DcmSource;
-
-/// Joint PD gains of one limb group, torque = kp (q_ref − q) − kd q̇.
-struct JointGains {
-  /// stiffness (N·m/rad)
-  double kp = 0.0;
-  /// damping (N·m·s/rad)
-  double kd = 0.0;
-};
 
 /// Initial state of the robot: a keyframe of the MJCF, then joint overrides.
 struct InitialPosture {
@@ -40,123 +40,49 @@ struct InitialPosture {
   std::map<std::string, double> joints;
 };
 
-/// The balance controller (DCM feedback plus joint PD), the fields of ow::sim::ControllerConfig
-/// a scenario may set (defaults: the harness's).
-struct ControllerSpec {
-  /// DCM fed back to the balancer
-  DcmSource dcm_source = DcmSource::kEstimated;
-  /// DCM feedback gain k (1/s): the DCM error decays as ξ̇ = −k (ξ − ξ_ref); 0 = posture PD only
-  double dcm_gain = 3.0;
-  /// hip strategy: torso pitch torque per N·m of CoP demand beyond the feet (1); 0 = ankle only
-  double hip_gain = 0.0;
-  /// the desired CoP is kept this far inside the feet's rectangle (m)
-  double cop_margin = 0.015;
-  /// first-order low-pass on the encoder velocities of the D terms (Hz)
-  double velocity_cutoff_hz = 20.0;
-  /// posture PD gains of the hip, knee and torso joints
-  JointGains legs{3000.0, 50.0};
-  /// posture PD gains of the ankle joints
-  JointGains ankles{3000.0, 50.0};
-  /// posture PD gains of the arm joints
-  JointGains arms{100.0, 2.0};
-};
+/// One external push (YAML pushes[i]): a constant force in W on a body during [start, start +
+/// duration); impulse_ns gives the force as impulse / duration (setImpulse).
+using Push = ow::sim::Push;
 
-/// One external push: a constant force on a body during [start_s, start_s + duration_s).
-struct PushSpec {
-  /// body the force acts on (MJCF body name, checked by the harness)
-  std::string body = "pelvis";
-  /// point of application in the body frame (m)
-  Eigen::Vector3d point = Eigen::Vector3d::Zero();
-  /// start time (s)
-  double start_s = 0.0;
-  /// duration (s)
-  double duration_s = 0.1;
-  /// force in the world frame W (N); from impulse_ns / duration_s when the file gave an impulse
-  Eigen::Vector3d force_n = Eigen::Vector3d::Zero();
-  /// true if the file gave impulse_ns (reports print the impulse then)
-  bool given_as_impulse = false;
+/// Sets the force of `push` to J / push.duration for the impulse J in W (N·s): how the loader
+/// reads impulse_ns and how a sweep varies a push.
+void setImpulse(Push& push, const Eigen::Vector3d& impulse_ns);
 
-  /// Impulse J = F·duration in W (N·s).
-  Eigen::Vector3d impulse() const { return force_n * duration_s; }
-  /// Sets the force to J / duration_s (for sweeps); J in W (N·s).
-  void setImpulse(const Eigen::Vector3d& impulse_ns) {
-    force_n = impulse_ns / duration_s;
-    given_as_impulse = true;
-  }
-};
-
-/// IMU: a preset of sim/sensors/imu_presets.hpp plus optional overrides (unset = preset value).
+/// IMU (YAML sensors.imu): a preset of sim/sensors/imu_presets.hpp with the scenario's overrides
+/// written into its configuration.
 struct ImuSpec {
   /// bmi088 | mpu6050 | ideal
   std::string preset = "bmi088";
-  /// accelerometer white-noise density (m/s²/√Hz)
-  std::optional<double> accel_noise_density;
-  /// accelerometer bias random walk (m/s³/√Hz)
-  std::optional<double> accel_bias_random_walk;
-  /// gyro white-noise density (rad/s/√Hz)
-  std::optional<double> gyro_noise_density;
-  /// gyro bias random walk (rad/s²/√Hz)
-  std::optional<double> gyro_bias_random_walk;
-  /// known accelerometer bias added to the drawn one, in the IMU frame I (m/s²)
-  std::optional<Eigen::Vector3d> accel_constant_bias;
-  /// known gyro bias added to the drawn one, in I (rad/s)
-  std::optional<Eigen::Vector3d> gyro_constant_bias;
-  /// output data rate (Hz), at most the physics rate
-  std::optional<double> rate_hz;
-  /// delivery delay (physics steps)
-  std::optional<int> latency_steps;
+  /// what the harness gets: the preset's values, then the scenario's overrides
+  ow::sim::ImuConfig config = ow::sim::imu_presets::bmi088();
 };
 
-/// Joint encoders: a preset of sim/sensors/encoder_model.hpp plus optional overrides.
+/// Joint encoders (YAML sensors.encoders): a preset of sim/sensors/encoder_model.hpp with the
+/// scenario's overrides.
 struct EncoderSpec {
   /// icub_aea_12bit | absolute_19bit | ideal
   std::string preset = "icub_aea_12bit";
-  /// resolution (bits per revolution; 0 = no quantization)
-  std::optional<int> bits;
-  /// additive white noise on the angle (rad)
-  std::optional<double> noise_rad;
-  /// first-order low-pass on the finite-difference velocity (Hz; 0 = off)
-  std::optional<double> velocity_filter_cutoff_hz;
-  /// output rate (Hz), at most the physics rate
-  std::optional<double> rate_hz;
-  /// delivery delay (physics steps)
-  std::optional<int> latency_steps;
+  ow::sim::EncoderConfig config = ow::sim::encoder_presets::icubAea12bit();
 };
 
-/// Ankle force/torque sensors: a preset of sim/sensors/force_torque_model.hpp.
+/// Ankle force/torque sensors (YAML sensors.ft): a preset of sim/sensors/force_torque_model.hpp.
 struct ForceTorqueSpec {
   /// ati_axia80_m20 | ideal
   std::string preset = "ati_axia80_m20";
+  ow::sim::ForceTorqueConfig config = ow::sim::ft_presets::atiAxia80M20();
 };
 
-/// Kinds of injected sensor fault.
-enum class FaultType {
-  kImuDropout,     ///< the IMU delivers no fresh sample during the window
-  kGyroBiasStep,   ///< a gyro bias of `magnitude` (rad/s) on `axis` appears at start_s
-  kEncoderGlitch,  ///< `magnitude` (rad) is added to the reading of `joint` during the window
-};
-
-/// One injected sensor fault, active during [start_s, start_s + duration_s).
-struct FaultSpec {
-  FaultType type = FaultType::kImuDropout;
-  /// start time (s)
-  double start_s = 0.0;
-  /// duration (s); infinity = until the end of the run (default of gyro_bias_step, others 0.1)
-  double duration_s = 0.1;
-  /// size of the fault: rad/s for gyro_bias_step, rad for encoder_glitch, unused for imu_dropout
-  double magnitude = 0.0;
-  /// IMU-frame axis of a gyro_bias_step: 0 = x, 1 = y, 2 = z
-  int axis = 0;
-  /// joint of an encoder_glitch (MJCF joint name, checked by the harness)
-  std::string joint;
-};
+/// Kinds of injected sensor fault (YAML imu_dropout, gyro_bias_step, encoder_glitch).
+using FaultType = ow::sim::SensorFault::Type;
 
 /// Sensor models of the run.
 struct SensorsSpec {
   ImuSpec imu;
   EncoderSpec encoders;
   ForceTorqueSpec ft;
-  std::vector<FaultSpec> faults;
+  /// injected faults (YAML sensors.faults[i]); a gyro_bias_step without duration_s lasts to the
+  /// end (duration infinity)
+  std::vector<ow::sim::SensorFault> faults;
 };
 
 /// The project humanoid's standing CoM height (m, models/README.md): the scenario default of
@@ -164,35 +90,13 @@ struct SensorsSpec {
 /// default is a generic humanoid's).
 inline constexpr double kHumanoidComHeight = 0.870;
 
-/// Estimator settings: the YAML keys are the member names of ow::ComEstimatorConfig.
-struct EstimatorSpec {
-  /// the real-robot estimator's settings; nominal_period is set from the control period, and
-  /// nominal_com_height defaults to kHumanoidComHeight
-  ComEstimatorConfig config = [] {
-    ComEstimatorConfig c;
-    c.nominal_com_height = kHumanoidComHeight;
-    return c;
-  }();
-  /// does the commanded-robot instance use the IMU too (default: kinematics only)
-  bool commanded_uses_imu = false;
-};
-
 /// Where the real robot's leg odometry takes the base orientation from (YAML: stance_foot, imu,
 /// fused).
 using BaseOrientation = ow::BaseOrientationSource;
 
-/// Robot-side forward kinematics settings.
-struct FkmSpec {
-  BaseOrientation base_orientation = BaseOrientation::kFused;
-  /// kFused: standard deviation of the stance foot's orientation as the attitude filter takes it
-  /// (rad) and how far inside the sole its CoP must be for the foot to count as flat (m)
-  double kinematic_orientation_stddev = ow::BaseAttitudeConfig{}.kinematic_orientation_stddev;
-  double cop_edge_margin = ow::ContactConfig{}.cop_edge_margin;
-  /// kFused: sole compliance about the foot's x and y axes (rad/(N·m)) and the time constant (s)
-  /// its tilt settles with
-  Eigen::Vector2d sole_compliance = ow::ContactConfig{}.sole_compliance;
-  double sole_time_constant_s = ow::ContactConfig{}.sole_time_constant;
-};
+/// The robot side's settings of a scenario before the YAML: the library's, with the estimators'
+/// nominal_com_height = kHumanoidComHeight.
+ow::RobotPipelineConfig defaultRobotConfig();
 
 /// What the robot-side model (the estimator's kinematics) gets wrong; the world is unchanged.
 struct ModelMismatchSpec {
@@ -252,11 +156,15 @@ struct ScenarioSpec {
   /// lag search range ±max_lag_s (s)
   double max_lag_s = 0.1;
   InitialPosture initial;
-  ControllerSpec controller;
-  std::vector<PushSpec> pushes;
+  /// YAML controller.dcm_source: the DCM fed back to the balancer (HarnessConfig::dcm_source)
+  DcmSource dcm_source = DcmSource::kEstimated;
+  /// the rest of YAML controller: the balancer's gains (dcm_time_constant is the harness's)
+  ow::sim::ControllerConfig controller;
+  std::vector<Push> pushes;
   SensorsSpec sensors;
-  EstimatorSpec estimator;
-  FkmSpec fkm;
+  /// the robot side: YAML fkm sets base_orientation, attitude and contacts, YAML estimator sets
+  /// comm (comm.estimator.nominal_period is set from the control period by toEstimatorConfig)
+  ow::RobotPipelineConfig robot = defaultRobotConfig();
   ModelMismatchSpec model_mismatch;
   /// cut-off of the low-pass baseline's Butterworth filter (Hz)
   double lpf_cutoff_hz = 5.0;
@@ -278,13 +186,13 @@ struct ScenarioSpec {
   std::vector<std::string> overrides;
 };
 
-/// The real-robot estimator settings of `spec`: spec.estimator.config with nominal_period set to
-/// the control period; throws ScenarioError (scenario_loader.hpp) if ComEstimatorConfig::validate()
-/// complains.
+/// The real-robot estimator settings of `spec`: spec.robot.comm.estimator with nominal_period set
+/// to the control period; throws ScenarioError (scenario_loader.hpp) if
+/// ComEstimatorConfig::validate() complains.
 ComEstimatorConfig toEstimatorConfig(const ScenarioSpec& spec);
 
 /// The commanded-robot estimator settings: as toEstimatorConfig() with use_imu =
-/// estimator.commanded_uses_imu.
+/// robot.comm.commanded_uses_imu.
 ComEstimatorConfig toCommandedEstimatorConfig(const ScenarioSpec& spec);
 
 /// The MJCF file of `spec`: an absolute model path as is; a relative one next to the scenario file
