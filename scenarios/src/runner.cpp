@@ -112,6 +112,236 @@ struct PushJump {
   Eigen::Vector2d xi_unpushed = Eigen::Vector2d::Zero();  // LIPM DCM without the push (W, m)
 };
 
+/// The DCM series the metrics compare, one sample per tick.
+struct DcmSeries {
+  std::vector<double> t;
+  Vec3Series truth, est, raw, lpf;
+};
+
+/// What a run records at every tick: the series for the metrics, the low-pass baseline, the
+/// state before the first push, the LIPM DCM jump of each push, and the timeseries.csv row.
+class TickRecorder {
+ public:
+  /// For a run of `spec` with `pushes`, physics step `dt` (s), DCM time constant `b` (s) and
+  /// robot mass `mass` (kg); writes the jumps and the pre-push state into `result`, the rows
+  /// into `csv` when it is not null.
+  TickRecorder(const ScenarioSpec& spec, const std::vector<ow::sim::Push>& pushes, double dt,
+               double b, double mass, RunResult& result, TimeseriesWriter* csv)
+      : pushes_(pushes),
+        dt_(dt),
+        b_(b),
+        mass_(mass),
+        omega_(1.0 / b),
+        result_(result),
+        csv_(csv),
+        lpf_{Butterworth2(spec.lpf_cutoff_hz, 1.0 / dt), Butterworth2(spec.lpf_cutoff_hz, 1.0 / dt),
+             Butterworth2(spec.lpf_cutoff_hz, 1.0 / dt)},
+        jumps_(pushes.size()),
+        first_push_(pushes.empty() ? kNaN : pushes.front().start) {
+    const auto n_expected = static_cast<std::size_t>(std::llround(spec.duration_s / dt));
+    for (Vec3Series* s : {&series_.truth, &series_.est, &series_.raw, &series_.lpf}) {
+      s->reserve(n_expected);
+    }
+    series_.t.reserve(n_expected);
+  }
+
+  void record(const ow::sim::StepRecord& r) {
+    const Eigen::Vector3d v_lpf = lowPassVelocity(r);
+    const Eigen::Vector3d xi_lpf = r.raw_com + b_ * v_lpf;
+    series_.t.push_back(r.t);
+    series_.truth.push_back(r.truth.dcm);
+    series_.est.push_back(r.est_dcm);
+    series_.raw.push_back(r.raw_dcm);
+    series_.lpf.push_back(xi_lpf);
+    recordPrePush(r);
+    const Eigen::Vector3d xi_lipm = trackJumps(r);
+    if (csv_ != nullptr) writeRow(r, v_lpf, xi_lpf, xi_lipm);
+  }
+
+  const DcmSeries& series() const { return series_; }
+
+ private:
+  /// The low-pass baseline: the kinematic CoM velocity through the Butterworth filter.
+  Eigen::Vector3d lowPassVelocity(const ow::sim::StepRecord& r) {
+    Eigen::Vector3d v_lpf;
+    for (int a = 0; a < 3; ++a) {
+      if (first_) lpf_[static_cast<std::size_t>(a)].reset(r.raw_com_velocity[a]);
+      v_lpf[a] = lpf_[static_cast<std::size_t>(a)].step(r.raw_com_velocity[a]);
+    }
+    first_ = false;
+    return v_lpf;
+  }
+
+  /// The state just before the first push: the initial DCM and support of the capturability
+  /// check.
+  void recordPrePush(const ow::sim::StepRecord& r) {
+    if (have_pre_push_ || !std::isfinite(first_push_) || r.t < first_push_ - 0.5 * dt_) return;
+    have_pre_push_ = true;
+    result_.dcm_before_push = r.truth.dcm;
+    for (int i = 0; i < r.truth.support_polygon.size; ++i) {
+      result_.support_polygon.push_back(
+          r.truth.support_polygon.vertices[static_cast<std::size_t>(i)]);
+    }
+  }
+
+  /// LIPM DCM jump of each push: the unpushed LIPM DCM evolves under the measured CoP (exact for
+  /// a CoP constant over the tick); the push adds (L7) on top. Returns the LIPM DCM (NaN outside
+  /// the pushes).
+  Eigen::Vector3d trackJumps(const ow::sim::StepRecord& r) {
+    Eigen::Vector3d xi_lipm = Eigen::Vector3d::Constant(kNaN);
+    for (std::size_t i = 0; i < jumps_.size(); ++i) {
+      PushJump& j = jumps_[i];
+      const ow::sim::Push& push = pushes_[i];
+      if (j.done) continue;
+      const bool active = push.activeAt(r.t);
+      if (active && !j.started) {
+        j.started = true;
+        j.xi_unpushed = r.truth.dcm.head<2>();
+      }
+      if (!j.started) continue;
+      const Eigen::Vector2d lipm_jump =
+          ow::lipm::pushDcmJumpFinite(push.force.head<2>(), j.ticks * dt_, mass_, omega_);
+      xi_lipm.head<2>() = j.xi_unpushed + lipm_jump;
+      if (!active) {  // first state after the push
+        j.done = true;
+        if (j.valid) {
+          const Eigen::Vector2d sim_jump = r.truth.dcm.head<2>() - j.xi_unpushed;
+          result_.simulated_jumps.emplace_back(sim_jump.x(), sim_jump.y(), 0.0);
+          result_.lipm_jumps.emplace_back(lipm_jump.x(), lipm_jump.y(), 0.0);
+        }
+        continue;
+      }
+      const Eigen::Vector2d p = r.truth.cop.head<2>();
+      if (!p.allFinite()) j.valid = false;
+      j.xi_unpushed = p + (j.xi_unpushed - p) * std::exp(omega_ * dt_);
+      ++j.ticks;
+    }
+    return xi_lipm;
+  }
+
+  /// One timeseries.csv row.
+  void writeRow(const ow::sim::StepRecord& r, const Eigen::Vector3d& v_lpf,
+                const Eigen::Vector3d& xi_lpf, const Eigen::Vector3d& xi_lipm) {
+    row_.t = r.t;
+    const std::array<std::pair<Source, std::pair<Eigen::Vector3d, Eigen::Vector3d>>, 5> coms{{
+        {Source::kTrue, {r.truth.com, r.truth.com_velocity}},
+        {Source::kEst, {r.est_com, r.est_com_velocity}},
+        {Source::kRaw, {r.raw_com, r.raw_com_velocity}},
+        {Source::kLpf, {r.raw_com, v_lpf}},
+        {Source::kCmd, {r.cmd_com, (r.cmd_dcm - r.cmd_com) / b_}},
+    }};
+    for (const auto& [s, cv] : coms) {
+      row_.comOf(s) = cv.first;
+      row_.comvelOf(s) = cv.second;
+    }
+    row_.dcmOf(Source::kTrue) = r.truth.dcm;
+    row_.dcmOf(Source::kEst) = r.est_dcm;
+    row_.dcmOf(Source::kRaw) = r.raw_dcm;
+    row_.dcmOf(Source::kLpf) = xi_lpf;
+    row_.dcmOf(Source::kCmd) = r.cmd_dcm;
+    row_.dcmOf(Source::kLipm) = xi_lipm;
+    row_.cop_true = r.truth.cop.head<2>();
+    row_.push_force = r.push_force;
+    row_.dcm_est_var = r.est_dcm_covariance.diagonal();
+    csv_->write(row_);
+  }
+
+  const std::vector<ow::sim::Push>& pushes_;
+  double dt_, b_, mass_, omega_;
+  RunResult& result_;
+  TimeseriesWriter* csv_;
+  DcmSeries series_;
+  std::array<Butterworth2, 3> lpf_;
+  bool first_ = true;
+  std::vector<PushJump> jumps_;
+  bool have_pre_push_ = false;
+  double first_push_;
+  TimeseriesRow row_;
+};
+
+/// The harness of `config`; the model checks the scenario (bodies, joints, keyframe).
+std::unique_ptr<ow::sim::Harness> buildHarness(const ScenarioSpec& spec,
+                                               const ow::sim::HarnessConfig& config) {
+  try {
+    std::lock_guard<std::mutex> lock(modelLoadMutex());
+    return std::make_unique<ow::sim::Harness>(config);
+  } catch (const std::exception& e) {
+    throw ScenarioError(sourceOf(spec) + ": the model rejects the scenario: " + e.what());
+  }
+}
+
+/// The run's folder and timeseries.csv (null without a folder or without timeseries): opened
+/// only once the scenario is known to be runnable.
+std::unique_ptr<TimeseriesWriter> openOutputs(const RunOptions& options) {
+  if (options.out_dir.empty()) return nullptr;
+  fs::create_directories(options.out_dir);
+  fs::remove(options.out_dir / "summary.json");  // never a stale summary beside a new run
+  if (!options.write_timeseries) return nullptr;
+  return std::make_unique<TimeseriesWriter>(options.out_dir / "timeseries.csv");
+}
+
+/// Every metric of the run: three DCMs against the truth, the LIPM jump, the fall; then the
+/// expectations.
+void computeMetrics(const ScenarioSpec& spec, const DcmSeries& d, RunResult& result) {
+  MetricValues& m = result.summary.metrics;
+  const double settle = spec.settle_s;
+  const auto errors = [&](const std::string& name, const Vec3Series& signal) {
+    m["dcm_" + name + "_rmse_m"] = horizontalErrorRms(d.t, signal, d.truth, settle);
+    m["dcm_" + name + "_max_m"] = horizontalErrorMax(d.t, signal, d.truth, settle);
+    m["dcm_" + name + "_lag_s"] = estimateLag(d.t, signal, d.truth, settle, spec.max_lag_s).lag_s;
+  };
+  errors("est", d.est);
+  errors("raw", d.raw);
+  errors("lpf", d.lpf);
+  m["dcm_est_to_lpf_rmse_ratio"] = m["dcm_est_rmse_m"] / m["dcm_lpf_rmse_m"];
+  m["dcm_est_to_raw_rmse_ratio"] = m["dcm_est_rmse_m"] / m["dcm_raw_rmse_m"];
+  m["dcm_lag_advantage_s"] = m["dcm_lpf_lag_s"] - m["dcm_est_lag_s"];
+  m["lipm_dcm_jump_error_rel"] =
+      result.simulated_jumps.empty()
+          ? kNaN
+          : lipmDcmJumpErrorRel(result.simulated_jumps, result.lipm_jumps);
+  m["fell"] = result.sim.fell ? 1.0 : 0.0;
+  m["max_recovered_impulse_ns"] = kNaN;
+  result.summary.expectations = evaluateExpectations(spec.expect, m);
+}
+
+/// summary.json's fields besides metrics and expectations (wall_time_s last, by the caller).
+void fillSummary(const ScenarioSpec& spec, const ow::sim::HarnessConfig& config,
+                 RunResult& result) {
+  Summary& s = result.summary;
+  s.scenario = spec.name;
+  s.seed = spec.seed;
+  s.model = spec.model;
+  nlohmann::ordered_json& x = s.extra;
+  x["description"] = spec.description;
+  x["source"] = spec.source_path.string();
+  x["overrides"] = spec.overrides;
+  x["duration_s"] = spec.duration_s;
+  x["dcm_source"] = toString(spec.dcm_source);
+  x["fkm_base_orientation"] = toString(spec.robot.base_orientation);
+  x["imu"] = config.imu.name;
+  x["encoders"] = config.encoders.name;
+  x["force_torque"] = config.force_torque.name;
+  x["lpf_cutoff_hz"] = spec.lpf_cutoff_hz;
+  nlohmann::ordered_json pushes = nlohmann::ordered_json::array();
+  for (const ow::sim::Push& p : config.pushes) {
+    pushes.push_back({{"body", p.body},
+                      {"start_s", p.start},
+                      {"duration_s", p.duration},
+                      {"impulse_ns", vec(p.impulse())}});
+  }
+  x["pushes"] = pushes;
+  nlohmann::ordered_json jumps_json = nlohmann::ordered_json::array();
+  for (std::size_t i = 0; i < result.simulated_jumps.size(); ++i) {
+    jumps_json.push_back(
+        {{"simulated_m", vec(result.simulated_jumps[i])}, {"lipm_m", vec(result.lipm_jumps[i])}});
+  }
+  x["lipm"] = {{"mass_kg", result.mass}, {"omega_per_s", result.omega}, {"dcm_jumps", jumps_json}};
+  x["steps"] = result.sim.steps;
+  x["fall_time_s"] = result.sim.fell ? number(result.sim.fall_time) : nullptr;
+  x["max_com_drift_m"] = result.sim.max_com_drift;
+}
+
 }  // namespace
 
 ow::sim::HarnessConfig toHarnessConfig(const ScenarioSpec& spec, const fs::path& repo_root) {
@@ -144,131 +374,26 @@ RunResult runScenario(const ScenarioSpec& spec, const RunOptions& options) {
   RunResult result;
   const ow::sim::HarnessConfig config = toHarnessConfig(spec, options.repo_root);
 
-  // the harness checks the scenario against the model (bodies, joints, keyframe)
-  std::unique_ptr<ow::sim::Harness> harness;
-  try {
-    std::lock_guard<std::mutex> lock(modelLoadMutex());
-    harness = std::make_unique<ow::sim::Harness>(config);
-  } catch (const std::exception& e) {
-    throw ScenarioError(sourceOf(spec) + ": the model rejects the scenario: " + e.what());
-  }
-  const double dt = harness->world().timestep();
+  // build the harness (ScenarioError if the model rejects the scenario)
+  const std::unique_ptr<ow::sim::Harness> harness = buildHarness(spec, config);
   const double b = harness->dcmTimeConstant();
-  const double omega = 1.0 / b;
-  const double mass = harness->world().model()->body_subtreemass[0];
-  result.mass = mass;
-  result.omega = omega;
+  result.mass = harness->world().model()->body_subtreemass[0];
+  result.omega = 1.0 / b;
 
-  // output files: opened only now that the scenario is known to be runnable
-  std::unique_ptr<TimeseriesWriter> csv;
-  if (!options.out_dir.empty()) {
-    fs::create_directories(options.out_dir);
-    fs::remove(options.out_dir / "summary.json");  // never a stale summary beside a new run
-    if (options.write_timeseries) {
-      csv = std::make_unique<TimeseriesWriter>(options.out_dir / "timeseries.csv");
-    }
-  }
+  // open the outputs, now that the scenario is known to be runnable
+  const std::unique_ptr<TimeseriesWriter> csv = openOutputs(options);
 
-  // series for the metrics
-  std::vector<double> t;
-  Vec3Series dcm_true, dcm_est, dcm_raw, dcm_lpf;
-  const auto n_expected = static_cast<std::size_t>(std::llround(spec.duration_s / dt));
-  for (Vec3Series* s : {&dcm_true, &dcm_est, &dcm_raw, &dcm_lpf}) s->reserve(n_expected);
-  t.reserve(n_expected);
-  std::array<Butterworth2, 3> lpf{Butterworth2(spec.lpf_cutoff_hz, 1.0 / dt),
-                                  Butterworth2(spec.lpf_cutoff_hz, 1.0 / dt),
-                                  Butterworth2(spec.lpf_cutoff_hz, 1.0 / dt)};
-  std::vector<PushJump> jumps(config.pushes.size());
-  bool first = true;
-  bool have_pre_push = false;
-  const double first_push = config.pushes.empty() ? kNaN : config.pushes.front().start;
-  TimeseriesRow row;
+  // per-tick recording: the baselines, LIPM jump tracking, the CSV row, the caller's hooks
+  TickRecorder recorder(spec, config.pushes, harness->world().timestep(), b, result.mass, result,
+                        csv.get());
   std::int64_t tick = 0;
-
   const auto on_step = [&](const ow::sim::StepRecord& r) {
-    // low-pass baseline: kinematic CoM, its velocity through the Butterworth filter
-    Eigen::Vector3d v_lpf;
-    for (int a = 0; a < 3; ++a) {
-      if (first) lpf[static_cast<std::size_t>(a)].reset(r.raw_com_velocity[a]);
-      v_lpf[a] = lpf[static_cast<std::size_t>(a)].step(r.raw_com_velocity[a]);
-    }
-    first = false;
-    const Eigen::Vector3d xi_lpf = r.raw_com + b * v_lpf;
-    t.push_back(r.t);
-    dcm_true.push_back(r.truth.dcm);
-    dcm_est.push_back(r.est_dcm);
-    dcm_raw.push_back(r.raw_dcm);
-    dcm_lpf.push_back(xi_lpf);
-
-    // the state just before the first push: the initial DCM and support of the capturability check
-    if (!have_pre_push && std::isfinite(first_push) && r.t >= first_push - 0.5 * dt) {
-      have_pre_push = true;
-      result.dcm_before_push = r.truth.dcm;
-      for (int i = 0; i < r.truth.support_polygon.size; ++i) {
-        result.support_polygon.push_back(
-            r.truth.support_polygon.vertices[static_cast<std::size_t>(i)]);
-      }
-    }
-
-    // LIPM DCM jump of each push: the unpushed LIPM DCM evolves under the measured CoP (exact for
-    // a CoP constant over the tick); the push adds (L7) on top
-    Eigen::Vector3d xi_lipm = Eigen::Vector3d::Constant(kNaN);
-    for (std::size_t i = 0; i < jumps.size(); ++i) {
-      PushJump& j = jumps[i];
-      const ow::sim::Push& push = config.pushes[i];
-      if (j.done) continue;
-      const bool active = push.activeAt(r.t);
-      if (active && !j.started) {
-        j.started = true;
-        j.xi_unpushed = r.truth.dcm.head<2>();
-      }
-      if (!j.started) continue;
-      const Eigen::Vector2d lipm_jump =
-          ow::lipm::pushDcmJumpFinite(push.force.head<2>(), j.ticks * dt, mass, omega);
-      xi_lipm.head<2>() = j.xi_unpushed + lipm_jump;
-      if (!active) {  // first state after the push
-        j.done = true;
-        if (j.valid) {
-          const Eigen::Vector2d sim_jump = r.truth.dcm.head<2>() - j.xi_unpushed;
-          result.simulated_jumps.emplace_back(sim_jump.x(), sim_jump.y(), 0.0);
-          result.lipm_jumps.emplace_back(lipm_jump.x(), lipm_jump.y(), 0.0);
-        }
-        continue;
-      }
-      const Eigen::Vector2d p = r.truth.cop.head<2>();
-      if (!p.allFinite()) j.valid = false;
-      j.xi_unpushed = p + (j.xi_unpushed - p) * std::exp(omega * dt);
-      ++j.ticks;
-    }
-
-    if (csv) {
-      row.t = r.t;
-      const std::array<std::pair<Source, std::pair<Eigen::Vector3d, Eigen::Vector3d>>, 5> coms{{
-          {Source::kTrue, {r.truth.com, r.truth.com_velocity}},
-          {Source::kEst, {r.est_com, r.est_com_velocity}},
-          {Source::kRaw, {r.raw_com, r.raw_com_velocity}},
-          {Source::kLpf, {r.raw_com, v_lpf}},
-          {Source::kCmd, {r.cmd_com, (r.cmd_dcm - r.cmd_com) / b}},
-      }};
-      for (const auto& [s, cv] : coms) {
-        row.comOf(s) = cv.first;
-        row.comvelOf(s) = cv.second;
-      }
-      row.dcmOf(Source::kTrue) = r.truth.dcm;
-      row.dcmOf(Source::kEst) = r.est_dcm;
-      row.dcmOf(Source::kRaw) = r.raw_dcm;
-      row.dcmOf(Source::kLpf) = xi_lpf;
-      row.dcmOf(Source::kCmd) = r.cmd_dcm;
-      row.dcmOf(Source::kLipm) = xi_lipm;
-      row.cop_true = r.truth.cop.head<2>();
-      row.push_force = r.push_force;
-      row.dcm_est_var = r.est_dcm_covariance.diagonal();
-      csv->write(row);
-    }
+    recorder.record(r);
     if (options.on_step) options.on_step(r, harness->world().model(), harness->world().data());
     if (options.progress && ++tick % 200 == 0) options.progress(r.t / spec.duration_s);
   };
 
+  // run
   if (options.on_start) options.on_start(harness->world().model(), harness->world().data());
   try {
     result.sim = harness->run(on_step);
@@ -278,67 +403,16 @@ RunResult runScenario(const ScenarioSpec& spec, const RunOptions& options) {
   }
   if (options.progress) options.progress(1.0);
 
-  // metrics: three DCMs against the truth
-  MetricValues& m = result.summary.metrics;
-  const double settle = spec.settle_s;
-  const auto errors = [&](const std::string& name, const Vec3Series& signal) {
-    m["dcm_" + name + "_rmse_m"] = horizontalErrorRms(t, signal, dcm_true, settle);
-    m["dcm_" + name + "_max_m"] = horizontalErrorMax(t, signal, dcm_true, settle);
-    m["dcm_" + name + "_lag_s"] = estimateLag(t, signal, dcm_true, settle, spec.max_lag_s).lag_s;
-  };
-  errors("est", dcm_est);
-  errors("raw", dcm_raw);
-  errors("lpf", dcm_lpf);
-  m["dcm_est_to_lpf_rmse_ratio"] = m["dcm_est_rmse_m"] / m["dcm_lpf_rmse_m"];
-  m["dcm_est_to_raw_rmse_ratio"] = m["dcm_est_rmse_m"] / m["dcm_raw_rmse_m"];
-  m["dcm_lag_advantage_s"] = m["dcm_lpf_lag_s"] - m["dcm_est_lag_s"];
-  m["lipm_dcm_jump_error_rel"] =
-      result.simulated_jumps.empty()
-          ? kNaN
-          : lipmDcmJumpErrorRel(result.simulated_jumps, result.lipm_jumps);
-  m["fell"] = result.sim.fell ? 1.0 : 0.0;
-  m["max_recovered_impulse_ns"] = kNaN;
-  result.summary.expectations = evaluateExpectations(spec.expect, m);
-
-  // summary.json
-  Summary& s = result.summary;
-  s.scenario = spec.name;
-  s.seed = spec.seed;
-  s.model = spec.model;
-  nlohmann::ordered_json& x = s.extra;
-  x["description"] = spec.description;
-  x["source"] = spec.source_path.string();
-  x["overrides"] = spec.overrides;
-  x["duration_s"] = spec.duration_s;
-  x["dcm_source"] = toString(spec.dcm_source);
-  x["fkm_base_orientation"] = toString(spec.robot.base_orientation);
-  x["imu"] = config.imu.name;
-  x["encoders"] = config.encoders.name;
-  x["force_torque"] = config.force_torque.name;
-  x["lpf_cutoff_hz"] = spec.lpf_cutoff_hz;
-  nlohmann::ordered_json pushes = nlohmann::ordered_json::array();
-  for (const ow::sim::Push& p : config.pushes) {
-    pushes.push_back({{"body", p.body},
-                      {"start_s", p.start},
-                      {"duration_s", p.duration},
-                      {"impulse_ns", vec(p.impulse())}});
-  }
-  x["pushes"] = pushes;
-  nlohmann::ordered_json jumps_json = nlohmann::ordered_json::array();
-  for (std::size_t i = 0; i < result.simulated_jumps.size(); ++i) {
-    jumps_json.push_back(
-        {{"simulated_m", vec(result.simulated_jumps[i])}, {"lipm_m", vec(result.lipm_jumps[i])}});
-  }
-  x["lipm"] = {{"mass_kg", mass}, {"omega_per_s", omega}, {"dcm_jumps", jumps_json}};
-  x["steps"] = result.sim.steps;
-  x["fall_time_s"] = result.sim.fell ? number(result.sim.fall_time) : nullptr;
-  x["max_com_drift_m"] = result.sim.max_com_drift;
+  // metrics, then the summary (the wall time last)
+  computeMetrics(spec, recorder.series(), result);
+  fillSummary(spec, config, result);
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  x["wall_time_s"] = result.wall_time_s;
+  result.summary.extra["wall_time_s"] = result.wall_time_s;
 
+  // write
   if (csv) csv->commit();
-  if (!options.out_dir.empty()) writeSummaryJson(options.out_dir / "summary.json", s);
+  if (!options.out_dir.empty()) writeSummaryJson(options.out_dir / "summary.json", result.summary);
   return result;
 }
 
