@@ -368,9 +368,11 @@ void addEstimatorNumbers(Table<ow::ComModuleConfig>& t) {
               Range::openClosed(0.0, 1e4), "Hz", "low-pass on the differentiated angular velocity")
       .number("relative_motion_cutoff_hz", e(&E::relative_motion_cutoff_hz),
               Range::closed(0.0, 1e4), "Hz",
-              "two-pole low-pass on the CoM's motion relative to the IMU; 0 = off")
+              "two-pole low-pass on the CoM's motion relative to the IMU (lever-arm rate minus its "
+              "rigid part), added to the IMU acceleration; 0 = off")
       .number("accel_input_cutoff_hz", e(&E::accel_input_cutoff_hz), Range::closed(0.0, 1e4), "Hz",
-              "two-pole low-pass on the IMU-derived CoM acceleration (pelvis vibration); 0 = off")
+              "two-pole low-pass on the IMU-derived CoM acceleration the filter integrates (the "
+              "pelvis's 30–100 Hz vibration is not CoM motion); 0 = off")
       .number("kinematics_only_accel_density", e(&E::kinematics_only_accel_density),
               Range::openClosed(0.0, 1e3), "m/s²/√Hz",
               "constant-velocity model when use_imu is false")
@@ -383,7 +385,9 @@ void addEstimatorNumbers(Table<ow::ComModuleConfig>& t) {
               "probability of the χ² innovation gate")
       .number("gate_downweight_factor", e(&E::gate_downweight_factor), Range::closed(1.0, 1e12),
               "1",
-              "between the gate and gate × this a kinematic group is down-weighted, not rejected")
+              "NIS between the gate and gate × this: the kinematic group is used with its noise "
+              "inflated onto the gate (`position_downweighted` / `velocity_downweighted`), beyond "
+              "it rejected; 1 = reject beyond the gate")
       .number("quaternion_norm_tolerance", e(&E::quaternion_norm_tolerance), Range::open(0.0, 1.0),
               "1", "quaternions further from unit norm are rejected")
       .number("rotation_orthonormality_tolerance", e(&E::rotation_orthonormality_tolerance),
