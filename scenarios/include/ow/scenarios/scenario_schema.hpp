@@ -13,7 +13,7 @@ namespace ow::scenarios {
 /// One key of a section as the docs show it.
 struct KeyDoc {
   std::string key;
-  /// "number", "integer", "bool", "string", "[x, y, z]", "map", "`a` \| `b`" (Markdown) …
+  /// "number", "integer", "bool", "string", "[x, y, z]", "map", "`a` | `b` | `c`" (a choice) …
   std::string type;
   /// SI unit, empty when none
   std::string unit;
