@@ -94,47 +94,6 @@ std::shared_ptr<const ow::RobotModel> mismatchedModel(const ScenarioSpec& spec,
   return model;
 }
 
-ow::sim::ImuConfig imuConfigOf(const ImuSpec& s) {
-  ow::sim::ImuConfig c = s.preset == "mpu6050" ? ow::sim::imu_presets::mpu6050()
-                         : s.preset == "ideal" ? ow::sim::imu_presets::ideal()
-                                               : ow::sim::imu_presets::bmi088();
-  if (s.accel_noise_density) c.accelerometer.noise_density = *s.accel_noise_density;
-  if (s.accel_bias_random_walk) c.accelerometer.bias_random_walk = *s.accel_bias_random_walk;
-  if (s.gyro_noise_density) c.gyroscope.noise_density = *s.gyro_noise_density;
-  if (s.gyro_bias_random_walk) c.gyroscope.bias_random_walk = *s.gyro_bias_random_walk;
-  if (s.accel_constant_bias) c.accelerometer.constant_bias = *s.accel_constant_bias;
-  if (s.gyro_constant_bias) c.gyroscope.constant_bias = *s.gyro_constant_bias;
-  if (s.rate_hz) c.output_rate_hz = *s.rate_hz;
-  if (s.latency_steps) c.latency_steps = *s.latency_steps;
-  return c;
-}
-
-ow::sim::EncoderConfig encoderConfigOf(const EncoderSpec& s) {
-  ow::sim::EncoderConfig c = s.preset == "absolute_19bit"
-                                 ? ow::sim::encoder_presets::absolute19bit()
-                             : s.preset == "ideal" ? ow::sim::encoder_presets::ideal()
-                                                   : ow::sim::encoder_presets::icubAea12bit();
-  if (s.bits) c.bits_per_revolution = *s.bits;
-  if (s.noise_rad) c.noise_sigma = *s.noise_rad;
-  if (s.velocity_filter_cutoff_hz) c.velocity_filter_cutoff_hz = *s.velocity_filter_cutoff_hz;
-  if (s.rate_hz) c.output_rate_hz = *s.rate_hz;
-  if (s.latency_steps) c.latency_steps = *s.latency_steps;
-  return c;
-}
-
-ow::sim::SensorFault faultOf(const FaultSpec& f) {
-  ow::sim::SensorFault out;
-  out.type = f.type == FaultType::kImuDropout     ? ow::sim::SensorFault::Type::kImuDropout
-             : f.type == FaultType::kGyroBiasStep ? ow::sim::SensorFault::Type::kGyroBiasStep
-                                                  : ow::sim::SensorFault::Type::kEncoderGlitch;
-  out.start = f.start_s;
-  out.duration = f.duration_s;
-  out.magnitude = f.magnitude;
-  out.axis = f.axis;
-  out.joint = f.joint;
-  return out;
-}
-
 /// Numbers in summary.json: NaN becomes null.
 nlohmann::ordered_json number(double x) {
   return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(nullptr);
@@ -153,133 +112,86 @@ struct PushJump {
   Eigen::Vector2d xi_unpushed = Eigen::Vector2d::Zero();  // LIPM DCM without the push (W, m)
 };
 
-}  // namespace
-
-ow::sim::HarnessConfig toHarnessConfig(const ScenarioSpec& spec, const fs::path& repo_root) {
-  const fs::path mjcf = resolveModelPath(spec, repo_root);
-  ow::sim::HarnessConfig c = ow::sim::defaultHarnessConfig(mjcf.string(), "");
-  c.timestep = spec.timestep_s;
-  c.duration = spec.duration_s;
-  c.seed = spec.seed;
-  c.keyframe = spec.initial.keyframe;
-  c.initial_joints = spec.initial.joints;
-
-  // controller
-  const ControllerSpec& cs = spec.controller;
-  c.dcm_source = cs.dcm_source;
-  c.controller.dcm_gain = cs.dcm_gain;
-  c.controller.hip_gain = cs.hip_gain;
-  c.controller.cop_margin = cs.cop_margin;
-  c.controller.velocity_cutoff_hz = cs.velocity_cutoff_hz;
-  c.controller.leg_kp = cs.legs.kp;
-  c.controller.leg_kd = cs.legs.kd;
-  c.controller.ankle_kp = cs.ankles.kp;
-  c.controller.ankle_kd = cs.ankles.kd;
-  c.controller.arm_kp = cs.arms.kp;
-  c.controller.arm_kd = cs.arms.kd;
-
-  // pushes, sensors, faults
-  for (const PushSpec& p : spec.pushes) {
-    c.pushes.push_back(ow::sim::Push{p.body, p.point, p.start_s, p.duration_s, p.force_n});
-  }
-  c.imu = imuConfigOf(spec.sensors.imu);
-  c.encoders = encoderConfigOf(spec.sensors.encoders);
-  c.force_torque = spec.sensors.ft.preset == "ideal" ? ow::sim::ft_presets::ideal()
-                                                     : ow::sim::ft_presets::atiAxia80M20();
-  for (const FaultSpec& f : spec.sensors.faults) c.faults.push_back(faultOf(f));
-
-  // robot side: estimator, FKM, model (with its mass errors)
-  c.robot.comm.estimator = toEstimatorConfig(spec);
-  c.robot.comm.commanded_uses_imu = spec.estimator.commanded_uses_imu;
-  c.robot.base_orientation = spec.fkm.base_orientation;
-  c.robot.attitude.kinematic_orientation_stddev = spec.fkm.kinematic_orientation_stddev;
-  c.robot.contacts.cop_edge_margin = spec.fkm.cop_edge_margin;
-  c.robot.contacts.sole_compliance = spec.fkm.sole_compliance;
-  c.robot.contacts.sole_time_constant = spec.fkm.sole_time_constant_s;
-  const std::shared_ptr<const ow::RobotModel> exact = robotModelOf(mjcf);
-  const std::shared_ptr<const ow::RobotModel> perturbed = mismatchedModel(spec, *exact);
-  c.robot_model = perturbed ? perturbed : exact;
-  c.stop_on_fall = true;
-  return c;
-}
-
-RunResult runScenario(const ScenarioSpec& spec, const RunOptions& options) {
-  const auto wall_start = std::chrono::steady_clock::now();
-  RunResult result;
-  const ow::sim::HarnessConfig config = toHarnessConfig(spec, options.repo_root);
-
-  // the harness checks the scenario against the model (bodies, joints, keyframe)
-  std::unique_ptr<ow::sim::Harness> harness;
-  try {
-    std::lock_guard<std::mutex> lock(modelLoadMutex());
-    harness = std::make_unique<ow::sim::Harness>(config);
-  } catch (const std::exception& e) {
-    throw ScenarioError(sourceOf(spec) + ": the model rejects the scenario: " + e.what());
-  }
-  const double dt = harness->world().timestep();
-  const double b = harness->dcmTimeConstant();
-  const double omega = 1.0 / b;
-  const double mass = harness->world().model()->body_subtreemass[0];
-  result.mass = mass;
-  result.omega = omega;
-
-  // output files: opened only now that the scenario is known to be runnable
-  std::unique_ptr<TimeseriesWriter> csv;
-  if (!options.out_dir.empty()) {
-    fs::create_directories(options.out_dir);
-    fs::remove(options.out_dir / "summary.json");  // never a stale summary beside a new run
-    if (options.write_timeseries) {
-      csv = std::make_unique<TimeseriesWriter>(options.out_dir / "timeseries.csv");
-    }
-  }
-
-  // series for the metrics
+/// The DCM series the metrics compare, one sample per tick.
+struct DcmSeries {
   std::vector<double> t;
-  Vec3Series dcm_true, dcm_est, dcm_raw, dcm_lpf;
-  const auto n_expected = static_cast<std::size_t>(std::llround(spec.duration_s / dt));
-  for (Vec3Series* s : {&dcm_true, &dcm_est, &dcm_raw, &dcm_lpf}) s->reserve(n_expected);
-  t.reserve(n_expected);
-  std::array<Butterworth2, 3> lpf{Butterworth2(spec.lpf_cutoff_hz, 1.0 / dt),
-                                  Butterworth2(spec.lpf_cutoff_hz, 1.0 / dt),
-                                  Butterworth2(spec.lpf_cutoff_hz, 1.0 / dt)};
-  std::vector<PushJump> jumps(config.pushes.size());
-  bool first = true;
-  bool have_pre_push = false;
-  const double first_push = config.pushes.empty() ? kNaN : config.pushes.front().start;
-  TimeseriesRow row;
-  std::int64_t tick = 0;
+  Vec3Series truth, est, raw, lpf;
+};
 
-  const auto on_step = [&](const ow::sim::StepRecord& r) {
-    // low-pass baseline: kinematic CoM, its velocity through the Butterworth filter
+/// What a run records at every tick: the series for the metrics, the low-pass baseline, the
+/// state before the first push, the LIPM DCM jump of each push, and the timeseries.csv row.
+class TickRecorder {
+ public:
+  /// For a run of `spec` with `pushes`, physics step `dt` (s), DCM time constant `b` (s) and
+  /// robot mass `mass` (kg); writes the jumps and the pre-push state into `result`, the rows
+  /// into `csv` when it is not null.
+  TickRecorder(const ScenarioSpec& spec, const std::vector<ow::sim::Push>& pushes, double dt,
+               double b, double mass, RunResult& result, TimeseriesWriter* csv)
+      : pushes_(pushes),
+        dt_(dt),
+        b_(b),
+        mass_(mass),
+        omega_(1.0 / b),
+        result_(result),
+        csv_(csv),
+        lpf_{Butterworth2(spec.lpf_cutoff_hz, 1.0 / dt), Butterworth2(spec.lpf_cutoff_hz, 1.0 / dt),
+             Butterworth2(spec.lpf_cutoff_hz, 1.0 / dt)},
+        jumps_(pushes.size()),
+        first_push_(pushes.empty() ? kNaN : pushes.front().start) {
+    const auto n_expected = static_cast<std::size_t>(std::llround(spec.duration_s / dt));
+    for (Vec3Series* s : {&series_.truth, &series_.est, &series_.raw, &series_.lpf}) {
+      s->reserve(n_expected);
+    }
+    series_.t.reserve(n_expected);
+  }
+
+  void record(const ow::sim::StepRecord& r) {
+    const Eigen::Vector3d v_lpf = lowPassVelocity(r);
+    const Eigen::Vector3d xi_lpf = r.raw_com + b_ * v_lpf;
+    series_.t.push_back(r.t);
+    series_.truth.push_back(r.truth.dcm);
+    series_.est.push_back(r.est_dcm);
+    series_.raw.push_back(r.raw_dcm);
+    series_.lpf.push_back(xi_lpf);
+    recordPrePush(r);
+    const Eigen::Vector3d xi_lipm = trackJumps(r);
+    if (csv_ != nullptr) writeRow(r, v_lpf, xi_lpf, xi_lipm);
+  }
+
+  const DcmSeries& series() const { return series_; }
+
+ private:
+  /// The low-pass baseline: the kinematic CoM velocity through the Butterworth filter.
+  Eigen::Vector3d lowPassVelocity(const ow::sim::StepRecord& r) {
     Eigen::Vector3d v_lpf;
     for (int a = 0; a < 3; ++a) {
-      if (first) lpf[static_cast<std::size_t>(a)].reset(r.raw_com_velocity[a]);
-      v_lpf[a] = lpf[static_cast<std::size_t>(a)].step(r.raw_com_velocity[a]);
+      if (first_) lpf_[static_cast<std::size_t>(a)].reset(r.raw_com_velocity[a]);
+      v_lpf[a] = lpf_[static_cast<std::size_t>(a)].step(r.raw_com_velocity[a]);
     }
-    first = false;
-    const Eigen::Vector3d xi_lpf = r.raw_com + b * v_lpf;
-    t.push_back(r.t);
-    dcm_true.push_back(r.truth.dcm);
-    dcm_est.push_back(r.est_dcm);
-    dcm_raw.push_back(r.raw_dcm);
-    dcm_lpf.push_back(xi_lpf);
+    first_ = false;
+    return v_lpf;
+  }
 
-    // the state just before the first push: the initial DCM and support of the capturability check
-    if (!have_pre_push && std::isfinite(first_push) && r.t >= first_push - 0.5 * dt) {
-      have_pre_push = true;
-      result.dcm_before_push = r.truth.dcm;
-      for (int i = 0; i < r.truth.support_polygon.size; ++i) {
-        result.support_polygon.push_back(
-            r.truth.support_polygon.vertices[static_cast<std::size_t>(i)]);
-      }
+  /// The state just before the first push: the initial DCM and support of the capturability
+  /// check.
+  void recordPrePush(const ow::sim::StepRecord& r) {
+    if (have_pre_push_ || !std::isfinite(first_push_) || r.t < first_push_ - 0.5 * dt_) return;
+    have_pre_push_ = true;
+    result_.dcm_before_push = r.truth.dcm;
+    for (int i = 0; i < r.truth.support_polygon.size; ++i) {
+      result_.support_polygon.push_back(
+          r.truth.support_polygon.vertices[static_cast<std::size_t>(i)]);
     }
+  }
 
-    // LIPM DCM jump of each push: the unpushed LIPM DCM evolves under the measured CoP (exact for
-    // a CoP constant over the tick); the push adds (L7) on top
+  /// LIPM DCM jump of each push: the unpushed LIPM DCM evolves under the measured CoP (exact for
+  /// a CoP constant over the tick); the push adds (L7) on top. Returns the LIPM DCM (NaN outside
+  /// the pushes).
+  Eigen::Vector3d trackJumps(const ow::sim::StepRecord& r) {
     Eigen::Vector3d xi_lipm = Eigen::Vector3d::Constant(kNaN);
-    for (std::size_t i = 0; i < jumps.size(); ++i) {
-      PushJump& j = jumps[i];
-      const ow::sim::Push& push = config.pushes[i];
+    for (std::size_t i = 0; i < jumps_.size(); ++i) {
+      PushJump& j = jumps_[i];
+      const ow::sim::Push& push = pushes_[i];
       if (j.done) continue;
       const bool active = push.activeAt(r.t);
       if (active && !j.started) {
@@ -288,71 +200,99 @@ RunResult runScenario(const ScenarioSpec& spec, const RunOptions& options) {
       }
       if (!j.started) continue;
       const Eigen::Vector2d lipm_jump =
-          ow::lipm::pushDcmJumpFinite(push.force.head<2>(), j.ticks * dt, mass, omega);
+          ow::lipm::pushDcmJumpFinite(push.force.head<2>(), j.ticks * dt_, mass_, omega_);
       xi_lipm.head<2>() = j.xi_unpushed + lipm_jump;
       if (!active) {  // first state after the push
         j.done = true;
         if (j.valid) {
           const Eigen::Vector2d sim_jump = r.truth.dcm.head<2>() - j.xi_unpushed;
-          result.simulated_jumps.emplace_back(sim_jump.x(), sim_jump.y(), 0.0);
-          result.lipm_jumps.emplace_back(lipm_jump.x(), lipm_jump.y(), 0.0);
+          result_.simulated_jumps.emplace_back(sim_jump.x(), sim_jump.y(), 0.0);
+          result_.lipm_jumps.emplace_back(lipm_jump.x(), lipm_jump.y(), 0.0);
         }
         continue;
       }
       const Eigen::Vector2d p = r.truth.cop.head<2>();
       if (!p.allFinite()) j.valid = false;
-      j.xi_unpushed = p + (j.xi_unpushed - p) * std::exp(omega * dt);
+      j.xi_unpushed = p + (j.xi_unpushed - p) * std::exp(omega_ * dt_);
       ++j.ticks;
     }
-
-    if (csv) {
-      row.t = r.t;
-      const std::array<std::pair<Source, std::pair<Eigen::Vector3d, Eigen::Vector3d>>, 5> coms{{
-          {Source::kTrue, {r.truth.com, r.truth.com_velocity}},
-          {Source::kEst, {r.est_com, r.est_com_velocity}},
-          {Source::kRaw, {r.raw_com, r.raw_com_velocity}},
-          {Source::kLpf, {r.raw_com, v_lpf}},
-          {Source::kCmd, {r.cmd_com, (r.cmd_dcm - r.cmd_com) / b}},
-      }};
-      for (const auto& [s, cv] : coms) {
-        row.comOf(s) = cv.first;
-        row.comvelOf(s) = cv.second;
-      }
-      row.dcmOf(Source::kTrue) = r.truth.dcm;
-      row.dcmOf(Source::kEst) = r.est_dcm;
-      row.dcmOf(Source::kRaw) = r.raw_dcm;
-      row.dcmOf(Source::kLpf) = xi_lpf;
-      row.dcmOf(Source::kCmd) = r.cmd_dcm;
-      row.dcmOf(Source::kLipm) = xi_lipm;
-      row.cop_true = r.truth.cop.head<2>();
-      row.push_force = r.push_force;
-      row.dcm_est_var = r.est_dcm_covariance.diagonal();
-      csv->write(row);
-    }
-    if (options.on_step) options.on_step(r, harness->world().model(), harness->world().data());
-    if (options.progress && ++tick % 200 == 0) options.progress(r.t / spec.duration_s);
-  };
-
-  if (options.on_start) options.on_start(harness->world().model(), harness->world().data());
-  try {
-    result.sim = harness->run(on_step);
-  } catch (const ow::sim::MujocoWarningError& e) {
-    throw SimulationError(sourceOf(spec) + ": simulation failed at t = " +
-                          std::to_string(e.time()) + " s: " + e.what());
+    return xi_lipm;
   }
-  if (options.progress) options.progress(1.0);
 
-  // metrics: three DCMs against the truth
+  /// One timeseries.csv row.
+  void writeRow(const ow::sim::StepRecord& r, const Eigen::Vector3d& v_lpf,
+                const Eigen::Vector3d& xi_lpf, const Eigen::Vector3d& xi_lipm) {
+    row_.t = r.t;
+    const std::array<std::pair<Source, std::pair<Eigen::Vector3d, Eigen::Vector3d>>, 5> coms{{
+        {Source::kTrue, {r.truth.com, r.truth.com_velocity}},
+        {Source::kEst, {r.est_com, r.est_com_velocity}},
+        {Source::kRaw, {r.raw_com, r.raw_com_velocity}},
+        {Source::kLpf, {r.raw_com, v_lpf}},
+        {Source::kCmd, {r.cmd_com, (r.cmd_dcm - r.cmd_com) / b_}},
+    }};
+    for (const auto& [s, cv] : coms) {
+      row_.comOf(s) = cv.first;
+      row_.comvelOf(s) = cv.second;
+    }
+    row_.dcmOf(Source::kTrue) = r.truth.dcm;
+    row_.dcmOf(Source::kEst) = r.est_dcm;
+    row_.dcmOf(Source::kRaw) = r.raw_dcm;
+    row_.dcmOf(Source::kLpf) = xi_lpf;
+    row_.dcmOf(Source::kCmd) = r.cmd_dcm;
+    row_.dcmOf(Source::kLipm) = xi_lipm;
+    row_.cop_true = r.truth.cop.head<2>();
+    row_.push_force = r.push_force;
+    row_.dcm_est_var = r.est_dcm_covariance.diagonal();
+    csv_->write(row_);
+  }
+
+  const std::vector<ow::sim::Push>& pushes_;
+  double dt_, b_, mass_, omega_;
+  RunResult& result_;
+  TimeseriesWriter* csv_;
+  DcmSeries series_;
+  std::array<Butterworth2, 3> lpf_;
+  bool first_ = true;
+  std::vector<PushJump> jumps_;
+  bool have_pre_push_ = false;
+  double first_push_;
+  TimeseriesRow row_;
+};
+
+/// The harness of `config`; the model checks the scenario (bodies, joints, keyframe).
+std::unique_ptr<ow::sim::Harness> buildHarness(const ScenarioSpec& spec,
+                                               const ow::sim::HarnessConfig& config) {
+  try {
+    std::lock_guard<std::mutex> lock(modelLoadMutex());
+    return std::make_unique<ow::sim::Harness>(config);
+  } catch (const std::exception& e) {
+    throw ScenarioError(sourceOf(spec) + ": the model rejects the scenario: " + e.what());
+  }
+}
+
+/// The run's folder and timeseries.csv (null without a folder or without timeseries): opened
+/// only once the scenario is known to be runnable.
+std::unique_ptr<TimeseriesWriter> openOutputs(const RunOptions& options) {
+  if (options.out_dir.empty()) return nullptr;
+  fs::create_directories(options.out_dir);
+  fs::remove(options.out_dir / "summary.json");  // never a stale summary beside a new run
+  if (!options.write_timeseries) return nullptr;
+  return std::make_unique<TimeseriesWriter>(options.out_dir / "timeseries.csv");
+}
+
+/// Every metric of the run: three DCMs against the truth, the LIPM jump, the fall; then the
+/// expectations.
+void computeMetrics(const ScenarioSpec& spec, const DcmSeries& d, RunResult& result) {
   MetricValues& m = result.summary.metrics;
   const double settle = spec.settle_s;
   const auto errors = [&](const std::string& name, const Vec3Series& signal) {
-    m["dcm_" + name + "_rmse_m"] = horizontalErrorRms(t, signal, dcm_true, settle);
-    m["dcm_" + name + "_max_m"] = horizontalErrorMax(t, signal, dcm_true, settle);
-    m["dcm_" + name + "_lag_s"] = estimateLag(t, signal, dcm_true, settle, spec.max_lag_s).lag_s;
+    m["dcm_" + name + "_rmse_m"] = horizontalErrorRms(d.t, signal, d.truth, settle);
+    m["dcm_" + name + "_max_m"] = horizontalErrorMax(d.t, signal, d.truth, settle);
+    m["dcm_" + name + "_lag_s"] = estimateLag(d.t, signal, d.truth, settle, spec.max_lag_s).lag_s;
   };
-  errors("est", dcm_est);
-  errors("raw", dcm_raw);
-  errors("lpf", dcm_lpf);
+  errors("est", d.est);
+  errors("raw", d.raw);
+  errors("lpf", d.lpf);
   m["dcm_est_to_lpf_rmse_ratio"] = m["dcm_est_rmse_m"] / m["dcm_lpf_rmse_m"];
   m["dcm_est_to_raw_rmse_ratio"] = m["dcm_est_rmse_m"] / m["dcm_raw_rmse_m"];
   m["dcm_lag_advantage_s"] = m["dcm_lpf_lag_s"] - m["dcm_est_lag_s"];
@@ -363,8 +303,11 @@ RunResult runScenario(const ScenarioSpec& spec, const RunOptions& options) {
   m["fell"] = result.sim.fell ? 1.0 : 0.0;
   m["max_recovered_impulse_ns"] = kNaN;
   result.summary.expectations = evaluateExpectations(spec.expect, m);
+}
 
-  // summary.json
+/// summary.json's fields besides metrics and expectations (wall_time_s last, by the caller).
+void fillSummary(const ScenarioSpec& spec, const ow::sim::HarnessConfig& config,
+                 RunResult& result) {
   Summary& s = result.summary;
   s.scenario = spec.name;
   s.seed = spec.seed;
@@ -374,8 +317,8 @@ RunResult runScenario(const ScenarioSpec& spec, const RunOptions& options) {
   x["source"] = spec.source_path.string();
   x["overrides"] = spec.overrides;
   x["duration_s"] = spec.duration_s;
-  x["dcm_source"] = toString(spec.controller.dcm_source);
-  x["fkm_base_orientation"] = toString(spec.fkm.base_orientation);
+  x["dcm_source"] = toString(spec.dcm_source);
+  x["fkm_base_orientation"] = toString(spec.robot.base_orientation);
   x["imu"] = config.imu.name;
   x["encoders"] = config.encoders.name;
   x["force_torque"] = config.force_torque.name;
@@ -393,16 +336,83 @@ RunResult runScenario(const ScenarioSpec& spec, const RunOptions& options) {
     jumps_json.push_back(
         {{"simulated_m", vec(result.simulated_jumps[i])}, {"lipm_m", vec(result.lipm_jumps[i])}});
   }
-  x["lipm"] = {{"mass_kg", mass}, {"omega_per_s", omega}, {"dcm_jumps", jumps_json}};
+  x["lipm"] = {{"mass_kg", result.mass}, {"omega_per_s", result.omega}, {"dcm_jumps", jumps_json}};
   x["steps"] = result.sim.steps;
   x["fall_time_s"] = result.sim.fell ? number(result.sim.fall_time) : nullptr;
   x["max_com_drift_m"] = result.sim.max_com_drift;
+}
+
+}  // namespace
+
+ow::sim::HarnessConfig toHarnessConfig(const ScenarioSpec& spec, const fs::path& repo_root) {
+  const fs::path mjcf = resolveModelPath(spec, repo_root);
+  ow::sim::HarnessConfig c = ow::sim::defaultHarnessConfig(mjcf.string(), "");
+  c.timestep = spec.timestep_s;
+  c.duration = spec.duration_s;
+  c.seed = spec.seed;
+  c.keyframe = spec.initial.keyframe;
+  c.initial_joints = spec.initial.joints;
+  c.dcm_source = spec.dcm_source;
+  c.controller = spec.controller;
+  c.pushes = spec.pushes;
+  c.imu = spec.sensors.imu.config;
+  c.encoders = spec.sensors.encoders.config;
+  c.force_torque = spec.sensors.ft.config;
+  c.faults = spec.sensors.faults;
+  // the robot side, its estimators with the control period; the model with its mass errors
+  c.robot = spec.robot;
+  c.robot.comm.estimator = toEstimatorConfig(spec);
+  const std::shared_ptr<const ow::RobotModel> exact = robotModelOf(mjcf);
+  const std::shared_ptr<const ow::RobotModel> perturbed = mismatchedModel(spec, *exact);
+  c.robot_model = perturbed ? perturbed : exact;
+  c.stop_on_fall = true;
+  return c;
+}
+
+RunResult runScenario(const ScenarioSpec& spec, const RunOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  RunResult result;
+  const ow::sim::HarnessConfig config = toHarnessConfig(spec, options.repo_root);
+
+  // build the harness (ScenarioError if the model rejects the scenario)
+  const std::unique_ptr<ow::sim::Harness> harness = buildHarness(spec, config);
+  const double b = harness->dcmTimeConstant();
+  result.mass = harness->world().model()->body_subtreemass[0];
+  result.omega = 1.0 / b;
+
+  // open the outputs, now that the scenario is known to be runnable
+  const std::unique_ptr<TimeseriesWriter> csv = openOutputs(options);
+
+  // per-tick recording: the baselines, LIPM jump tracking, the CSV row, the caller's hooks
+  TickRecorder recorder(spec, config.pushes, harness->world().timestep(), b, result.mass, result,
+                        csv.get());
+  std::int64_t tick = 0;
+  const auto on_step = [&](const ow::sim::StepRecord& r) {
+    recorder.record(r);
+    if (options.on_step) options.on_step(r, harness->world().model(), harness->world().data());
+    if (options.progress && ++tick % 200 == 0) options.progress(r.t / spec.duration_s);
+  };
+
+  // run
+  if (options.on_start) options.on_start(harness->world().model(), harness->world().data());
+  try {
+    result.sim = harness->run(on_step);
+  } catch (const ow::sim::MujocoWarningError& e) {
+    throw SimulationError(sourceOf(spec) + ": simulation failed at t = " +
+                          std::to_string(e.time()) + " s: " + e.what());
+  }
+  if (options.progress) options.progress(1.0);
+
+  // metrics, then the summary (the wall time last)
+  computeMetrics(spec, recorder.series(), result);
+  fillSummary(spec, config, result);
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  x["wall_time_s"] = result.wall_time_s;
+  result.summary.extra["wall_time_s"] = result.wall_time_s;
 
+  // write
   if (csv) csv->commit();
-  if (!options.out_dir.empty()) writeSummaryJson(options.out_dir / "summary.json", s);
+  if (!options.out_dir.empty()) writeSummaryJson(options.out_dir / "summary.json", result.summary);
   return result;
 }
 
