@@ -30,10 +30,16 @@ root_dir() {
   echo "$root"
 }
 
-# fails if any file below $1 (text or binary) contains the source or the build folder's path
+# fails if any file below $1 (text or binary) contains the source or the build folder's path;
+# where the libraries carry sanitizer source locations or assert() file names
+# (OWCOMM_STRICT_STRINGS=0), which a consumer's binary then contains too, only text files count
 check_no_tree_paths() {
-  local hits
-  hits="$(grep -rlaF -e "$OWCOMM_SRC" -e "$OWCOMM_BUILD" "$1" || true)"
+  local hits binaries="-a"
+  if [[ "$OWCOMM_STRICT_STRINGS" != 1 ]]; then
+    binaries="-I"
+    echo "binaries below $1 not checked for tree paths (debug info, assert() or sanitizer file names in this build)"
+  fi
+  hits="$(grep -rl "$binaries" -F -e "$OWCOMM_SRC" -e "$OWCOMM_BUILD" "$1" || true)"
   [[ -z "$hits" ]] || fail "these files under $1 name the source or build folder:"$'\n'"$hits"
 }
 

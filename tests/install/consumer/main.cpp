@@ -26,8 +26,8 @@ void print(const char* name, const Eigen::Vector3d& v) {
 }
 
 /// The robot side on the standing humanoid: every joint at zero, a still IMU, each foot carrying
-/// half the weight at its sole's centre; returns the last output.
-ow::RobotOutput runPipeline(const std::shared_ptr<const ow::RobotModel>& model) {
+/// half the weight at its sole's centre; prints the last tick's kinematic CoM, DCM and status.
+void runPipeline(const std::shared_ptr<const ow::RobotModel>& model) {
   ow::RobotPipelineConfig config;
   config.comm.estimator.nominal_com_height = 0.87;
   // the defaults of RobotDescription are this humanoid's feet, soles, F/T sensors and IMU link
@@ -43,7 +43,13 @@ ow::RobotOutput runPipeline(const std::shared_ptr<const ow::RobotModel>& model) 
     in.stamp = k * kPeriod;
     pipeline.update(in);  // noexcept, no allocation
   }
-  return pipeline.output();
+  // the output's CoMM estimates live in the pipeline: read them while it does
+  const ow::RobotOutput& out = pipeline.output();
+  char status[256];
+  print("robot_com", out.W_T_M.topRightCorner<3, 1>());
+  print("robot_dcm", out.real->dcm);
+  std::printf("robot_status %s\n",
+              ow::describe(out.status, status, static_cast<int>(sizeof(status))));
 }
 
 int run(const char* urdf) {
@@ -62,7 +68,6 @@ int run(const char* urdf) {
   for (int k = 1; k <= kTicks; ++k) {
     out = comm.update(k * kPeriod, data.W_T_M, data.W_twist_M, data.W_T_M, data.W_twist_M, imu);
   }
-  const ow::RobotOutput robot = runPipeline(shared);
 
   char status[256];
   std::printf("mass %.4f\n", model.total_mass);
@@ -71,10 +76,7 @@ int run(const char* urdf) {
   print("dcm_commanded", out.commanded->dcm);
   std::printf("status %s\n",
               ow::describe(out.real_status, status, static_cast<int>(sizeof(status))));
-  print("robot_com", robot.W_T_M.topRightCorner<3, 1>());
-  print("robot_dcm", robot.real->dcm);
-  std::printf("robot_status %s\n",
-              ow::describe(robot.status, status, static_cast<int>(sizeof(status))));
+  runPipeline(shared);
   return 0;
 }
 

@@ -196,7 +196,9 @@ struct RobotOutput {
   /// commanded robot: CoM pose and twist
   HomogeneousTransformation W_T_Mc = HomogeneousTransformation::Identity();
   CartesianVelocity W_v_Mc = CartesianVelocity::Zero();
-  /// the CoMM outputs for the real and the commanded robot, and their statuses
+  /// the CoMM outputs for the real and the commanded robot, and their statuses; the estimates
+  /// live in the pipeline's CoMM (no copy per tick): valid while the pipeline lives, so a copy of
+  /// this output that outlives it must copy *real / *commanded too
   const ComEstimate* real = nullptr;
   const ComEstimate* commanded = nullptr;
   UpdateStatus real_status;
