@@ -59,14 +59,19 @@ void LegOdometry::reanchorFoot(int i) noexcept {
   f.W_R = R * data_.W_R_L[static_cast<std::size_t>(f.link)];
 }
 
-void LegOdometry::levelFoot(int i) noexcept {
-  if (i < 0 || i > 1) return;
+Eigen::Matrix3d levelled(const Eigen::Matrix3d& W_R_F) noexcept {
   // the smallest rotation that takes the sole's normal to the vertical (about a horizontal axis)
-  Eigen::Matrix3d& R = feet_[static_cast<std::size_t>(i)].W_R;
-  const Eigen::Vector3d n = R.col(2);
+  const Eigen::Vector3d n = W_R_F.col(2);
   const Eigen::Vector3d axis = n.cross(Eigen::Vector3d::UnitZ());
   const double s = axis.norm();
-  if (s > 0.0) R = Eigen::AngleAxisd(std::atan2(s, n.z()), axis / s).toRotationMatrix() * R;
+  if (!(s > 0.0)) return W_R_F;
+  return Eigen::AngleAxisd(std::atan2(s, n.z()), axis / s).toRotationMatrix() * W_R_F;
+}
+
+void LegOdometry::levelFoot(int i) noexcept {
+  if (i < 0 || i > 1) return;
+  Eigen::Matrix3d& R = feet_[static_cast<std::size_t>(i)].W_R;
+  R = levelled(R);
 }
 
 const LegOdometryOutput& LegOdometry::update(const Eigen::Ref<const Eigen::VectorXd>& q,

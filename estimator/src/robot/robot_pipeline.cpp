@@ -298,12 +298,7 @@ void RobotPipeline::placeFeet(const RobotInput& in, const ImuChannels& imu) noex
   for (int i = 0; i < 2; ++i) {
     const FootDescription& fd = model_->description().feet[static_cast<std::size_t>(i)];
     p[i] = R * real_.B_p_foot(i);
-    F[i] = R * real_.B_R_foot(i);
-    // levelled: the smallest rotation that makes the sole horizontal, heading kept
-    const Eigen::Vector3d n = F[i].col(2);
-    const Eigen::Vector3d axis = n.cross(Eigen::Vector3d::UnitZ());
-    const double s = axis.norm();
-    if (s > 0.0) F[i] = Eigen::AngleAxisd(std::atan2(s, n.z()), axis / s).toRotationMatrix() * F[i];
+    F[i] = levelled(R * real_.B_R_foot(i));  // the sole horizontal, heading kept
     const Eigen::Vector3d F_c(0.5 * (fd.x_min + fd.x_max), 0.5 * (fd.y_min + fd.y_max), fd.z);
     sole_centre[i] = p[i] + F[i] * F_c;
   }

@@ -77,6 +77,10 @@ struct LegOdometryOutput {
       Eigen::Matrix<double, 6, 6>::Constant(std::numeric_limits<double>::quiet_NaN());
 };
 
+/// `W_R_F` turned by the smallest rotation (about a horizontal axis) that makes its z axis — a
+/// sole's normal — vertical: the heading about the vertical is kept.
+Eigen::Matrix3d levelled(const Eigen::Matrix3d& W_R_F) noexcept;
+
 /// Stance-anchored FKM over a RobotModel. Sized in the constructor; update() allocates nothing.
 class LegOdometry {
  public:
