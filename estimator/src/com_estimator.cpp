@@ -177,14 +177,7 @@ ComEstimatorModel ComEstimatorModel::withoutImu() const {
 }
 
 ComEstimator::ComEstimator(const ComEstimatorModel& model) noexcept : model_(&model) {
-  const ComEstimatorConfig& c = model.config();
-  OrientationNoise noise;
-  noise.gyro_noise_density = c.gyro_noise_density;
-  noise.gyro_bias_random_walk = c.gyro_bias_random_walk;
-  noise.initial_gyro_bias_stddev = c.initial_gyro_bias_stddev;
-  noise.imu_orientation_stddev = c.imu_orientation_stddev;
-  noise.kinematic_orientation_stddev = c.kinematic_orientation_stddev;
-  orientation_.configure(noise, model.gateThreshold()[3]);
+  orientation_.configure(orientationNoiseOf(model.config()), model.gateThreshold()[3]);
   clear();
 }
 

@@ -10,13 +10,7 @@ namespace ow {
 BaseAttitudeFilter::BaseAttitudeFilter(const BaseAttitudeConfig& config,
                                        const Eigen::Matrix3d& B_R_I) noexcept
     : config_(config), B_R_I_(B_R_I) {
-  OrientationNoise noise;
-  noise.gyro_noise_density = config.gyro_noise_density;
-  noise.gyro_bias_random_walk = config.gyro_bias_random_walk;
-  noise.initial_gyro_bias_stddev = config.initial_gyro_bias_stddev;
-  noise.imu_orientation_stddev = config.imu_orientation_stddev;
-  noise.kinematic_orientation_stddev = config.kinematic_orientation_stddev;
-  filter_.configure(noise, chiSquaredQuantile(config.gate_probability, 3));
+  filter_.configure(orientationNoiseOf(config), chiSquaredQuantile(config.gate_probability, 3));
 }
 
 void BaseAttitudeFilter::reset(const Eigen::Matrix3d& W_R_B) noexcept {

@@ -17,6 +17,19 @@ struct OrientationNoise {
   double kinematic_orientation_stddev = 0.0;  ///< rad, per axis
 };
 
+/// The noise settings of any configuration that names them as OrientationNoise does (the CoMM's,
+/// the fused base attitude's).
+template <typename Config>
+OrientationNoise orientationNoiseOf(const Config& c) noexcept {
+  OrientationNoise noise;
+  noise.gyro_noise_density = c.gyro_noise_density;
+  noise.gyro_bias_random_walk = c.gyro_bias_random_walk;
+  noise.initial_gyro_bias_stddev = c.initial_gyro_bias_stddev;
+  noise.imu_orientation_stddev = c.imu_orientation_stddev;
+  noise.kinematic_orientation_stddev = c.kinematic_orientation_stddev;
+  return noise;
+}
+
 /// Which orientation measurements one correct() used.
 struct OrientationCorrection {
   bool imu_used = false;
