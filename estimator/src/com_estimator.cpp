@@ -42,6 +42,24 @@ Eigen::Matrix2d kinematicAxisCovariance(const ComInput& in, bool given_cov, int 
   return R;
 }
 
+// true if every entry of m is NaN: the input carries no covariance (ComInput's default)
+bool allNaN(const Eigen::Matrix<double, 6, 6>& m) noexcept {
+  return m.array().isNaN().all();
+}
+
+// true if the per-axis 2×2 blocks of [c; ċ] that the filter uses are finite, symmetric and
+// positive definite, and the whole matrix finite and symmetric
+bool usableKinematicCovariance(const Eigen::Matrix<double, 6, 6>& m) noexcept {
+  if (!m.allFinite()) return false;
+  const double scale = std::max(m.cwiseAbs().maxCoeff(), 1e-300);
+  if ((m - m.transpose()).cwiseAbs().maxCoeff() > 1e-9 * scale) return false;
+  for (int i = 0; i < 3; ++i) {
+    const double a = m(i, i), d = m(3 + i, 3 + i), b = m(i, 3 + i);
+    if (!(a > 0.0 && d > 0.0 && a * d - b * b > 0.0)) return false;
+  }
+  return true;
+}
+
 // The two-tier gate of one kinematic group (position or velocity) from its NIS summed over `dof`
 // components: beyond gate × gate_downweight_factor the group is rejected; between the gate and
 // that, it is used with its noise inflated by `scale` = NIS / gate, so that its NIS equals the
@@ -82,7 +100,8 @@ std::string nonNegative(const char* name, double v) {
 Eigen::Matrix3d eulerRateInverse(const Eigen::Matrix3d& R, const Eigen::Vector3d& rpy) {
   const double cp = std::sqrt(R(0, 0) * R(0, 0) + R(1, 0) * R(1, 0));
   const double sp = std::clamp(-R(2, 0), -1.0, 1.0);
-  const double inv_cp = 1.0 / cp;
+  // at ±90° pitch the angles' covariance is unbounded: cos θ floored, so it is huge, not Inf
+  const double inv_cp = 1.0 / std::max(cp, 1e-9);
   double cy, sy;
   if (cp > 1e-12) {
     cy = R(0, 0) * inv_cp;
@@ -125,12 +144,22 @@ std::string ComEstimatorConfig::validate() const {
            positive("gravity", gravity),
            positive("quaternion_norm_tolerance", quaternion_norm_tolerance),
            positive("rotation_orthonormality_tolerance", rotation_orthonormality_tolerance),
+           positive("accel_full_scale", accel_full_scale),
+           positive("gyro_full_scale", gyro_full_scale),
+           positive("min_period", min_period),
+           positive("max_com_distance", max_com_distance),
+           positive("max_com_speed", max_com_speed),
+           positive("max_lever_arm", max_lever_arm),
        }) {
     if (!e.empty()) return e;
   }
   if (max_period < nominal_period) {
     return "ComEstimatorConfig.max_period must be >= nominal_period (" +
            std::to_string(nominal_period) + "), got " + std::to_string(max_period);
+  }
+  if (min_period > nominal_period) {
+    return "ComEstimatorConfig.min_period must be <= nominal_period (" +
+           std::to_string(nominal_period) + "), got " + std::to_string(min_period);
   }
   if (reset_timeout < max_period) {
     return "ComEstimatorConfig.reset_timeout must be >= max_period (" + std::to_string(max_period) +
@@ -177,13 +206,21 @@ ComEstimatorModel ComEstimatorModel::withoutImu() const {
 }
 
 ComEstimator::ComEstimator(const ComEstimatorModel& model) noexcept : model_(&model) {
-  orientation_.configure(orientationNoiseOf(model.config()), model.gateThreshold()[3]);
+  // an orientation gated too long restarts from the more precise of the two measurements
+  const ComEstimatorConfig& c = model.config();
+  restart_from_imu_ = c.use_imu && c.imu_orientation_stddev <= c.kinematic_orientation_stddev;
+  restart_sigma_ = restart_from_imu_ ? c.imu_orientation_stddev : c.kinematic_orientation_stddev;
+  orientation_.configure(
+      orientationNoiseOf(c), model.gateThreshold()[3],
+      restart_from_imu_ ? OrientationSource::kImu : OrientationSource::kKinematic);
   clear();
 }
 
 void ComEstimator::clear() noexcept {
   initialized_ = false;
   rejections_ = 0;
+  velocity_rejections_ = 0;
+  orientation_unused_ = 0;
   out_ = ComEstimate{};
   last_stamp_ = 0.0;
 }
@@ -198,10 +235,10 @@ UpdateStatus ComEstimator::update(double stamp, const HomogeneousTransformation&
   return update(in);
 }
 
-void ComEstimator::resetTranslation(const ComInput& in, const Eigen::Vector3d& W_bias,
+void ComEstimator::resetTranslation(const ComInput& in, bool given_cov,
+                                    const Eigen::Vector3d& W_bias,
                                     const Eigen::Vector3d* W_velocity) noexcept {
   const ComEstimatorConfig& c = model_->config();
-  const bool given_cov = in.kinematic_covariance.allFinite();
   for (int i = 0; i < 3; ++i) {
     AxisKf::StateMatrix P0 = AxisKf::StateMatrix::Zero();
     P0(0, 0) = given_cov ? in.kinematic_covariance(i, i)
@@ -217,11 +254,11 @@ void ComEstimator::resetTranslation(const ComInput& in, const Eigen::Vector3d& W
 
 bool ComEstimator::initialize(const ComInput& in, const Screened& sc, UpdateStatus& st) noexcept {
   const ComEstimatorConfig& c = model_->config();
-  const Eigen::Vector3d p = in.W_T_M.topRightCorner<3, 1>();
   const Eigen::Vector3d v = in.W_v_M.head<3>();
-  if (!p.allFinite() || !v.allFinite() || (!sc.has_q_imu && !sc.has_q_kin)) return false;
+  // an implausible sample is not a state: position, velocity and one orientation usable
+  if (!sc.position_ok || !sc.velocity_ok || (!sc.has_q_imu && !sc.has_q_kin)) return false;
   // translation: state from the kinematics, zero bias
-  resetTranslation(in, Eigen::Vector3d::Zero());
+  resetTranslation(in, sc.covariance_ok, Eigen::Vector3d::Zero());
   // orientation: from the IMU's attitude if usable, else from the kinematics
   if (sc.has_q_imu) {
     orientation_.reset(sc.q_imu, c.imu_orientation_stddev);
@@ -229,21 +266,22 @@ bool ComEstimator::initialize(const ComInput& in, const Screened& sc, UpdateStat
     orientation_.reset(sc.q_kin, c.kinematic_orientation_stddev);
   }
   const Eigen::Matrix3d R = orientation_.orientation().toRotationMatrix();
-  if (in.imu.linear_acceleration.allFinite() && c.use_imu) {
+  if (sc.accel_ok) {
     last_f_ = in.imu.linear_acceleration;
   } else {
     last_f_ = R.transpose() * Eigen::Vector3d(0.0, 0.0, c.gravity);  // at rest
   }
-  last_gyro_ = in.imu.angular_velocity.allFinite() && c.use_imu ? in.imu.angular_velocity
-                                                                : Eigen::Vector3d::Zero();
+  last_gyro_ = sc.gyro_ok ? in.imu.angular_velocity : Eigen::Vector3d::Zero();
   last_omega_W_ = R * last_gyro_;
   omega_dot_W_.setZero();
   last_velocity_ = v;
-  last_r_ = in.W_r_IM;
+  last_r_ = sc.lever_arm_ok ? in.W_r_IM : Eigen::Vector3d::Constant(NAN);
   relative_velocity_.reset(Eigen::Vector3d::Zero());
   accel_input_started_ = false;  // the first update starts the input low-pass at its sample
   last_stamp_ = in.stamp;
   rejections_ = 0;
+  velocity_rejections_ = 0;
+  orientation_unused_ = 0;
   initialized_ = true;
   computeOutputs(last_f_, last_gyro_, Eigen::Vector3d::Zero(), st);
   out_.stamp = in.stamp;
@@ -282,6 +320,10 @@ UpdateStatus ComEstimator::update(const ComInput& in) noexcept {
     st.set(UpdateFlag::kTimestampNotIncreasing);
     return st;
   }
+  if (dt < c.min_period) {
+    st.set(UpdateFlag::kTimestampTooClose);
+    return st;
+  }
   if (dt > c.max_period) st.set(UpdateFlag::kTimestampJump);
   if (dt > c.reset_timeout) {
     if (initialize(in, sc, st)) st.set(UpdateFlag::kReset);
@@ -311,15 +353,15 @@ UpdateStatus ComEstimator::update(const ComInput& in) noexcept {
   const Eigen::Vector3d f = sc.accel_ok ? in.imu.linear_acceleration : last_f_;
   if (sc.accel_ok) last_f_ = f;
   Eigen::Vector3d lever_acc = Eigen::Vector3d::Zero();
-  const Eigen::Vector3d a_in = inputAcceleration(in, f, gyro, lever_acc);
+  const Eigen::Vector3d a_in = inputAcceleration(in, sc, f, gyro, lever_acc);
   for (int i = 0; i < 3; ++i) {
     axes_[i].predict(process_.F, process_.B, AxisKf::Input(a_in(i)), process_.Q);
   }
   // correct with the kinematic CoM position and velocity (2.3-2.8), each group gated on the
   // normalized innovation squared summed over the three axes
-  const bool gated = correctPerAxis(in, sc.mask, in.kinematic_covariance.allFinite(), st);
-  // recover: a non-finite result undone, repeated rejections reset the position
-  recover(saved, gated, in, st);
+  const bool gated = correctPerAxis(in, sc.mask, sc.covariance_ok, st);
+  // recover: a non-finite result undone, repeated rejections reset the position (the velocity)
+  recover(saved, gated, in, sc, st);
 
   // outputs
   computeOutputs(f, gyro, lever_acc, st);
@@ -335,26 +377,48 @@ UpdateStatus ComEstimator::update(const ComInput& in) noexcept {
 }
 
 ComEstimator::Screened ComEstimator::screen(const ComInput& in, UpdateStatus& st) const noexcept {
-  const ComEstimatorConfig& c = model_->config();
   Screened sc;
-  // the IMU sample: NaN/Inf components and the quaternion norm
-  const ImuSensor& imu = in.imu;
-  sc.accel_ok = c.use_imu && imu.linear_acceleration.allFinite();
-  sc.gyro_ok = c.use_imu && imu.angular_velocity.allFinite();
-  if (c.use_imu && !sc.accel_ok) st.set(UpdateFlag::kImuAccelRejected);
-  if (c.use_imu && !sc.gyro_ok) st.set(UpdateFlag::kImuGyroRejected);
-  if (c.use_imu) {
-    const double n = imu.orientation.norm();
-    if (!imu.orientation.allFinite() || !(std::abs(n - 1.0) <= c.quaternion_norm_tolerance)) {
-      st.set(UpdateFlag::kImuOrientationRejected);
-    } else {
-      if (std::abs(n - 1.0) > 1e-9) st.set(UpdateFlag::kImuOrientationNormalized);
-      sc.q_imu = imu.orientation.toEigen();
-      sc.q_imu.coeffs() /= n;
-      sc.has_q_imu = true;
+  screenImu(in.imu, model_->config(), sc, st);
+  screenKinematics(in, sc, st);
+  return sc;
+}
+
+void ComEstimator::screenImu(const ImuSensor& imu, const ComEstimatorConfig& c, Screened& sc,
+                             UpdateStatus& st) noexcept {
+  if (!c.use_imu) return;
+  // each channel: NaN/Inf, then at or beyond its full scale (saturated, or a corrupt word)
+  const auto channel = [&](const Eigen::Vector3d& v, double full_scale, UpdateFlag non_finite,
+                           UpdateFlag out_of_range) {
+    if (!v.allFinite()) {
+      st.set(non_finite);
+      return false;
     }
+    if (!insideFullScale(v, full_scale)) {
+      st.set(out_of_range);
+      return false;
+    }
+    return true;
+  };
+  sc.accel_ok = channel(imu.linear_acceleration, c.accel_full_scale, UpdateFlag::kImuAccelRejected,
+                        UpdateFlag::kImuAccelOutOfRange);
+  sc.gyro_ok = channel(imu.angular_velocity, c.gyro_full_scale, UpdateFlag::kImuGyroRejected,
+                       UpdateFlag::kImuGyroOutOfRange);
+  // the attitude: finite, near unit norm (normalized)
+  const double n = imu.orientation.norm();
+  if (!imu.orientation.allFinite() || !(std::abs(n - 1.0) <= c.quaternion_norm_tolerance)) {
+    st.set(UpdateFlag::kImuOrientationRejected);
+    return;
   }
-  // the kinematic pose: rotation orthonormal, position/velocity components finite
+  if (std::abs(n - 1.0) > 1e-9) st.set(UpdateFlag::kImuOrientationNormalized);
+  sc.q_imu = imu.orientation.toEigen();
+  sc.q_imu.coeffs() /= n;
+  sc.has_q_imu = true;
+}
+
+void ComEstimator::screenKinematics(const ComInput& in, Screened& sc,
+                                    UpdateStatus& st) const noexcept {
+  const ComEstimatorConfig& c = model_->config();
+  // the rotation: orthonormal
   const Eigen::Matrix3d R = in.W_T_M.topLeftCorner<3, 3>();
   if (R.allFinite() &&
       (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() <=
@@ -365,16 +429,28 @@ ComEstimator::Screened ComEstimator::screen(const ComInput& in, UpdateStatus& st
   } else {
     st.set(UpdateFlag::kPoseRotationRejected);
   }
+  // position and velocity components: finite, and where a robot's CoM can be
   sc.position_ok = sc.velocity_ok = true;
   for (int i = 0; i < 3; ++i) {
-    sc.mask[i][0] = finite(in.W_T_M(i, 3));
-    sc.mask[i][1] = finite(in.W_v_M(i));
+    const double p = in.W_T_M(i, 3), v = in.W_v_M(i);
+    sc.mask[i][0] = std::abs(p) <= c.max_com_distance;
+    sc.mask[i][1] = std::abs(v) <= c.max_com_speed;
     sc.position_ok = sc.position_ok && sc.mask[i][0];
     sc.velocity_ok = sc.velocity_ok && sc.mask[i][1];
+    if (!finite(p)) st.set(UpdateFlag::kPositionNonFinite);
+    if (!finite(v)) st.set(UpdateFlag::kVelocityNonFinite);
+    if (finite(p) && !sc.mask[i][0]) st.set(UpdateFlag::kPositionImplausible);
+    if (finite(v) && !sc.mask[i][1]) st.set(UpdateFlag::kVelocityImplausible);
   }
-  if (!sc.position_ok) st.set(UpdateFlag::kPositionNonFinite);
-  if (!sc.velocity_ok) st.set(UpdateFlag::kVelocityNonFinite);
-  return sc;
+  // the optional inputs: absent (all NaN), usable, or rejected and flagged
+  sc.covariance_ok = usableKinematicCovariance(in.kinematic_covariance);
+  if (!sc.covariance_ok && !allNaN(in.kinematic_covariance)) {
+    st.set(UpdateFlag::kCovarianceRejected);
+  }
+  sc.lever_arm_ok = in.W_r_IM.allFinite() && in.W_r_IM.norm() <= c.max_lever_arm;
+  if (!sc.lever_arm_ok && !in.W_r_IM.array().isNaN().all()) {
+    st.set(UpdateFlag::kLeverArmRejected);
+  }
 }
 
 Eigen::Vector3d ComEstimator::propagateOrientation(const ComInput& in, const Screened& sc,
@@ -388,10 +464,27 @@ Eigen::Vector3d ComEstimator::propagateOrientation(const ComInput& in, const Scr
   }
   if (sc.gyro_ok) last_gyro_ = gyro;
   orientation_.predict(gyro, dt);
+  const Eigen::Quaterniond predicted = orientation_.orientation();
+  const int gated_before = orientation_.gatedRun().count;
   const OrientationCorrection oc =
       orientation_.correct(sc.has_q_imu ? &sc.q_imu : nullptr, sc.has_q_kin ? &sc.q_kin : nullptr);
   if (oc.gated) st.set(UpdateFlag::kOrientationGated);
   if (oc.singular) st.set(UpdateFlag::kNumericalFailure);
+  // the more precise measurement gated too long, the other one (if any) not siding with the
+  // filter (a spike integrated, a bias step): restart from it, the bias corrected by the drift
+  // its gated run showed
+  const bool ref_gated = orientation_.gatedRun().count > gated_before;
+  const Eigen::Quaterniond* other = restart_from_imu_ ? (sc.has_q_kin ? &sc.q_kin : nullptr)
+                                                      : (sc.has_q_imu ? &sc.q_imu : nullptr);
+  const bool other_sides_with_filter =
+      other != nullptr &&
+      other->angularDistance(predicted) <= other->angularDistance(orientation_.gatedRun().last);
+  orientation_unused_ = ref_gated && !other_sides_with_filter ? orientation_unused_ + 1 : 0;
+  if (orientation_unused_ >= model_->config().max_consecutive_rejections &&
+      orientation_.restart(restart_sigma_)) {
+    st.set(UpdateFlag::kOrientationReset);
+    orientation_unused_ = 0;
+  }
   return gyro;
 }
 
@@ -418,7 +511,8 @@ void ComEstimator::updateStepConstants(double dt) noexcept {
   }
 }
 
-Eigen::Vector3d ComEstimator::inputAcceleration(const ComInput& in, const Eigen::Vector3d& f,
+Eigen::Vector3d ComEstimator::inputAcceleration(const ComInput& in, const Screened& sc,
+                                                const Eigen::Vector3d& f,
                                                 const Eigen::Vector3d& gyro,
                                                 Eigen::Vector3d& lever_acc) noexcept {
   const ComEstimatorConfig& c = model_->config();
@@ -430,13 +524,13 @@ Eigen::Vector3d ComEstimator::inputAcceleration(const ComInput& in, const Eigen:
   last_omega_W_ = omega_W;
   lever_acc.setZero();
   if (!c.use_imu) return Eigen::Vector3d::Zero();
-  Eigen::Vector3d r = in.W_r_IM;
-  if (!r.allFinite()) r = -(W_R_I * model_->I_R_M()) * c.M_p_I;
+  const Eigen::Vector3d r =
+      sc.lever_arm_ok ? in.W_r_IM : Eigen::Vector3d(-(W_R_I * model_->I_R_M()) * c.M_p_I);
   if (c.lever_arm_terms) lever_acc = omega_dot_W_.cross(r) + omega_W.cross(omega_W.cross(r));
   // the CoM's motion relative to the IMU from the kinematics (2ω×ṙ_B + r̈_B in W): the lever
   // arm's rate minus its rigid part, low-passed (encoder quantization makes the raw rate
   // impulsive), differentiated by the filter's input
-  if (c.relative_motion_cutoff_hz > 0.0 && in.W_r_IM.allFinite()) {
+  if (c.relative_motion_cutoff_hz > 0.0 && sc.lever_arm_ok) {
     if (last_r_.allFinite()) {
       const Eigen::Vector3d v_rel = (in.W_r_IM - last_r_) * rate - omega_W.cross(in.W_r_IM);
       const Eigen::Vector3d before = relative_velocity_.out;
@@ -457,7 +551,7 @@ Eigen::Vector3d ComEstimator::inputAcceleration(const ComInput& in, const Eigen:
 }
 
 void ComEstimator::recover(const Snapshot& saved, bool gated, const ComInput& in,
-                           UpdateStatus& st) noexcept {
+                           const Screened& sc, UpdateStatus& st) noexcept {
   const ComEstimatorConfig& c = model_->config();
   // never let a non-finite value into the state: every piece of it back as it was
   bool finite_state = orientation_.orientation().coeffs().allFinite() && omega_dot_W_.allFinite() &&
@@ -478,17 +572,24 @@ void ComEstimator::recover(const Snapshot& saved, bool gated, const ComInput& in
     accel_input_started_ = saved.accel_input_started;
     st.set(UpdateFlag::kNumericalFailure);
   }
+  const Eigen::Vector3d W_bias(axes_[0].state()(2), axes_[1].state()(2), axes_[2].state()(2));
+  // a velocity rejected tick after tick is the state's, not the kinematics' (an acceleration
+  // integrated that was not the CoM's): position and velocity again from the kinematics
+  velocity_rejections_ = st.has(UpdateFlag::kVelocityGated) ? velocity_rejections_ + 1 : 0;
+  if (velocity_rejections_ >= c.max_consecutive_rejections && sc.position_ok && sc.velocity_ok) {
+    resetTranslation(in, sc.covariance_ok, W_bias);
+    st.set(UpdateFlag::kReset);
+    velocity_rejections_ = rejections_ = 0;
+    return;
+  }
   // repeated rejections: re-initialize the position from the kinematics, its variance from the
   // measurement noise (bias, velocity and the velocity's variance kept: one finite-difference
   // velocity sample is far noisier than the IMU-propagated velocity; resetting to it threw the
   // estimate off by up to 1 m/s when the feet bounce, measured in push_forward_large)
   rejections_ = gated ? rejections_ + 1 : 0;
-  if (rejections_ >= c.max_consecutive_rejections && in.W_T_M.topRightCorner<3, 1>().allFinite() &&
-      in.W_v_M.head<3>().allFinite()) {
+  if (rejections_ >= c.max_consecutive_rejections && sc.position_ok && sc.velocity_ok) {
     const Eigen::Vector3d W_velocity(axes_[0].state()(1), axes_[1].state()(1), axes_[2].state()(1));
-    resetTranslation(in,
-                     Eigen::Vector3d(axes_[0].state()(2), axes_[1].state()(2), axes_[2].state()(2)),
-                     &W_velocity);
+    resetTranslation(in, sc.covariance_ok, W_bias, &W_velocity);
     st.set(UpdateFlag::kReset);
     rejections_ = 0;
   }

@@ -1,5 +1,6 @@
 #include "ow/estimator/orientation_filter.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace ow {
@@ -21,9 +22,11 @@ Eigen::Quaterniond quaternionFromRotationVector(const Eigen::Vector3d& v) noexce
   return Eigen::Quaterniond(Eigen::AngleAxisd(angle, v / angle));
 }
 
-void OrientationFilter::configure(const OrientationNoise& noise, double gate3) noexcept {
+void OrientationFilter::configure(const OrientationNoise& noise, double gate3,
+                                  OrientationSource restart_source) noexcept {
   noise_ = noise;
   gate3_ = gate3;
+  restart_source_ = restart_source;
 }
 
 void OrientationFilter::reset(const Eigen::Quaterniond& W_q_I, double sigma_theta) noexcept {
@@ -33,6 +36,7 @@ void OrientationFilter::reset(const Eigen::Quaterniond& W_q_I, double sigma_thet
   Kf::StateMatrix P;
   P << sigma_theta * sigma_theta, 0.0, 0.0, sb * sb;
   kf_.reset(Kf::State::Zero(), P);
+  run_ = GatedRun{};
 }
 
 void OrientationFilter::predict(const Eigen::Vector3d& I_omega_measured, double dt) noexcept {
@@ -47,6 +51,7 @@ void OrientationFilter::predict(const Eigen::Vector3d& I_omega_measured, double 
   Kf::StateMatrix Q;
   Q << qg * dt + qb * dt * dt * dt * (1.0 / 3.0), -qb * dt * dt / 2.0, -qb * dt * dt / 2.0, qb * dt;
   kf_.predict(F, Kf::InputMatrix::Zero(), Kf::Input::Zero(), Q);
+  if (run_.count > 0) run_.t += dt;
 }
 
 OrientationCorrection OrientationFilter::correct(
@@ -74,6 +79,11 @@ OrientationCorrection OrientationFilter::correct(
   const double sk2 = noise_.kinematic_orientation_stddev * noise_.kinematic_orientation_stddev;
   out.imu_used = residual(imu_W_q_I, noise_.imu_orientation_stddev, z_imu);
   out.kinematic_used = residual(kinematic_W_q_I, noise_.kinematic_orientation_stddev, z_kin);
+  if (restart_source_ == OrientationSource::kImu) {
+    trackRun(imu_W_q_I, z_imu, out.imu_used);
+  } else {
+    trackRun(kinematic_W_q_I, z_kin, out.kinematic_used);
+  }
   if (!out.imu_used && !out.kinematic_used) return out;
 
   // fuse the accepted measurements: information-weighted mean and its variance
@@ -107,6 +117,51 @@ OrientationCorrection OrientationFilter::correct(
   q_.normalize();
   kf_.mutableState().setZero();
   return out;
+}
+
+void OrientationFilter::trackRun(const Eigen::Quaterniond* q, const Eigen::Vector3d& z,
+                                 bool used) noexcept {
+  if (q == nullptr) return;  // no measurement: the run (if any) goes on
+  if (used) {
+    run_ = GatedRun{};
+    return;
+  }
+  if (run_.count == 0) {
+    run_.t = 0.0;
+    run_.bias_at_start = bias_;
+  }
+  ++run_.count;
+  run_.sum_t += run_.t;
+  run_.sum_tt += run_.t * run_.t;
+  run_.sum_z += z;
+  run_.sum_tz += run_.t * z;
+  run_.last = *q;
+}
+
+bool OrientationFilter::restart(double sigma_theta) noexcept {
+  if (run_.count == 0) return false;
+  const double sigma = restart_source_ == OrientationSource::kImu
+                           ? noise_.imu_orientation_stddev
+                           : noise_.kinematic_orientation_stddev;
+  double bias_var = kf_.covariance()(1, 1);
+  // the drift rate: the residuals' least-squares slope and its variance σ² n / (n Σt² − (Σt)²)
+  const double n = run_.count;
+  const double den = n * run_.sum_tt - run_.sum_t * run_.sum_t;
+  q_ = run_.last.normalized();
+  bias_ = run_.bias_at_start;
+  if (run_.count >= 3 && den > 0.0) {
+    const Eigen::Vector3d slope = (n * run_.sum_tz - run_.sum_t * run_.sum_z) / den;
+    const double slope_var = sigma * sigma * n / den;
+    if (slope.squaredNorm() > 9.0 * 3.0 * slope_var) {
+      bias_ -= q_.conjugate() * slope;  // dz/dt = −W_R_I Δb
+      bias_var = std::max(bias_var, slope_var);
+    }
+  }
+  Kf::StateMatrix P;
+  P << sigma_theta * sigma_theta, 0.0, 0.0, bias_var;
+  kf_.reset(Kf::State::Zero(), P);
+  run_ = GatedRun{};
+  return true;
 }
 
 }  // namespace ow

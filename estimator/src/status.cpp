@@ -28,6 +28,14 @@ constexpr FlagName kUpdateFlagNames[] = {
     {static_cast<std::uint32_t>(UpdateFlag::kNotInitialized), "not_initialized"},
     {static_cast<std::uint32_t>(UpdateFlag::kPositionDownweighted), "position_downweighted"},
     {static_cast<std::uint32_t>(UpdateFlag::kVelocityDownweighted), "velocity_downweighted"},
+    {static_cast<std::uint32_t>(UpdateFlag::kImuAccelOutOfRange), "imu_accel_out_of_range"},
+    {static_cast<std::uint32_t>(UpdateFlag::kImuGyroOutOfRange), "imu_gyro_out_of_range"},
+    {static_cast<std::uint32_t>(UpdateFlag::kTimestampTooClose), "timestamp_too_close"},
+    {static_cast<std::uint32_t>(UpdateFlag::kPositionImplausible), "position_implausible"},
+    {static_cast<std::uint32_t>(UpdateFlag::kVelocityImplausible), "velocity_implausible"},
+    {static_cast<std::uint32_t>(UpdateFlag::kCovarianceRejected), "covariance_rejected"},
+    {static_cast<std::uint32_t>(UpdateFlag::kLeverArmRejected), "lever_arm_rejected"},
+    {static_cast<std::uint32_t>(UpdateFlag::kOrientationReset), "orientation_reset"},
 };
 }  // namespace
 
@@ -35,6 +43,13 @@ bool UpdateStatus::anyRejected() const noexcept {
   constexpr std::uint32_t rejected =
       static_cast<std::uint32_t>(UpdateFlag::kTimestampNotIncreasing) |
       static_cast<std::uint32_t>(UpdateFlag::kTimestampInvalid) |
+      static_cast<std::uint32_t>(UpdateFlag::kTimestampTooClose) |
+      static_cast<std::uint32_t>(UpdateFlag::kImuAccelOutOfRange) |
+      static_cast<std::uint32_t>(UpdateFlag::kImuGyroOutOfRange) |
+      static_cast<std::uint32_t>(UpdateFlag::kPositionImplausible) |
+      static_cast<std::uint32_t>(UpdateFlag::kVelocityImplausible) |
+      static_cast<std::uint32_t>(UpdateFlag::kCovarianceRejected) |
+      static_cast<std::uint32_t>(UpdateFlag::kLeverArmRejected) |
       static_cast<std::uint32_t>(UpdateFlag::kPositionNonFinite) |
       static_cast<std::uint32_t>(UpdateFlag::kVelocityNonFinite) |
       static_cast<std::uint32_t>(UpdateFlag::kPoseRotationRejected) |

@@ -7,6 +7,7 @@ set(OWCOMM_ESTIMATOR_TEST_SOURCES
   test_consistency.cpp
   test_com_estimator.cpp
   test_rotation.cpp
+  test_plausibility.cpp
 )
 
 add_executable(owcomm-test-estimator ${OWCOMM_ESTIMATOR_TEST_SOURCES})

@@ -53,6 +53,12 @@ TEST(NoAllocation, EstimatorAndModuleUpdateAllocateNothing) {
   inputs[500].stamp = inputs[499].stamp;                           // repeated stamp
   inputs[600].W_T_M(0, 0) = 3.0;                                   // non-orthonormal rotation
   for (int k = 1200; k < 1400; ++k) inputs[k].W_T_M(2, 3) += 0.3;  // outliers → reset
+  // implausible but finite: a gyro bit flip, a covariance not positive definite, a lever arm
+  // too long, a spike integrated that gates the orientation until it restarts
+  inputs[700].imu.angular_velocity.x() = 1.4e306;
+  inputs[710].kinematic_covariance = -Eigen::Matrix<double, 6, 6>::Identity();
+  inputs[720].W_r_IM = Eigen::Vector3d(1e200, 0.0, 0.0);
+  inputs[1500].imu.angular_velocity.x() += 30.0;
 
   const long before = ow::test::newCount();
   const long mallocs_before = ow::test::mallocCount();
@@ -100,6 +106,8 @@ TEST(NoAllocation, RobotPipelineUpdateAllocatesNothing) {
     inputs[700].imu.orientation = ow::Quaternion(nan, nan, nan, nan);
     inputs[800].stamp = inputs[799].stamp;
     inputs[900].q_cmd[0] = nan;
+    inputs[950].imu.angular_velocity.y() = 1.4e306;  // a gyro bit flip
+    inputs[960].ankle_wrench[1][2] = -1e306;         // a wrench word corrupt
     for (int k = 1800; k < 1820; ++k)
       inputs[k].ankle_wrench = {ow::Wrench::Zero(), ow::Wrench::Zero()};
     for (int k = 2000; k < 2010; ++k) inputs[k].q[1] += 0.3;  // an encoder glitch

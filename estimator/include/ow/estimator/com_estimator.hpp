@@ -90,6 +90,12 @@ struct ComEstimate {
   Eigen::Vector3d gyro_bias = Eigen::Vector3d::Zero();
 };
 
+/// true if every component of v is finite and below full_scale in magnitude (a sample at full
+/// scale is saturated)
+inline bool insideFullScale(const Eigen::Vector3d& v, double full_scale) noexcept {
+  return v.allFinite() && v.cwiseAbs().maxCoeff() < full_scale;
+}
+
 /// The CoM estimator of one robot (real or commanded). Construct from a model, then call
 /// update() once per control tick. update() is noexcept, allocates nothing and runs in bounded
 /// time (no loops that depend on the data).
@@ -131,31 +137,37 @@ class ComEstimator {
     bool has_q_kin = false;  // the kinematic rotation, as W_q_I through the mounting
     Eigen::Quaterniond q_imu = Eigen::Quaterniond::Identity();
     Eigen::Quaterniond q_kin = Eigen::Quaterniond::Identity();
-    std::array<AxisKf::Mask, 3> mask{};  // finite kinematic components per axis
-    bool position_ok = false;            // every position component finite
-    bool velocity_ok = false;            // every velocity component finite
+    std::array<AxisKf::Mask, 3> mask{};  // usable kinematic components per axis
+    bool position_ok = false;            // every position component usable
+    bool velocity_ok = false;            // every velocity component usable
+    bool covariance_ok = false;          // the input's kinematic covariance is used
+    bool lever_arm_ok = false;           // the input's lever arm W_r_IM is used
   };
   // everything a failed tick puts back: the filters, the rates and the low-passes' memories
   struct Snapshot;
 
   // stages of update()
   Screened screen(const ComInput& in, UpdateStatus& st) const noexcept;
+  static void screenImu(const ImuSensor& imu, const ComEstimatorConfig& c, Screened& sc,
+                        UpdateStatus& st) noexcept;
+  void screenKinematics(const ComInput& in, Screened& sc, UpdateStatus& st) const noexcept;
   Eigen::Vector3d propagateOrientation(const ComInput& in, const Screened& sc, double dt,
                                        UpdateStatus& st) noexcept;
   void updateStepConstants(double dt) noexcept;
-  Eigen::Vector3d inputAcceleration(const ComInput& in, const Eigen::Vector3d& f,
-                                    const Eigen::Vector3d& gyro,
+  Eigen::Vector3d inputAcceleration(const ComInput& in, const Screened& sc,
+                                    const Eigen::Vector3d& f, const Eigen::Vector3d& gyro,
                                     Eigen::Vector3d& lever_acc) noexcept;
   // correction with the kinematic CoM position and velocity (2.3-2.8), axis by axis, the masked
   // components left out; returns whether a group was gated
   bool correctPerAxis(const ComInput& in, const std::array<AxisKf::Mask, 3>& mask, bool given_cov,
                       UpdateStatus& st) noexcept;
-  void recover(const Snapshot& saved, bool gated, const ComInput& in, UpdateStatus& st) noexcept;
+  void recover(const Snapshot& saved, bool gated, const ComInput& in, const Screened& sc,
+               UpdateStatus& st) noexcept;
 
   bool initialize(const ComInput& in, const Screened& sc, UpdateStatus& st) noexcept;
   // position from the kinematics; velocity (and its variance) kept from the current state if
   // W_velocity is given, else from the kinematics
-  void resetTranslation(const ComInput& in, const Eigen::Vector3d& W_bias,
+  void resetTranslation(const ComInput& in, bool given_cov, const Eigen::Vector3d& W_bias,
                         const Eigen::Vector3d* W_velocity = nullptr) noexcept;
   void computeOutputs(const Eigen::Vector3d& I_f, const Eigen::Vector3d& I_omega,
                       const Eigen::Vector3d& lever_acc, UpdateStatus& st) noexcept;
@@ -177,6 +189,10 @@ class ComEstimator {
   bool initialized_ = false;
   double last_stamp_ = 0.0;
   int rejections_ = 0;
+  int velocity_rejections_ = 0;   // consecutive ticks with the kinematic velocity rejected
+  int orientation_unused_ = 0;    // consecutive ticks with no orientation measurement accepted
+  bool restart_from_imu_ = true;  // the orientation restarts from the IMU's (else kinematic)
+  double restart_sigma_ = 0.0;    // orientation standard deviation after a restart (rad)
   // last good IMU readings, used when a sample is rejected
   Eigen::Vector3d last_f_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d last_gyro_ = Eigen::Vector3d::Zero();

@@ -88,6 +88,25 @@ struct ComEstimatorConfig {
   /// gravity magnitude g (m/s²); the gravity vector is (0, 0, −g) in W
   double gravity = 9.81;
 
+  // plausibility: what a sample can be at all (beyond it, it is corrupt, not a measurement)
+  /// accelerometer full scale (m/s², per component): a sample with a component at or beyond it
+  /// is saturated or corrupt and is not integrated (kImuAccelOutOfRange); BMI088: ±24 g at most
+  double accel_full_scale = 24.0 * 9.80665;
+  /// gyro full scale (rad/s, per component), as accel_full_scale (kImuGyroOutOfRange);
+  /// BMI088: ±2000 °/s at most
+  double gyro_full_scale = 2000.0 * 3.14159265358979323846 / 180.0;
+  /// a stamp less than this (s) after the last accepted one rejects the tick
+  /// (kTimestampTooClose): a repeated or duplicated sample, not a time step
+  double min_period = 1e-4;
+  /// a kinematic CoM position component farther than this (m) from W's origin is left out
+  /// (kPositionImplausible)
+  double max_com_distance = 1e4;
+  /// a kinematic CoM velocity component faster than this (m/s) is left out
+  /// (kVelocityImplausible)
+  double max_com_speed = 10.0;
+  /// an input lever arm W_r_IM longer than this (m) is not used (kLeverArmRejected)
+  double max_lever_arm = 5.0;
+
   // robustness
   /// probability of the χ² innovation gate (per measurement group)
   double gate_probability = 0.9999;
@@ -95,7 +114,10 @@ struct ComEstimatorConfig {
   /// noise inflated to put it on the gate (kPositionDownweighted / kVelocityDownweighted); only
   /// beyond the product is it rejected. 1 = reject everything beyond the gate
   double gate_downweight_factor = 100.0;
-  /// consecutive ticks with a gated kinematic measurement before the state is reset
+  /// consecutive ticks with a gated kinematic position before the position is reset, with a
+  /// rejected kinematic velocity before the velocity is reset, and with the more precise
+  /// orientation measurement gated (the other one, if any, not siding with the filter) before the
+  /// orientation restarts from it (kOrientationReset)
   int max_consecutive_rejections = 100;
   /// quaternions with |‖q‖ − 1| below this are normalized, above it rejected
   double quaternion_norm_tolerance = 0.05;

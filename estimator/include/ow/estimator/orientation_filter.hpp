@@ -30,6 +30,9 @@ OrientationNoise orientationNoiseOf(const Config& c) noexcept {
   return noise;
 }
 
+/// The two kinds of orientation measurement correct() takes.
+enum class OrientationSource { kImu, kKinematic };
+
 /// Which orientation measurements one correct() used.
 struct OrientationCorrection {
   bool imu_used = false;
@@ -54,8 +57,10 @@ class OrientationFilter {
   /// the per-axis error filter [δθ, δb_g]; its covariance is the isotropic block factor
   using Kf = KalmanFilter<2, 1, 1>;
 
-  /// Sets the filter's noise settings and the χ² gate threshold for a 3-D orientation residual.
-  void configure(const OrientationNoise& noise, double gate3) noexcept;
+  /// Sets the filter's noise settings, the χ² gate threshold for a 3-D orientation residual and
+  /// the source whose gated measurements restart() starts from.
+  void configure(const OrientationNoise& noise, double gate3,
+                 OrientationSource restart_source) noexcept;
 
   /// Re-initializes to orientation W_q_I (unit) with per-axis orientation standard deviation
   /// sigma_theta (rad) and zero gyro bias.
@@ -71,17 +76,41 @@ class OrientationFilter {
   OrientationCorrection correct(const Eigen::Quaterniond* imu_W_q_I,
                                 const Eigen::Quaterniond* kinematic_W_q_I) noexcept;
 
-  /// What restore() needs to undo the steps since: orientation, bias, error covariance.
+  /// The current run of gated measurements of the restart source: how many, over what time, the
+  /// sums of the least-squares line through their residuals (rotation vectors z(t), W) and the
+  /// last one. The line's slope is the rate at which the estimate drifts from that source: a gyro
+  /// bias the filter missed (dz/dt = −W_R_I Δb); a step (a spike integrated) has none.
+  struct GatedRun {
+    int count = 0;
+    double t = 0.0;  ///< time since the run's first measurement (s)
+    double sum_t = 0.0, sum_tt = 0.0;
+    Eigen::Vector3d sum_z = Eigen::Vector3d::Zero(), sum_tz = Eigen::Vector3d::Zero();
+    Eigen::Quaterniond last = Eigen::Quaterniond::Identity();
+    Eigen::Vector3d bias_at_start = Eigen::Vector3d::Zero();  ///< before the first was gated
+  };
+  /// the restart source's current run of gated measurements (count 0: its last one was used)
+  const GatedRun& gatedRun() const noexcept { return run_; }
+
+  /// Restarts from the restart source's last gated measurement, with per-axis orientation
+  /// standard deviation sigma_theta: the gyro bias goes back to its value before the run (other
+  /// measurements may have pulled it meanwhile), corrected by the run's drift rate where that
+  /// rate is significant (beyond three of its standard deviations; its variance then joins the
+  /// bias variance). Returns false (nothing changed) without a gated run.
+  bool restart(double sigma_theta) noexcept;
+
+  /// What restore() needs to undo the steps since: orientation, bias, error covariance, run.
   struct Snapshot {
     Eigen::Quaterniond q;
     Eigen::Vector3d bias;
     Kf::StateMatrix P;
+    GatedRun run;
   };
-  Snapshot snapshot() const noexcept { return {q_, bias_, kf_.covariance()}; }
+  Snapshot snapshot() const noexcept { return {q_, bias_, kf_.covariance(), run_}; }
   void restore(const Snapshot& s) noexcept {
     q_ = s.q;
     bias_ = s.bias;
     kf_.reset(Kf::State::Zero(), s.P);
+    run_ = s.run;
   }
 
   /// estimated orientation W_R_I
@@ -96,8 +125,12 @@ class OrientationFilter {
   const Kf::StateMatrix& covarianceFactor() const noexcept { return kf_.covariance(); }
 
  private:
+  void trackRun(const Eigen::Quaterniond* q, const Eigen::Vector3d& z, bool used) noexcept;
+
   OrientationNoise noise_;
   double gate3_ = 0.0;
+  OrientationSource restart_source_ = OrientationSource::kImu;
+  GatedRun run_;
   Kf kf_;
   Eigen::Quaterniond q_ = Eigen::Quaterniond::Identity();
   Eigen::Vector3d bias_ = Eigen::Vector3d::Zero();

@@ -29,6 +29,14 @@ enum class UpdateFlag : std::uint32_t {
   kNotInitialized = 1u << 17,     ///< no valid measurement yet: outputs are not meaningful
   kPositionDownweighted = 1u << 18,  ///< kinematic position beyond the gate: used, noise inflated
   kVelocityDownweighted = 1u << 19,  ///< kinematic velocity beyond the gate: used, noise inflated
+  kImuAccelOutOfRange = 1u << 20,    ///< specific force at/beyond full scale: last good one used
+  kImuGyroOutOfRange = 1u << 21,     ///< angular velocity at/beyond full scale: last good one used
+  kTimestampTooClose = 1u << 22,     ///< stamp < min_period after the last: tick rejected
+  kPositionImplausible = 1u << 23,   ///< kinematic CoM position beyond max_com_distance: left out
+  kVelocityImplausible = 1u << 24,   ///< kinematic CoM velocity beyond max_com_speed: left out
+  kCovarianceRejected = 1u << 25,    ///< input kinematic covariance not symmetric PD: config used
+  kLeverArmRejected = 1u << 26,      ///< input lever arm not finite or too long: config used
+  kOrientationReset = 1u << 27,      ///< orientation gated too long: restarted from a measurement
 };
 
 /// A set of the flags of the enum `Flag`, whose values are distinct bits of a 32-bit word (a
@@ -54,7 +62,8 @@ class UpdateStatus : public FlagSet<UpdateFlag> {
   using FlagSet<UpdateFlag>::FlagSet;
   /// true if the tick was processed (not rejected for its timestamp)
   constexpr bool accepted() const noexcept {
-    return !has(UpdateFlag::kTimestampNotIncreasing) && !has(UpdateFlag::kTimestampInvalid);
+    return !has(UpdateFlag::kTimestampNotIncreasing) && !has(UpdateFlag::kTimestampInvalid) &&
+           !has(UpdateFlag::kTimestampTooClose);
   }
   /// true if every input was used as given (no flag besides kInitialized)
   constexpr bool clean() const noexcept {
