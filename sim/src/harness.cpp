@@ -159,6 +159,12 @@ void Harness::buildRobotSide() {
   const double T = 1.0 / config_.encoders.output_rate_hz;
   rc.joint_angle_variance = var_q;
   rc.joint_velocity_variance = 2.0 * var_q / (T * T);
+  // the IMU's full scale from its datasheet range (an ideal IMU's infinite range: the
+  // estimator's default, the largest a MEMS IMU offers)
+  ow::ComEstimatorConfig& ec = rc.comm.estimator;
+  if (std::isfinite(config_.imu.accelerometer.range))
+    ec.accel_full_scale = config_.imu.accelerometer.range;
+  if (std::isfinite(config_.imu.gyroscope.range)) ec.gyro_full_scale = config_.imu.gyroscope.range;
   robot_model_ = std::make_unique<ow::RobotPipelineModel>(
       robot_, robotDescription(world_.model(), config_.force_torque.range, config_.model_path),
       joint_names_, rc);

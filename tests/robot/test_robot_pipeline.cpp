@@ -144,6 +144,11 @@ TEST(RobotPipeline, EveryBadInputGetsAStatusAndNeverANan) {
        RobotFlag::kCommandedRejected},
       {"NaN left wrench", [&](RobotInput& in) { in.ankle_wrench[0][2] = nan; },
        RobotFlag::kWrenchRejected},
+      // finite but corrupt: an exponent bit flipped (beyond the sensor's range or full scale)
+      {"left wrench beyond its range", [&](RobotInput& in) { in.ankle_wrench[0][2] = -1.4e306; },
+       RobotFlag::kWrenchRejected},
+      {"gyro bit flip", [&](RobotInput& in) { in.imu.angular_velocity.x() = 1.4e306; },
+       RobotFlag::kGyroMissing},
       {"both feet unloaded",
        [&](RobotInput& in) {
          in.ankle_wrench = {Wrench::Zero(), Wrench::Zero()};

@@ -10,7 +10,8 @@ namespace ow {
 BaseAttitudeFilter::BaseAttitudeFilter(const BaseAttitudeConfig& config,
                                        const Eigen::Matrix3d& B_R_I) noexcept
     : config_(config), B_R_I_(B_R_I) {
-  filter_.configure(orientationNoiseOf(config), chiSquaredQuantile(config.gate_probability, 3));
+  filter_.configure(orientationNoiseOf(config), chiSquaredQuantile(config.gate_probability, 3),
+                    OrientationSource::kKinematic);
 }
 
 void BaseAttitudeFilter::reset(const Eigen::Matrix3d& W_R_B) noexcept {
@@ -48,7 +49,8 @@ OrientationCorrection BaseAttitudeFilter::correct(const Eigen::Quaterniond* imu_
   if (!outvoted) {
     kinematic_rejections_ = 0;
   } else if (++kinematic_rejections_ >= config_.max_kinematic_rejections) {
-    filter_.reset(q_kin, config_.kinematic_orientation_stddev);
+    // from the foot, the gyro bias corrected by the drift its rejected orientations showed
+    filter_.restart(config_.kinematic_orientation_stddev);
     kinematic_rejections_ = 0;
     ++restarts_;
   }

@@ -223,7 +223,9 @@ bool RobotPipeline::acceptStamp(double stamp) noexcept {
 
 RobotPipeline::ImuChannels RobotPipeline::screen(const RobotInput& in) noexcept {
   ImuChannels imu;
-  imu.gyro = in.imu.angular_velocity.allFinite();
+  // the gyro as the CoMM screens it: finite and inside its full scale
+  imu.gyro =
+      insideFullScale(in.imu.angular_velocity, model_->config().comm.estimator.gyro_full_scale);
   const double n = in.imu.orientation.norm();
   imu.attitude = in.imu.orientation.allFinite() &&
                  std::abs(n - 1.0) <= model_->config().comm.estimator.quaternion_norm_tolerance;
@@ -245,9 +247,11 @@ void RobotPipeline::classifyContacts(const RobotInput& in) noexcept {
   for (std::size_t i = 0; i < 2; ++i) {
     FootState& foot = out_.feet[i];
     const Wrench& w = in.ankle_wrench[i];
-    // a reading that is not finite: the foot keeps its last contact (a dropped sample must not
-    // look like a foot that lifted and landed again)
-    if (!w.allFinite()) {
+    // a reading that is not finite or beyond the sensor's range (a corrupt word; at the range it
+    // is saturated, which footContact knows): the foot keeps its last contact (a dropped sample
+    // must not look like a foot that lifted and landed again)
+    const Wrench& range = model_->description().wrench_range;
+    if (!w.allFinite() || (w.cwiseAbs().array() > range.array()).any()) {
       out_.status.set(RobotFlag::kWrenchRejected);
       continue;
     }

@@ -133,15 +133,15 @@ enum class RobotFlag : std::uint32_t {
   kJointPositionRejected = 1u << 1,  ///< a measured angle not finite: no kinematics this tick
   kJointVelocityRejected = 1u << 2,  ///< a measured velocity not finite: no CoM velocity
   kCommandedRejected = 1u << 3,      ///< a commanded angle or velocity not finite
-  kWrenchRejected = 1u << 4,         ///< an ankle wrench not finite: that foot's last contact kept
-  kNoStanceFoot = 1u << 5,           ///< no foot above the load threshold: both anchors used
-  kGyroMissing = 1u << 6,            ///< no gyro sample: the attitude followed the legs' rate
-  kImuAttitudeMissing = 1u << 7,     ///< no usable IMU attitude this tick
-  kAttitudeInitialized = 1u << 8,    ///< the fused attitude started from the stance foot
-  kAttitudeRestarted = 1u << 9,      ///< the fused attitude restarted from a flat stance foot
-  kFootReanchored = 1u << 10,        ///< a foot that landed again was re-anchored
-  kFootLevelled = 1u << 11,          ///< a re-anchored foot lying flat again was levelled
-  kFeetPlaced = 1u << 12,            ///< first tick without setFootPoses(): feet put on the floor
+  kWrenchRejected = 1u << 4,  ///< an ankle wrench not finite or beyond its range: last contact kept
+  kNoStanceFoot = 1u << 5,    ///< no foot above the load threshold: both anchors used
+  kGyroMissing = 1u << 6,  ///< no usable gyro sample (NaN, at/beyond full scale): legs' rate used
+  kImuAttitudeMissing = 1u << 7,   ///< no usable IMU attitude this tick
+  kAttitudeInitialized = 1u << 8,  ///< the fused attitude started from the stance foot
+  kAttitudeRestarted = 1u << 9,    ///< the fused attitude restarted from a flat stance foot
+  kFootReanchored = 1u << 10,      ///< a foot that landed again was re-anchored
+  kFootLevelled = 1u << 11,        ///< a re-anchored foot lying flat again was levelled
+  kFeetPlaced = 1u << 12,          ///< first tick without setFootPoses(): feet put on the floor
 };
 
 /// Set of RobotFlag returned by RobotPipeline::update().
