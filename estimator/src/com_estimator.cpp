@@ -282,6 +282,8 @@ bool ComEstimator::initialize(const ComInput& in, const Screened& sc, UpdateStat
   rejections_ = 0;
   velocity_rejections_ = 0;
   orientation_unused_ = 0;
+  accel_missing_ = gyro_missing_ = 0.0;
+  imu_translation_ = c.use_imu;
   initialized_ = true;
   computeOutputs(last_f_, last_gyro_, Eigen::Vector3d::Zero(), st);
   out_.stamp = in.stamp;
@@ -330,6 +332,11 @@ UpdateStatus ComEstimator::update(const ComInput& in) noexcept {
     return st;
   }
   last_stamp_ = in.stamp;
+  // an IMU channel missing for longer than max_period is not held any more: the translation
+  // predicts as a constant-velocity model, the orientation with the kinematic rate
+  accel_missing_ = sc.accel_ok ? 0.0 : accel_missing_ + dt;
+  gyro_missing_ = sc.gyro_ok ? 0.0 : gyro_missing_ + dt;
+  imu_translation_ = c.use_imu && accel_missing_ <= c.max_period;
 
   // keep every piece of state, to put it back should anything turn non-finite
   const Snapshot saved{{axes_[0].state(), axes_[1].state(), axes_[2].state()},
@@ -353,10 +360,13 @@ UpdateStatus ComEstimator::update(const ComInput& in) noexcept {
   const Eigen::Vector3d f = sc.accel_ok ? in.imu.linear_acceleration : last_f_;
   if (sc.accel_ok) last_f_ = f;
   Eigen::Vector3d lever_acc = Eigen::Vector3d::Zero();
-  const Eigen::Vector3d a_in = inputAcceleration(in, sc, f, gyro, lever_acc);
-  for (int i = 0; i < 3; ++i) {
-    axes_[i].predict(process_.F, process_.B, AxisKf::Input(a_in(i)), process_.Q);
+  Eigen::Vector3d a_in = inputAcceleration(in, sc, f, gyro, lever_acc);
+  if (!imu_translation_) {
+    a_in.setZero();
+    accel_input_started_ = false;  // the input low-pass starts again when the IMU is back
   }
+  const ComAxisProcessMatrices& pm = imu_translation_ ? process_ : process_kinematic_;
+  for (int i = 0; i < 3; ++i) axes_[i].predict(pm.F, pm.B, AxisKf::Input(a_in(i)), pm.Q);
   // correct with the kinematic CoM position and velocity (2.3-2.8), each group gated on the
   // normalized innovation squared summed over the three axes
   const bool gated = correctPerAxis(in, sc.mask, sc.covariance_ok, st);
@@ -366,7 +376,7 @@ UpdateStatus ComEstimator::update(const ComInput& in) noexcept {
   // outputs
   computeOutputs(f, gyro, lever_acc, st);
   const Eigen::Vector3d velocity = out_.twist.head<3>();
-  if (!c.use_imu) {
+  if (!imu_translation_) {
     // kinematics only: acceleration from the filtered velocity
     out_.acceleration = (velocity - last_velocity_) * step_.rate;
     out_.dcm_velocity = velocity + out_.dcm_time_constant * out_.acceleration;
@@ -456,11 +466,16 @@ void ComEstimator::screenKinematics(const ComInput& in, Screened& sc,
 Eigen::Vector3d ComEstimator::propagateOrientation(const ComInput& in, const Screened& sc,
                                                    double dt, UpdateStatus& st) noexcept {
   // the gyro (the last good sample when rejected); kinematics only: the kinematic rate
+  const ComEstimatorConfig& c = model_->config();
   Eigen::Vector3d gyro = sc.gyro_ok ? in.imu.angular_velocity : last_gyro_;
-  if (!model_->config().use_imu) {
-    const Eigen::Vector3d W_w = in.W_v_M.tail<3>();
+  const Eigen::Vector3d W_w = in.W_v_M.tail<3>();
+  if (!c.use_imu) {
     gyro = W_w.allFinite() ? Eigen::Vector3d(orientation_.orientation().conjugate() * W_w)
                            : Eigen::Vector3d::Zero();
+  } else if (gyro_missing_ > c.max_period && W_w.allFinite()) {
+    // no gyro for longer than max_period: the kinematic rate, the bias added back (predict
+    // takes it off)
+    gyro = orientation_.orientation().conjugate() * W_w + orientation_.gyroBias();
   }
   if (sc.gyro_ok) last_gyro_ = gyro;
   orientation_.predict(gyro, dt);
@@ -480,8 +495,7 @@ Eigen::Vector3d ComEstimator::propagateOrientation(const ComInput& in, const Scr
       other != nullptr &&
       other->angularDistance(predicted) <= other->angularDistance(orientation_.gatedRun().last);
   orientation_unused_ = ref_gated && !other_sides_with_filter ? orientation_unused_ + 1 : 0;
-  if (orientation_unused_ >= model_->config().max_consecutive_rejections &&
-      orientation_.restart(restart_sigma_)) {
+  if (orientation_unused_ >= c.max_consecutive_rejections && orientation_.restart(restart_sigma_)) {
     st.set(UpdateFlag::kOrientationReset);
     orientation_unused_ = 0;
   }
@@ -498,16 +512,18 @@ void ComEstimator::updateStepConstants(double dt) noexcept {
       c.relative_motion_cutoff_hz > 0.0 ? lowPassGain(dt, c.relative_motion_cutoff_hz) : 0.0;
   step_.accel_input_gain =
       c.accel_input_cutoff_hz > 0.0 ? lowPassGain(dt, c.accel_input_cutoff_hz) : 0.0;
+  // kinematics only (no IMU, or its accelerometer missing): constant velocity driven by white
+  // acceleration, bias decoupled
+  const double q_k = c.kinematics_only_accel_density * c.kinematics_only_accel_density;
+  discretizeComAxis(dt, q_k, 0.0, process_kinematic_);
+  process_kinematic_.F.col(2).head<2>().setZero();
   if (c.use_imu) {
     const double q_a = c.accel_noise_density * c.accel_noise_density +
                        c.unmodeled_accel_density * c.unmodeled_accel_density;
     const double q_b = c.accel_bias_random_walk * c.accel_bias_random_walk;
     discretizeComAxis(dt, q_a, q_b, process_);
   } else {
-    // kinematics only: constant velocity driven by white acceleration, bias decoupled
-    const double q_a = c.kinematics_only_accel_density * c.kinematics_only_accel_density;
-    discretizeComAxis(dt, q_a, 0.0, process_);
-    process_.F.col(2).head<2>().setZero();
+    process_ = process_kinematic_;
   }
 }
 
@@ -700,9 +716,10 @@ void ComEstimator::computeOutputs(const Eigen::Vector3d& I_f, const Eigen::Vecto
       (sampled_gyro_var + orientation_.gyroBiasVariance()) * I3;
 
   // acceleration from the bias-corrected specific force
-  out_.acceleration = c.use_imu ? Eigen::Vector3d(W_R_I * I_f - W_bias +
-                                                  Eigen::Vector3d(0.0, 0.0, -c.gravity) + lever_acc)
-                                : Eigen::Vector3d::Zero();
+  out_.acceleration = imu_translation_
+                          ? Eigen::Vector3d(W_R_I * I_f - W_bias +
+                                            Eigen::Vector3d(0.0, 0.0, -c.gravity) + lever_acc)
+                          : Eigen::Vector3d::Zero();
 
   // DCM time constant b = √(Δz / g)
   double dz = c.nominal_com_height;
@@ -720,7 +737,7 @@ void ComEstimator::computeOutputs(const Eigen::Vector3d& I_f, const Eigen::Vecto
   // DCM ζ = c + b ċ (per axis J = [1, b, 0]) and ζ̇ = ċ + b c̈ (J = [0, 1, −b] plus the sampled
   // accelerometer noise)
   const double sampled_acc_var =
-      c.use_imu
+      imu_translation_
           ? c.accel_noise_density * c.accel_noise_density / c.nominal_period
           : c.kinematics_only_accel_density * c.kinematics_only_accel_density / c.nominal_period;
   out_.dcm = position + b * velocity;
@@ -730,7 +747,7 @@ void ComEstimator::computeOutputs(const Eigen::Vector3d& I_f, const Eigen::Vecto
   for (int i = 0; i < 3; ++i) {
     const AxisKf::StateMatrix& P = axes_[i].covariance();
     out_.dcm_covariance(i, i) = P(0, 0) + 2.0 * b * P(0, 1) + b * b * P(1, 1);
-    const double bb = c.use_imu ? b : 0.0;
+    const double bb = imu_translation_ ? b : 0.0;
     out_.dcm_velocity_covariance(i, i) =
         P(1, 1) - 2.0 * bb * P(1, 2) + bb * bb * P(2, 2) + b * b * sampled_acc_var;
   }

@@ -4,11 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <set>
 #include <string>
 
 #include "ow/estimator/com_estimator.hpp"
+#include "synthetic_lipm.hpp"
 
 namespace {
 
@@ -316,4 +318,55 @@ TEST(ComEstimatorPlausibility, EveryFlagHasADistinctName) {
     names.insert(name);
   }
   EXPECT_EQ(names.size(), 28u);
+}
+
+// A 0.5 s IMU dropout (every channel NaN) that starts with a push, on the synthetic LIPM:
+// holding the last good specific force through it integrated the push's acceleration for half a
+// second. Within 0.5 s of the IMU's return the DCM error is back to the fault-free run's (3 seeds;
+// RMS over [t_end + 0.5 s, t_end + 1.5 s] at most 1.5× the fault-free one, plus 0.2 mm).
+TEST(ComEstimatorRecovery, ImuDropoutDuringAPushRecoversWithinHalfASecond) {
+  const double start = 1.0, end = 1.5;
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    ow::synthetic::LipmScenario s;
+    s.seed = seed;
+    const auto run = ow::synthetic::simulate(s);
+    ComEstimatorConfig c;
+    c.nominal_com_height = s.com_height;
+    c.gravity = s.gravity;
+    c.M_p_I = s.M_p_I;
+    const ComEstimatorModel model(c);
+    ComEstimator nominal(model), faulty(model);
+    const double b = std::sqrt(s.com_height / s.gravity);
+    double during = 0.0, after_nominal = 0.0, after_faulty = 0.0;
+    int n_during = 0, n_after = 0;
+    for (const auto& smp : run) {
+      ComInput in = smp.input;
+      nominal.update(in);
+      const double t = in.stamp;
+      if (t >= start && t < end) {
+        in.imu.linear_acceleration.setConstant(NAN);
+        in.imu.angular_velocity.setConstant(NAN);
+        in.imu.orientation = ow::Quaternion(NAN, NAN, NAN, NAN);
+      }
+      faulty.update(in);
+      const Eigen::Vector2d truth = (smp.com + b * smp.com_velocity).head<2>();
+      const double en = (nominal.estimate().dcm.head<2>() - truth).squaredNorm();
+      const double ef = (faulty.estimate().dcm.head<2>() - truth).squaredNorm();
+      if (t >= start && t < end) {
+        during += ef;
+        ++n_during;
+      }
+      if (t >= end + 0.5 && t < end + 1.5) {
+        after_nominal += en;
+        after_faulty += ef;
+        ++n_after;
+      }
+    }
+    const double rms_nominal = std::sqrt(after_nominal / n_after);
+    const double rms_faulty = std::sqrt(after_faulty / n_after);
+    std::printf("seed %d: during %.2f mm, after %.3f mm (fault-free %.3f mm)\n",
+                static_cast<int>(seed), 1e3 * std::sqrt(during / n_during), 1e3 * rms_faulty,
+                1e3 * rms_nominal);
+    EXPECT_LT(rms_faulty, 1.5 * rms_nominal + 2e-4) << "seed " << seed;
+  }
 }

@@ -178,6 +178,7 @@ class ComEstimator {
   // what depends on the tick's dt alone: the process matrices and the low-pass gains, for the
   // dt they were computed at (0: not yet)
   ComAxisProcessMatrices process_{};
+  ComAxisProcessMatrices process_kinematic_{};  // the constant-velocity model (no IMU)
   struct StepConstants {
     double dt = 0.0;
     double rate = 0.0;  // 1/dt
@@ -190,7 +191,10 @@ class ComEstimator {
   double last_stamp_ = 0.0;
   int rejections_ = 0;
   int velocity_rejections_ = 0;   // consecutive ticks with the kinematic velocity rejected
-  int orientation_unused_ = 0;    // consecutive ticks with no orientation measurement accepted
+  int orientation_unused_ = 0;    // consecutive ticks with the restart measurement gated
+  double accel_missing_ = 0.0;    // time since the last usable specific force (s)
+  double gyro_missing_ = 0.0;     // time since the last usable angular velocity (s)
+  bool imu_translation_ = true;   // this tick's translation predicts with the IMU
   bool restart_from_imu_ = true;  // the orientation restarts from the IMU's (else kinematic)
   double restart_sigma_ = 0.0;    // orientation standard deviation after a restart (rad)
   // last good IMU readings, used when a sample is rejected
