@@ -140,6 +140,8 @@ std::string ComEstimatorConfig::validate() const {
            nonNegative("relative_motion_cutoff_hz", relative_motion_cutoff_hz),
            nonNegative("accel_input_cutoff_hz", accel_input_cutoff_hz),
            positive("kinematics_only_accel_density", kinematics_only_accel_density),
+           nonNegative("imu_hold_time", imu_hold_time),
+           positive("imu_dropout_accel_density", imu_dropout_accel_density),
            positive("nominal_com_height", nominal_com_height),
            positive("gravity", gravity),
            positive("quaternion_norm_tolerance", quaternion_norm_tolerance),
@@ -332,11 +334,11 @@ UpdateStatus ComEstimator::update(const ComInput& in) noexcept {
     return st;
   }
   last_stamp_ = in.stamp;
-  // an IMU channel missing for longer than max_period is not held any more: the translation
+  // an IMU channel missing for longer than imu_hold_time is not held any more: the translation
   // predicts as a constant-velocity model, the orientation with the kinematic rate
   accel_missing_ = sc.accel_ok ? 0.0 : accel_missing_ + dt;
   gyro_missing_ = sc.gyro_ok ? 0.0 : gyro_missing_ + dt;
-  imu_translation_ = c.use_imu && accel_missing_ <= c.max_period;
+  imu_translation_ = c.use_imu && accel_missing_ <= c.imu_hold_time;
 
   // keep every piece of state, to put it back should anything turn non-finite
   const Snapshot saved{{axes_[0].state(), axes_[1].state(), axes_[2].state()},
@@ -472,8 +474,8 @@ Eigen::Vector3d ComEstimator::propagateOrientation(const ComInput& in, const Scr
   if (!c.use_imu) {
     gyro = W_w.allFinite() ? Eigen::Vector3d(orientation_.orientation().conjugate() * W_w)
                            : Eigen::Vector3d::Zero();
-  } else if (gyro_missing_ > c.max_period && W_w.allFinite()) {
-    // no gyro for longer than max_period: the kinematic rate, the bias added back (predict
+  } else if (gyro_missing_ > c.imu_hold_time && W_w.allFinite()) {
+    // no gyro for longer than imu_hold_time: the kinematic rate, the bias added back (predict
     // takes it off)
     gyro = orientation_.orientation().conjugate() * W_w + orientation_.gyroBias();
   }
@@ -514,7 +516,8 @@ void ComEstimator::updateStepConstants(double dt) noexcept {
       c.accel_input_cutoff_hz > 0.0 ? lowPassGain(dt, c.accel_input_cutoff_hz) : 0.0;
   // kinematics only (no IMU, or its accelerometer missing): constant velocity driven by white
   // acceleration, bias decoupled
-  const double q_k = c.kinematics_only_accel_density * c.kinematics_only_accel_density;
+  const double a_k = c.use_imu ? c.imu_dropout_accel_density : c.kinematics_only_accel_density;
+  const double q_k = a_k * a_k;
   discretizeComAxis(dt, q_k, 0.0, process_kinematic_);
   process_kinematic_.F.col(2).head<2>().setZero();
   if (c.use_imu) {
@@ -736,10 +739,10 @@ void ComEstimator::computeOutputs(const Eigen::Vector3d& I_f, const Eigen::Vecto
 
   // DCM ζ = c + b ċ (per axis J = [1, b, 0]) and ζ̇ = ċ + b c̈ (J = [0, 1, −b] plus the sampled
   // accelerometer noise)
+  const double a_k = c.use_imu ? c.imu_dropout_accel_density : c.kinematics_only_accel_density;
   const double sampled_acc_var =
-      imu_translation_
-          ? c.accel_noise_density * c.accel_noise_density / c.nominal_period
-          : c.kinematics_only_accel_density * c.kinematics_only_accel_density / c.nominal_period;
+      imu_translation_ ? c.accel_noise_density * c.accel_noise_density / c.nominal_period
+                       : a_k * a_k / c.nominal_period;
   out_.dcm = position + b * velocity;
   out_.dcm_velocity = velocity + b * out_.acceleration;
   out_.dcm_covariance.setZero();

@@ -78,6 +78,13 @@ struct ComEstimatorConfig {
   bool use_imu = true;
   /// white acceleration density (m/s²/√Hz) of the constant-velocity model when use_imu is false
   double kinematics_only_accel_density = 2.0;
+  /// an IMU channel missing for up to this long (s) is replaced by its last good sample; beyond
+  /// it the translation predicts with a constant-velocity model (bias frozen) and the orientation
+  /// with the kinematic rate, until the IMU is back
+  double imu_hold_time = 0.05;
+  /// white acceleration density (m/s²/√Hz) of that constant-velocity model: a standing or pushed
+  /// humanoid's CoM acceleration, ≈ 1 m/s² over the LIPM time constant √(Δz/g) ≈ 0.3 s
+  double imu_dropout_accel_density = 0.5;
 
   // DCM
   DcmHeightMode dcm_height_mode = DcmHeightMode::kNominal;
