@@ -7,6 +7,7 @@ add_library(owcomm_estimator
   src/orientation_filter.cpp
   src/com_estimator.cpp
   src/com_module.cpp
+  src/input_limits.cpp
   src/status.cpp
   src/types.cpp
 )

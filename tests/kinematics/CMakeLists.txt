@@ -1,6 +1,7 @@
 # Kinematics tests: pure ones always; MuJoCo cross-checks when OWCOMM_WITH_MUJOCO.
 set(OWCOMM_KIN_TEST_SOURCES
   test_urdf_loader.cpp
+  test_urdf_limits.cpp
   test_center_of_mass.cpp
   test_stance_anchor.cpp
   test_allocation.cpp

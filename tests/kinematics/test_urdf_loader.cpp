@@ -229,7 +229,9 @@ TEST(UrdfLoaderErrors, NotARobotAndMissingFile) {
     loadUrdfFile("/nonexistent/robot.urdf");
     ADD_FAILURE() << "no error for a missing file";
   } catch (const ModelLoadError& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent/robot.urdf: cannot open"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find(
+                  "/nonexistent/robot.urdf: expected a URDF file, got no such file"),
+              std::string::npos)
         << e.what();
   }
 }

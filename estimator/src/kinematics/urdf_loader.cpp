@@ -3,15 +3,14 @@
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
-#include <cerrno>
 #include <cmath>
-#include <cstring>
-#include <fstream>
 #include <map>
 #include <mutex>
 #include <sstream>
 
+#include "ow/estimator/input_limits.hpp"
 #include "urdf_structure.hpp"
 
 namespace ow {
@@ -112,6 +111,42 @@ void addTrapNotes(const kin_detail::XmlTree& tree, RobotModel& model) {
   }
 }
 
+/// WARNING notes on values urdfdom accepts but no physical robot has: an inertia tensor with a
+/// negative principal moment or whose moments break the triangle inequality (MuJoCo rejects
+/// both), and position limits with lower > upper.
+void addValueWarnings(RobotModel& model) {
+  std::vector<std::string> inertia, limits;
+  for (const Link& link : model.links) {
+    if (link.has_inertial) {
+      const Eigen::Vector3d m =
+          Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(link.L_I_C, Eigen::EigenvaluesOnly)
+              .eigenvalues();  // ascending
+      const double tolerance = 1e-9 * m.cwiseAbs().maxCoeff();
+      if (m[0] < -tolerance || m[0] + m[1] < m[2] - tolerance) {
+        std::ostringstream s;
+        s << link.name << " (principal moments " << m[0] << ", " << m[1] << ", " << m[2] << ")";
+        inertia.push_back(s.str());
+      }
+    }
+    if (link.limits.has_position_limits && link.limits.lower > link.limits.upper) {
+      std::ostringstream s;
+      s << link.joint_name << " (lower " << link.limits.lower << " > upper " << link.limits.upper
+        << ")";
+      limits.push_back(s.str());
+    }
+  }
+  if (!inertia.empty()) {
+    model.notes.push_back("WARNING " + std::to_string(inertia.size()) +
+                          " links have an inertia no rigid body has (a negative principal moment, "
+                          "or one larger than the sum of the other two): " +
+                          nameList(inertia));
+  }
+  if (!limits.empty()) {
+    model.notes.push_back("WARNING " + std::to_string(limits.size()) +
+                          " joints have inverted position limits: " + nameList(limits));
+  }
+}
+
 /// The inertial of a link from urdfdom: mass, CoM in the link frame, inertia rotated into the
 /// link frame.
 void readInertial(const urdf::LinkConstSharedPtr& u_link, Link& link) {
@@ -199,6 +234,22 @@ void sumMasses(const std::string& source_name, RobotModel& model) {
   }
 }
 
+/// Throws ModelLoadError if `xml` is larger than kMaxRobotFileBytes or nests deeper than
+/// kMaxXmlDepth (TinyXML and urdfdom recurse once per level: 50 000 levels overflow the stack).
+void checkUrdfLimits(const std::string& xml, const std::string& source_name) {
+  if (xml.size() > kMaxRobotFileBytes) {
+    throw ModelLoadError(source_name, 0,
+                         "expected a URDF of at most " + std::to_string(kMaxRobotFileBytes) +
+                             " bytes (the limit, docs/scenarios.md \"Input limits\"), got " +
+                             std::to_string(xml.size()));
+  }
+  try {
+    scanXmlNesting(xml, source_name);
+  } catch (const InputFileError& e) {
+    throw ModelLoadError(e.file(), e.line(), e.reason());
+  }
+}
+
 }  // namespace
 
 ModelLoadError::ModelLoadError(std::string file, int line, const std::string& message)
@@ -207,15 +258,20 @@ ModelLoadError::ModelLoadError(std::string file, int line, const std::string& me
       line_(line) {}
 
 RobotModel loadUrdfFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ModelLoadError(path, 0, std::string("cannot open: ") + std::strerror(errno));
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return loadUrdfString(buffer.str(), path);
+  // a regular file within the size limit, checked before it is read
+  std::string xml;
+  try {
+    xml = readInputFile(path, "a URDF file", kMaxRobotFileBytes);
+  } catch (const InputFileError& e) {
+    throw ModelLoadError(e.file(), e.line(), e.reason());
+  }
+  return loadUrdfString(xml, path);
 }
 
 RobotModel loadUrdfString(const std::string& xml, const std::string& source_name) {
-  // structure first: syntax, names, one tree — with line numbers
+  // the limits on size and nesting, before a recursive XML parser sees the text
+  checkUrdfLimits(xml, source_name);
+  // structure: syntax, names, one tree — with line numbers
   const kin_detail::XmlTree tree = kin_detail::parseUrdfStructure(xml, source_name);
   // values from urdfdom
   std::string errors;
@@ -231,8 +287,9 @@ RobotModel loadUrdfString(const std::string& xml, const std::string& source_name
   addLinks(tree, *urdf_model, source_name, model);
   // subtree and total masses
   sumMasses(source_name, model);
-  // notes on the URDF traps the file has
+  // notes on the URDF traps the file has, warnings on impossible values
   addTrapNotes(tree, model);
+  addValueWarnings(model);
   return model;
 }
 

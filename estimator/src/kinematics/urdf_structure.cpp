@@ -7,6 +7,7 @@
 #include <map>
 #include <sstream>
 
+#include "ow/estimator/input_limits.hpp"
 #include "ow/estimator/kinematics/urdf_loader.hpp"
 
 namespace ow::kin_detail {
@@ -128,14 +129,19 @@ const TiXmlElement* parseRobotElement(TiXmlDocument& doc, const std::string& xml
   return robot;
 }
 
-/// Reads the <`tag`> children of <robot> with `read` into `items`, their names unique; returns
-/// their index by name.
+/// Reads the <`tag`> children of <robot> with `read` into `items`, their names unique, at most
+/// kMaxLinks of them; returns their index by name.
 template <typename Item, typename Read>
 NameIndex readUnique(const TiXmlElement* robot, const char* tag, const std::string& file, Read read,
                      std::vector<Item>& items) {
   NameIndex index;
   for (const TiXmlElement* e = robot->FirstChildElement(tag); e != nullptr;
        e = e->NextSiblingElement(tag)) {
+    if (items.size() == static_cast<std::size_t>(kMaxLinks)) {
+      throw ModelLoadError(file, e->Row(),
+                           "more than " + std::to_string(kMaxLinks) + " <" + tag +
+                               "> elements (the limit, docs/scenarios.md \"Input limits\")");
+    }
     Item item = read(e, file);
     if (auto it = index.find(item.name); it != index.end()) {
       throw ModelLoadError(file, item.line,
