@@ -10,6 +10,7 @@
 #include <mutex>
 #include <sstream>
 
+#include "ow/estimator/input_limits.hpp"
 #include "ow/estimator/kinematics/urdf_loader.hpp"
 #include "ow/models/mjcf_to_urdf.hpp"
 #include "ow/scenarios/butterworth.hpp"
@@ -41,6 +42,13 @@ std::shared_ptr<const ow::RobotModel> robotModelOf(const fs::path& mjcf) {
   std::lock_guard<std::mutex> lock(modelLoadMutex());
   const std::string key = fs::weakly_canonical(mjcf).string();
   if (auto it = cache.find(key); it != cache.end()) return it->second;
+  // size, nesting and root element <mujoco> first: MuJoCo's parser recurses once per level, and
+  // it would load a URDF too (then the conversion below has no free joint to start from)
+  try {
+    ow::readRobotXmlFile(key, "an MJCF file", "mujoco");
+  } catch (const ow::InputFileError& e) {
+    throw ScenarioError(e.what());
+  }
   char error[1000] = "";
   mjModel* m = mj_loadXML(key.c_str(), nullptr, error, sizeof(error));
   if (m == nullptr) throw ScenarioError(key + ": model: MuJoCo cannot load it: " + error);

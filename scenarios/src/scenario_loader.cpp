@@ -7,8 +7,8 @@
 
 #include <cctype>
 #include <charconv>
-#include <fstream>
-#include <sstream>
+
+#include "ow/estimator/input_limits.hpp"
 
 #include "schema_table.hpp"
 #include "yaml_reader.hpp"
@@ -146,10 +146,10 @@ Node parseYaml(const std::string& text, const std::string& source) {
   }
 }
 
-ScenarioSpec load(const std::string& text, const std::string& source,
-                  const std::string& default_name, const std::vector<std::string>& overrides) {
+/// The spec of the parsed document `root` (null: all defaults) with the overrides applied.
+ScenarioSpec load(Node root, const std::string& source, const std::string& default_name,
+                  const std::vector<std::string>& overrides) {
   Context ctx(source);
-  Node root = parseYaml(text, source);
   if (root.IsNull()) root = Node(YAML::NodeType::Map);
   for (const std::string& arg : overrides) applyOverride(root, parseOverride(arg), ctx);
   Reader reader(ctx);
@@ -173,22 +173,30 @@ Override parseOverride(const std::string& text) {
 
 ScenarioSpec loadScenarioFile(const std::filesystem::path& path,
                               const std::vector<std::string>& overrides) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw ScenarioError(
-        path.string() + ": expected a readable scenario file, got " +
-        (std::filesystem::exists(path) ? "a file that cannot be opened" : "no such file"));
+  // a regular file within the size limit, checked before it is read (yaml-cpp's tree of a list
+  // takes some 240 times the text: a 50 MB one took 12.2 GB)
+  std::string text;
+  try {
+    text = ow::readInputFile(path, "a scenario YAML file", kMaxScenarioFileBytes);
+  } catch (const ow::InputFileError& e) {
+    throw ScenarioError(e.what());
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  ScenarioSpec spec = load(text.str(), path.string(), path.stem().string(), overrides);
+  // a file of comments only is as empty as one of no bytes: not a scenario of defaults
+  Node root = parseYaml(text, path.string());
+  if (root.IsNull()) {
+    throw ScenarioError(path.string() +
+                        ":1:1: (document): expected a map of scenario keys, got an empty "
+                        "document");
+  }
+  ScenarioSpec spec = load(root, path.string(), path.stem().string(), overrides);
   spec.source_path = path;
   return spec;
 }
 
 ScenarioSpec loadScenarioString(const std::string& text, const std::string& source_name,
                                 const std::vector<std::string>& overrides) {
-  return load(text, source_name, std::filesystem::path(source_name).stem().string(), overrides);
+  return load(parseYaml(text, source_name), source_name,
+              std::filesystem::path(source_name).stem().string(), overrides);
 }
 
 }  // namespace ow::scenarios

@@ -3,6 +3,8 @@
 #include <array>
 #include <cstdio>
 
+#include "ow/estimator/input_limits.hpp"
+
 namespace ow::sim {
 
 const char* warningName(int warning) noexcept {
@@ -23,6 +25,12 @@ std::vector<std::string> hingeJointNames(const mjModel* m) {
 }
 
 World::World(const WorldConfig& config) : config_(config) {
+  // size, nesting and root element first (MuJoCo's parser recurses once per level)
+  try {
+    ow::readRobotXmlFile(config_.model_path, "an MJCF file", "mujoco");
+  } catch (const ow::InputFileError& e) {
+    throw WorldLoadError(e.what());
+  }
   // load the MJCF; MuJoCo writes its reason into the error buffer
   char error[1024] = "";
   model_.reset(mj_loadXML(config_.model_path.c_str(), nullptr, error, sizeof(error)));

@@ -4,6 +4,7 @@ set(OWCOMM_SCENARIOS_TEST_SOURCES
   test_lipm.cpp
   test_scenario_loader.cpp
   test_scenario_schema.cpp
+  test_input_limits.cpp
   test_metrics.cpp
   test_outputs.cpp
   test_runner.cpp

@@ -7,6 +7,7 @@
 // counts in ARG. Only the first error (in document order) is reported.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -37,8 +38,14 @@ struct Override {
 /// is no '=' or the key path is malformed.
 Override parseOverride(const std::string& text);
 
+/// largest scenario file (bytes); the shipped ones have 0.5 to 0.9 KB, and yaml-cpp's tree of a
+/// list takes some 240 times its text (docs/scenarios.md "Input limits")
+inline constexpr std::uintmax_t kMaxScenarioFileBytes = std::uintmax_t{256} << 10;
+
 /// Loads, overrides and validates the scenario file at `path`; the name defaults to the file stem.
-/// Throws ScenarioError on the first problem (also when the file cannot be read).
+/// Throws ScenarioError on the first problem, also when `path` is not a regular file, is empty
+/// (no bytes or an empty YAML document) or larger than kMaxScenarioFileBytes (checked before
+/// reading).
 ScenarioSpec loadScenarioFile(const std::filesystem::path& path,
                               const std::vector<std::string>& overrides = {});
 
