@@ -21,6 +21,24 @@ nlohmann::ordered_json number(double x) {
 
 }  // namespace
 
+int bisectionSteps(double range, double resolution) {
+  if (!(range > resolution)) return 0;
+  // ⌈log₂(range / resolution)⌉ halvings reach the resolution; beyond 52 the bracket would be
+  // narrower than the range's double precision (and adjacent doubles have no midpoint)
+  const double steps = std::ceil(std::log2(range / resolution));
+  return steps < kMaxBisectionSteps ? static_cast<int>(steps) : kMaxBisectionSteps;
+}
+
+Bracket bisect(double lo, double hi, double resolution, const std::function<bool(double)>& passes) {
+  const int steps = bisectionSteps(hi - lo, resolution);
+  for (int i = 0; i < steps; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    if (!(mid > lo && mid < hi)) break;  // lo and hi are adjacent doubles
+    (passes(mid) ? lo : hi) = mid;
+  }
+  return {lo, hi};
+}
+
 std::vector<std::pair<std::string, Eigen::Vector3d>> cardinalDirections() {
   return {{"forward", Eigen::Vector3d::UnitX()},
           {"backward", -Eigen::Vector3d::UnitX()},
@@ -64,12 +82,9 @@ CapturabilityResult bisectRecoverableImpulse(const ScenarioSpec& spec,
     r.recovered_ns = hi;
     r.failed_ns = kNaN;
   } else {
-    while (hi - lo > sweep.resolution_ns) {
-      const double mid = 0.5 * (lo + hi);
-      (trial(mid) ? lo : hi) = mid;
-    }
-    r.recovered_ns = lo;
-    r.failed_ns = hi;
+    const Bracket b = bisect(lo, hi, sweep.resolution_ns, trial);
+    r.recovered_ns = b.lo;
+    r.failed_ns = b.hi;
   }
 
   // the analytic limit from the state just before the push (identical in every trial)

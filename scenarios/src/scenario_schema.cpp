@@ -529,7 +529,8 @@ const Table<SweepSpec>& sweepTable() {
         .number("min_ns", &SweepSpec::min_ns, Range::closed(0.0, 1e4), "N·s", "assumed recovered")
         .number("max_ns", &SweepSpec::max_ns, Range::openClosed(0.0, 1e4), "N·s", "> min_ns")
         .number("resolution_ns", &SweepSpec::resolution_ns, Range::openClosed(0.0, 1e4), "N·s",
-                "stop when the bracket is this narrow");
+                "stop when the bracket is this narrow, or at double precision: at most "
+                "⌈log₂((max_ns − min_ns) / resolution_ns)⌉ ≤ 52 halvings");
     return t;
   }();
   return t;

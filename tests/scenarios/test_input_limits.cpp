@@ -1,13 +1,17 @@
 // Scenario-side input limits: a scenario file is refused before it is read when it is not a
-// regular file, is empty or is larger than kMaxScenarioFileBytes.
+// regular file, is empty or is larger than kMaxScenarioFileBytes; the capturability bisection
+// ends at any resolution the schema allows.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 #include <string>
 
+#include "ow/scenarios/capturability.hpp"
 #include "ow/scenarios/scenario_loader.hpp"
 
 namespace {
@@ -84,6 +88,31 @@ TEST(ScenarioFileLimits, TooLargeIsRefusedBySizeBeforeItIsRead) {
   }
   ASSERT_EQ(fs::file_size(at_limit), ow::scenarios::kMaxScenarioFileBytes);
   EXPECT_EQ(loadError(at_limit), "");
+}
+
+TEST(CapturabilityBisection, EndsAtAResolutionBelowTheSpacingOfDoubles) {
+  // 1e-300 N·s (the schema allows (0, 1e4]): once lo and hi are adjacent doubles their midpoint
+  // is one of them and the bracket stops shrinking; the bisection must end anyway
+  int calls = 0;
+  const double limit = 36.6;
+  const auto recovered = [&](double j) {
+    if (++calls > 10000) throw std::runtime_error("bisection does not end");
+    return j <= limit;
+  };
+  const ow::scenarios::Bracket b = ow::scenarios::bisect(0.0, 80.0, 1e-300, recovered);
+  EXPECT_LE(b.lo, limit);
+  EXPECT_GT(b.hi, limit);
+  // at double precision: a few spacings of the doubles near the limit (7.1e-15 at 36.6), the
+  // midpoints being rounded to them
+  EXPECT_LE(b.hi - b.lo, 4 * 80.0 * std::ldexp(1.0, -52));
+  EXPECT_LE(calls, 53);
+  // an ordinary resolution needs ceil(log2(range / resolution)) trials
+  calls = 0;
+  const ow::scenarios::Bracket coarse = ow::scenarios::bisect(0.0, 80.0, 0.5, recovered);
+  EXPECT_EQ(calls, 8);  // 80 / 2^8 = 0.3125 <= 0.5 < 80 / 2^7
+  EXPECT_LE(coarse.hi - coarse.lo, 0.5);
+  EXPECT_LE(coarse.lo, limit);
+  EXPECT_GT(coarse.hi, limit);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -37,13 +38,31 @@ struct CapturabilityResult {
   double omega = 0.0;
 };
 
+/// The bracket of a bisection: `lo` passed, `hi` failed.
+struct Bracket {
+  double lo = 0.0;
+  double hi = 0.0;
+};
+
+/// most halvings of a bisection: 2⁻⁵² of the range is its double precision
+inline constexpr int kMaxBisectionSteps = 52;
+
+/// Halvings that narrow a bracket of width `range` to at most `resolution`:
+/// ⌈log₂(range / resolution)⌉, 0 if it is narrow enough already, at most kMaxBisectionSteps.
+int bisectionSteps(double range, double resolution);
+
+/// Bisects [lo, hi], `lo` assumed to pass and `hi` to fail, with `passes(x)` until the bracket is
+/// at most `resolution` wide, in at most bisectionSteps(hi - lo, resolution) calls (so any
+/// resolution > 0 ends, 1e-300 included); returns the last bracket.
+Bracket bisect(double lo, double hi, double resolution, const std::function<bool(double)>& passes);
+
 /// The four horizontal directions forward (+x), backward, left (+y), right, labelled.
 std::vector<std::pair<std::string, Eigen::Vector3d>> cardinalDirections();
 
 /// Bisects spec.sweep (or the defaults of SweepSpec when absent) along `direction` (unit, W): the
 /// push spec.sweep->push gets impulse J·direction; min_ns is assumed recovered, max_ns is tried
-/// first; stops when the bracket is at most resolution_ns wide. Runs write no files. Throws
-/// ScenarioError if the scenario has no push, SimulationError on a MuJoCo warning.
+/// first; stops when the bracket is at most resolution_ns wide (bisect()). Runs write no files.
+/// Throws ScenarioError if the scenario has no push, SimulationError on a MuJoCo warning.
 CapturabilityResult bisectRecoverableImpulse(const ScenarioSpec& spec,
                                              const Eigen::Vector3d& direction,
                                              const std::string& label, const RunOptions& options);
