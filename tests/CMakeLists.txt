@@ -5,7 +5,7 @@ if(OWCOMM_WITH_URDF AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/kinematics/CMakeLists
   add_subdirectory(robot)
 endif()
 if(OWCOMM_WITH_MUJOCO)
-  foreach(dir models sim scenarios renders)
+  foreach(dir models sim scenarios renders apps)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
       add_subdirectory(${dir})
     endif()

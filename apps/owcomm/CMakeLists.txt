@@ -3,7 +3,9 @@
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(owcomm main.cpp inspect.cpp inspect_urdf.cpp)
-target_link_libraries(owcomm PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json ow::warnings)
+# ow::estimator for the input limits (ow/estimator/input_limits.hpp) every loader checks
+target_link_libraries(owcomm PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json ow::estimator
+                      ow::warnings)
 target_compile_definitions(owcomm PRIVATE OWCOMM_VERSION="${PROJECT_VERSION}")
 if(TARGET owcomm_kinematics)
   target_link_libraries(owcomm PRIVATE ow::kinematics)

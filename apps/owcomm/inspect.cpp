@@ -1,6 +1,8 @@
 // `owcomm inspect`: command line, dispatch by file type, text and JSON output.
 #include "inspect.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -31,6 +33,7 @@ void parseBase(const std::string& text, Configuration& config) {
     } catch (const std::exception&) {
       throw UsageError("--base: '" + item + "' is not a number");
     }
+    if (!std::isfinite(v.back())) throw UsageError("--base: '" + item + "' is not finite");
   }
   if (v.size() != 7) {
     throw UsageError("--base: expected 7 numbers x,y,z,qw,qx,qy,qz, got " +
@@ -48,15 +51,17 @@ std::pair<std::string, double> parseJoint(const std::string& text) {
   if (eq == std::string::npos || eq == 0) {
     throw UsageError("--joint: expected NAME=VALUE, got '" + text + "'");
   }
+  const std::string value = text.substr(eq + 1);
+  double x = 0.0;
   try {
     std::size_t used = 0;
-    const std::string value = text.substr(eq + 1);
-    const double x = std::stod(value, &used);
+    x = std::stod(value, &used);
     if (used != value.size()) throw std::invalid_argument(value);
-    return {text.substr(0, eq), x};
   } catch (const std::exception&) {
-    throw UsageError("--joint: '" + text.substr(eq + 1) + "' is not a number (rad or m)");
+    throw UsageError("--joint: '" + value + "' is not a number (rad or m)");
   }
+  if (!std::isfinite(x)) throw UsageError("--joint: '" + value + "' is not finite (rad or m)");
+  return {text.substr(0, eq), x};
 }
 
 std::string fmt(double x, int precision = 9) {
@@ -70,9 +75,15 @@ std::string vec(const Eigen::Vector3d& v, int precision = 9) {
          ")";
 }
 
-void printTree(const InspectReport& r, int link, const std::string& indent, std::ostream& out) {
-  const InspectLink& l = r.links[link];
-  out << indent << l.name << "  " << fmt(l.mass, 6) << " kg";
+/// deepest indentation of the tree: deeper links say their depth instead, so the text grows with
+/// the number of links, not with their square
+constexpr int kMaxIndent = 32;
+
+/// One line of the tree: the link at `depth` (0 = a root), its mass and the joint moving it.
+void printLink(const InspectLink& l, int depth, std::ostream& out) {
+  out << std::string(2 + 2 * static_cast<std::size_t>(std::min(depth, kMaxIndent)), ' ');
+  if (depth > kMaxIndent) out << "[depth " << depth << "] ";
+  out << l.name << "  " << fmt(l.mass, 6) << " kg";
   if (!l.joint_type.empty() && l.parent >= 0) {
     out << "   <- " << (l.joint.empty() ? "(unnamed)" : l.joint) << " [" << l.joint_type;
     if (l.joint_type != "fixed" && l.joint_type != "free" && l.joint_type != "ball") {
@@ -86,8 +97,27 @@ void printTree(const InspectReport& r, int link, const std::string& indent, std:
     out << "]";
   }
   out << "\n";
-  for (int k = 0; k < static_cast<int>(r.links.size()); ++k) {
-    if (r.links[k].parent == link) printTree(r, k, indent + "  ", out);
+}
+
+/// The tree depth first from each root, children in file order: with an explicit stack, as the
+/// depth is the input's (a chain of 100 000 links overflowed the recursion that was here).
+void printTree(const InspectReport& r, std::ostream& out) {
+  const int n = static_cast<int>(r.links.size());
+  std::vector<std::vector<int>> children(static_cast<std::size_t>(n));
+  std::vector<std::pair<int, int>> stack;  // (link, depth), the next on top
+  for (int k = n - 1; k >= 0; --k) {
+    const int parent = r.links[k].parent;
+    if (parent >= 0 && parent < n) {
+      children[parent].push_back(k);  // in reverse file order: popped in file order
+    } else {
+      stack.emplace_back(k, 0);
+    }
+  }
+  while (!stack.empty()) {
+    const auto [k, depth] = stack.back();
+    stack.pop_back();
+    printLink(r.links[k], depth, out);
+    for (const int c : children[k]) stack.emplace_back(c, depth + 1);
   }
 }
 
@@ -95,9 +125,7 @@ void printText(const InspectReport& r, std::ostream& out) {
   out << "robot: " << r.robot << "  (" << r.format << " via " << r.engine << ")\n"
       << "file: " << r.file << "\n"
       << "links: " << r.links.size() << ", joint coordinates: " << r.dof << "\n\n";
-  for (int k = 0; k < static_cast<int>(r.links.size()); ++k) {
-    if (r.links[k].parent < 0) printTree(r, k, "  ", out);
-  }
+  printTree(r, out);
   out << "\ntotal mass: " << fmt(r.total_mass, 6) << " kg\n"
       << "CoM in W:            " << vec(r.W_p_M) << " m\n"
       << "CoM in base frame:   " << vec(r.B_p_M) << " m  (base: " << r.base_link << ")\n";
@@ -178,8 +206,8 @@ void addInspectCommand(CLI::App& app) {
       "kinematics, an MJCF (.xml) through MuJoCo, so the two descriptions of one robot can be\n"
       "compared. Warns about URDF traps (root-link mass, fixed-joint chains, rpy on inertials,\n"
       "links without <inertial>, continuous joints).\n"
-      "Exit codes: 0 ok, 2 usage error (bad option, unknown joint), 3 input file error\n"
-      "(missing, malformed, unsupported).");
+      "Exit codes: 0 ok, 2 usage error (bad option, non-finite value, unknown joint), 3 input\n"
+      "file error (missing, malformed, unsupported, over an input limit: docs/scenarios.md).");
   cmd->add_option("robot", args->file, "robot description: ROBOT.urdf or ROBOT.xml (MJCF)")
       ->required();
   cmd->add_option("--base", args->base,

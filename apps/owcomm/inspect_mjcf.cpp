@@ -7,6 +7,7 @@
 
 #include "inspect.hpp"
 #include "mjcf_compat.hpp"
+#include "ow/estimator/input_limits.hpp"
 
 namespace ow::cli {
 namespace {
@@ -18,7 +19,12 @@ void collectWarning(const char* msg) {
 
 /// mj_loadXML; on failure a MuJoCo-2.2-compatible copy (see mjcf_compat.hpp) is tried once
 mjModel* loadModel(const std::string& path, std::vector<std::string>& notes) {
-  if (!std::filesystem::exists(path)) throw InputError(path + ": no such file");
+  // size, nesting and root element before a recursive parser (MuJoCo's, TinyXML) sees the file
+  try {
+    ow::readRobotXmlFile(path, "an MJCF file", "mujoco");
+  } catch (const ow::InputFileError& e) {
+    throw InputError(e.what());
+  }
   char error[1000] = "";
   if (mjModel* m = mj_loadXML(path.c_str(), nullptr, error, sizeof(error))) return m;
   std::string first_error = error;
@@ -149,6 +155,13 @@ InspectReport inspectMjcf(const std::string& path, const Configuration& config) 
   g_warnings = &r.notes;
   mju_user_warning = collectWarning;
   mjModel* m = loadModel(path, r.notes);
+  if (m->nbody - 1 > ow::kMaxLinks) {
+    const int bodies = m->nbody - 1;
+    mj_deleteModel(m);
+    throw InputError(path + ": expected at most " + std::to_string(ow::kMaxLinks) +
+                     " bodies (the limit, docs/scenarios.md \"Input limits\"), got " +
+                     std::to_string(bodies));
+  }
   mjData* d = mj_makeData(m);
   // the configuration: the floating base at its pose, zero joints but the requested ones
   const int base_body = placeFloatingBase(m, d, config);

@@ -5,39 +5,55 @@
 #include <filesystem>
 #include <set>
 #include <stdexcept>
+#include <vector>
 
 namespace ow::cli {
 namespace {
 
 namespace fs = std::filesystem;
 
-/// removes attributes MuJoCo 2.2 rejects from every element below `e`; counts them
-void dropNewAttributes(TiXmlElement* e, int& count) {
-  for (TiXmlElement* c = e->FirstChildElement(); c != nullptr; c = c->NextSiblingElement()) {
+/// Calls visit(parent, child) for every element below `root`, depth first, without recursion
+/// (the nesting is the input's); `visit` may remove `child` from `parent` and returns whether to
+/// walk below it.
+template <class Visit>
+void forEachElement(TiXmlElement* root, const Visit& visit) {
+  std::vector<TiXmlElement*> parents{root};
+  while (!parents.empty()) {
+    TiXmlElement* e = parents.back();
+    parents.pop_back();
+    TiXmlElement* c = e->FirstChildElement();
+    while (c != nullptr) {
+      TiXmlElement* next = c->NextSiblingElement();
+      if (visit(e, c)) parents.push_back(c);
+      c = next;
+    }
+  }
+}
+
+/// removes attributes MuJoCo 2.2 rejects from every element below `root`; counts them
+void dropNewAttributes(TiXmlElement* root, int& count) {
+  forEachElement(root, [&count](TiXmlElement*, TiXmlElement* c) {
     for (const char* a : {"actuatorfrcrange", "actuatorfrclimited"}) {
       if (c->Attribute(a) != nullptr) {
         c->RemoveAttribute(a);
         ++count;
       }
     }
-    dropNewAttributes(c, count);
-  }
+    return true;
+  });
 }
 
-/// removes geoms whose mesh is in `missing` from every element below `e`; counts them
-void dropMeshGeoms(TiXmlElement* e, const std::set<std::string>& missing, int& count) {
-  TiXmlElement* c = e->FirstChildElement();
-  while (c != nullptr) {
-    TiXmlElement* next = c->NextSiblingElement();
+/// removes geoms whose mesh is in `missing` from every element below `root`; counts them
+void dropMeshGeoms(TiXmlElement* root, const std::set<std::string>& missing, int& count) {
+  forEachElement(root, [&](TiXmlElement* parent, TiXmlElement* c) {
     const char* mesh = c->Attribute("mesh");
     if (std::string(c->Value()) == "geom" && mesh != nullptr && missing.count(mesh) != 0) {
-      e->RemoveChild(c);
+      parent->RemoveChild(c);
       ++count;
-    } else {
-      dropMeshGeoms(c, missing, count);
+      return false;
     }
-    c = next;
-  }
+    return true;
+  });
 }
 
 }  // namespace

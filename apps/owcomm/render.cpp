@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "inspect.hpp"
+#include "ow/estimator/input_limits.hpp"
 #include "ow/renders/render_error.hpp"
 #include "ow/renders/report.hpp"
 #include "render_cli.hpp"
@@ -56,7 +57,13 @@ void checkVideoOptions(const VideoOptions& o) {
 
 ow::renders::RenderStats renderRunVideo(const fs::path& dir, const RunTrajectory& trajectory,
                                         const VideoOptions& options) {
-  // the model the run simulated, loaded anew (renderTrajectory needs only its geometry)
+  // the model the run simulated, loaded anew (renderTrajectory needs only its geometry), its
+  // size and nesting checked first
+  try {
+    ow::readRobotXmlFile(trajectory.model_path, "an MJCF file", "mujoco");
+  } catch (const ow::InputFileError& e) {
+    throw InputError(std::string(e.what()) + " (model of the run)");
+  }
   char error[1000] = "";
   std::unique_ptr<mjModel, void (*)(mjModel*)> model(
       mj_loadXML(trajectory.model_path.c_str(), nullptr, error, sizeof(error)), mj_deleteModel);

@@ -21,7 +21,7 @@ struct RunArgs {
   std::string scenario;
   std::string out;
   std::vector<std::string> sets;
-  long long seed = -1;
+  std::string seed;  ///< "" unless --seed
   bool no_timeseries = false;
   bool json = false;
   bool no_trajectory = false;
@@ -29,14 +29,29 @@ struct RunArgs {
   VideoOptions video;
 };
 
+/// The scenario of `a`, its --seed and --set overrides applied; a sweep scenario is refused (it is
+/// `owcomm sweep`'s).
+ow::scenarios::ScenarioSpec loadRunScenario(const RunArgs& a) {
+  std::vector<std::string> overrides = a.sets;
+  if (!a.seed.empty()) {
+    overrides.insert(overrides.begin(), "seed=" + std::to_string(parseSeed(a.seed, "--seed")));
+  }
+  const ow::scenarios::ScenarioSpec spec = ow::scenarios::loadScenarioFile(a.scenario, overrides);
+  if (spec.sweep) {
+    // one run of a sweep scenario would be its push at the impulse in the file: not its result
+    throw UsageError(a.scenario +
+                     ": has a sweep: block, a bisection over many runs: use `owcomm sweep " +
+                     a.scenario + "` (or `owcomm check` for its expectations)");
+  }
+  return spec;
+}
+
 int runMain(const RunArgs& a) {
   if (a.render && a.out.empty()) throw UsageError("--render needs --out DIR");
   if (a.render && a.no_trajectory)
     throw UsageError("--render needs the trajectory: drop --no-trajectory");
   if (a.render) checkVideoOptions(a.video);
-  std::vector<std::string> overrides = a.sets;
-  if (a.seed >= 0) overrides.insert(overrides.begin(), "seed=" + std::to_string(a.seed));
-  const ow::scenarios::ScenarioSpec spec = ow::scenarios::loadScenarioFile(a.scenario, overrides);
+  const ow::scenarios::ScenarioSpec spec = loadRunScenario(a);
   ow::scenarios::RunOptions options;
   options.repo_root = dataDir();
   options.out_dir = a.out;
@@ -117,11 +132,10 @@ void addRunCommand(CLI::App& app) {
       "check its expect: block, print the metrics; with --out write timeseries.csv,\n"
       "summary.json (docs/scenarios.md), trajectory.bin (for `owcomm render DIR`),\n"
       "support_polygon.csv and report.html atomically; with --render also video.mp4\n"
-      "(docs/rendering.md).");
+      "(docs/rendering.md). A scenario with a sweep: block is `owcomm sweep`'s (exit 2).");
   cmd->add_option("scenario", args->scenario, "scenario YAML file")->required();
   cmd->add_option("--out,-o", args->out, "output folder (created; default: write nothing)");
-  cmd->add_option("--seed", args->seed, "master seed (same as --set seed=N)")
-      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--seed", args->seed, "master seed in [0, 2^64 - 1] (same as --set seed=N)");
   cmd->add_option("--set", args->sets,
                   "override KEY.PATH=VALUE before validation, repeatable, in order "
                   "(e.g. --set pushes[0].impulse_ns=[30,0,0])");

@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "inspect.hpp"
+#include "ow/estimator/input_limits.hpp"
 #include "ow/scenarios/atomic_file.hpp"
 
 namespace ow::cli {
@@ -142,7 +143,59 @@ void writeTrajectoryFile(const fs::path& path, const RunTrajectory& trajectory) 
   file.commit();
 }
 
+namespace {
+
+/// The fixed-size part of the header (docs/rendering.md), as read.
+struct TrajectoryHeader {
+  char magic[sizeof(RunTrajectory::kMagic)] = {};
+  std::uint32_t version = 0, nq = 0, record = 0, path_len = 0;
+  std::uint64_t samples = 0;
+  /// bytes of the header with the model path
+  std::uintmax_t bytes() const { return sizeof(magic) + 4 * 4 + 8 + path_len; }
+};
+
+/// Checks the header's counts against each other and against the file's size, before anything
+/// is allocated for them; throws `fail(what)`.
+template <class Fail>
+void checkHeader(const TrajectoryHeader& h, std::uintmax_t file_size, const Fail& fail) {
+  if (std::memcmp(h.magic, RunTrajectory::kMagic, sizeof(h.magic)) != 0) {
+    throw fail("got other bytes at the start");
+  }
+  if (h.version != kVersion) {
+    throw fail("version " + std::to_string(kVersion) + ", got " + std::to_string(h.version));
+  }
+  RunTrajectory t;
+  t.nq = static_cast<int>(h.nq);
+  if (h.nq == 0 || h.nq > 1000000 || h.record != t.recordSize()) {
+    throw fail("a record of 1 + nq + " + std::to_string(RunTrajectory::kOverlayDoubles) +
+               " doubles, got nq " + std::to_string(h.nq) + " and " + std::to_string(h.record));
+  }
+  if (h.path_len > 4096) throw fail("a model path, got " + std::to_string(h.path_len) + " bytes");
+  if (h.samples == 0) throw fail("at least one sample, got 0");
+  // the records fill the rest of the file exactly (no product that could overflow)
+  const std::uintmax_t record_bytes = sizeof(double) * std::uintmax_t{h.record};
+  const std::uintmax_t rest = file_size >= h.bytes() ? file_size - h.bytes() : 0;
+  if (rest % record_bytes != 0 || rest / record_bytes != h.samples) {
+    throw fail(std::to_string(h.samples) + " samples of " + std::to_string(record_bytes) +
+               " bytes after the header, got " + std::to_string(rest) +
+               " bytes (a truncated or damaged file)");
+  }
+}
+
+}  // namespace
+
 RunTrajectory readTrajectoryFile(const fs::path& path) {
+  if (!fs::exists(path)) {
+    throw InputError(path.string() + ": cannot open (" + std::strerror(ENOENT) +
+                     "); `owcomm run SCENARIO --out DIR` writes it");
+  }
+  // a regular file within the size limit, checked before it is read
+  std::uintmax_t size = 0;
+  try {
+    size = ow::checkInputFile(path, "an owcomm trajectory file", kMaxTrajectoryFileBytes);
+  } catch (const ow::InputFileError& e) {
+    throw InputError(e.what());
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     throw InputError(path.string() + ": cannot open (" + std::strerror(errno) +
@@ -152,38 +205,26 @@ RunTrajectory readTrajectoryFile(const fs::path& path) {
     return InputError(path.string() + ": expected an owcomm trajectory file (docs/rendering.md), " +
                       what);
   };
-  char magic[sizeof(RunTrajectory::kMagic)] = {};
-  std::uint32_t version = 0, nq = 0, record = 0, path_len = 0;
-  std::uint64_t samples = 0;
-  in.read(magic, sizeof(magic));
-  if (!in || std::memcmp(magic, RunTrajectory::kMagic, sizeof(magic)) != 0) {
-    throw fail("got other bytes at the start");
-  }
-  in.read(reinterpret_cast<char*>(&version), sizeof(version));
-  in.read(reinterpret_cast<char*>(&nq), sizeof(nq));
-  in.read(reinterpret_cast<char*>(&record), sizeof(record));
-  in.read(reinterpret_cast<char*>(&samples), sizeof(samples));
-  in.read(reinterpret_cast<char*>(&path_len), sizeof(path_len));
+  // the header, checked against the file's size before the records are allocated
+  TrajectoryHeader h;
+  in.read(h.magic, sizeof(h.magic));
+  if (!in) throw fail("got other bytes at the start");
+  in.read(reinterpret_cast<char*>(&h.version), sizeof(h.version));
+  in.read(reinterpret_cast<char*>(&h.nq), sizeof(h.nq));
+  in.read(reinterpret_cast<char*>(&h.record), sizeof(h.record));
+  in.read(reinterpret_cast<char*>(&h.samples), sizeof(h.samples));
+  in.read(reinterpret_cast<char*>(&h.path_len), sizeof(h.path_len));
   if (!in) throw fail("got a truncated header");
-  if (version != kVersion) {
-    throw fail("version " + std::to_string(kVersion) + ", got " + std::to_string(version));
-  }
+  checkHeader(h, size, fail);
+  // the model path and the records
   RunTrajectory t;
-  t.nq = static_cast<int>(nq);
-  if (nq == 0 || record != t.recordSize()) {
-    throw fail("a record of 1 + nq + " + std::to_string(RunTrajectory::kOverlayDoubles) +
-               " doubles, got nq " + std::to_string(nq) + " and " + std::to_string(record));
-  }
-  if (path_len > 4096) throw fail("a model path, got " + std::to_string(path_len) + " bytes");
-  t.model_path.resize(path_len);
-  in.read(t.model_path.data(), path_len);
-  if (samples == 0 || samples > (std::uint64_t{1} << 32)) {
-    throw fail("at least one sample, got " + std::to_string(samples));
-  }
-  t.data.resize(samples * record);
+  t.nq = static_cast<int>(h.nq);
+  t.model_path.resize(h.path_len);
+  in.read(t.model_path.data(), h.path_len);
+  t.data.resize(static_cast<std::size_t>(h.samples) * h.record);
   in.read(reinterpret_cast<char*>(t.data.data()),
           static_cast<std::streamsize>(t.data.size() * sizeof(double)));
-  if (!in) throw fail(std::to_string(samples) + " samples, got a truncated file");
+  if (!in) throw fail(std::to_string(h.samples) + " samples, got a truncated file");
   return t;
 }
 

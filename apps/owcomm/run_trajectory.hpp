@@ -65,7 +65,12 @@ class TrajectoryRecorder {
 /// Writes trajectory to path atomically (AtomicFile); throws std::runtime_error naming the file.
 void writeTrajectoryFile(const std::filesystem::path& path, const RunTrajectory& trajectory);
 
-/// Reads a trajectory.bin; throws InputError naming the file and what was expected.
+/// largest trajectory.bin `owcomm render DIR` reads (bytes): 600 s at 1 kHz of the project
+/// humanoid take 0.4 GB (`run --render` renders from memory, without this limit)
+inline constexpr std::uintmax_t kMaxTrajectoryFileBytes = std::uintmax_t{1} << 30;
+
+/// Reads a trajectory.bin, its header's counts checked against the file's size before anything
+/// is allocated for them; throws InputError naming the file and what was expected.
 RunTrajectory readTrajectoryFile(const std::filesystem::path& path);
 
 /// The renderer's input: qpos and FrameOverlay per sample (dcm_error = horizontal distance of the

@@ -3,9 +3,11 @@
 
 #include <unistd.h>
 
+#include <charconv>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <limits>
 #include <system_error>
 
 #include "inspect.hpp"
@@ -16,8 +18,9 @@ namespace ow::cli {
 
 const char* const kExitCodeHelp =
     "Exit codes: 0 ok (every expectation passed), 1 an expectation failed (named on stderr),\n"
-    "2 usage error, 3 scenario file or --set malformed (nothing written), 4 simulation error\n"
-    "(a MuJoCo warning; a fall is the metric 'fell', not an error).";
+    "2 usage error, 3 scenario file or --set malformed, or a file refused by an input limit\n"
+    "(docs/scenarios.md \"Input limits\"; nothing written), 4 simulation error (a MuJoCo\n"
+    "warning; a fall is the metric 'fell', not an error).";
 
 std::filesystem::path dataDir() {
   namespace fs = std::filesystem;
@@ -69,6 +72,17 @@ void ProgressBar::finish() {
     std::fflush(stderr);
     drawn_ = false;
   }
+}
+
+std::uint64_t parseSeed(const std::string& text, const char* option) {
+  std::uint64_t seed = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), seed);
+  if (text.empty() || ec != std::errc() || end != text.data() + text.size()) {
+    throw UsageError(std::string(option) + ": expected an integer in [0, " +
+                     std::to_string(std::numeric_limits<std::uint64_t>::max()) + "], got '" + text +
+                     "'");
+  }
+  return seed;
 }
 
 void runCommand(const char* name, const std::function<int()>& body) {

@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <mutex>
@@ -46,6 +47,10 @@ class ProgressBar {
   bool drawn_ = false;
   std::mutex mutex_;
 };
+
+/// A seed given on the command line (`option` names it in the error): an integer in
+/// [0, 2⁶⁴ − 1], the range of the scenario key `seed`; throws UsageError otherwise.
+std::uint64_t parseSeed(const std::string& text, const char* option);
 
 /// Runs `body`, mapping exceptions to exit codes with one line "owcomm NAME: message" on stderr:
 /// ScenarioError → 3, SimulationError → 4, std::invalid_argument from a usage check → 2 (thrown

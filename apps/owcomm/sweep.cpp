@@ -25,7 +25,7 @@ struct SweepArgs {
   std::string scenario;
   std::vector<std::string> grid, uniform, sets;
   int samples = 1;
-  unsigned long long seed = 1;
+  std::string seed = "1";  ///< --sweep-seed
   int jobs = 1;
   std::string shard = "0/1";
   std::string out;
@@ -95,7 +95,7 @@ int gridMain(const SweepArgs& a, const sc::Shard& shard) {
   for (const std::string& g : a.grid) plan.grid.push_back(sc::parseGridAxis(g));
   for (const std::string& u : a.uniform) plan.uniform.push_back(sc::parseUniformAxis(u));
   plan.samples = a.samples;
-  plan.seed = a.seed;
+  plan.seed = parseSeed(a.seed, "--sweep-seed");
   const std::vector<std::vector<std::string>> points = sc::sweepPoints(plan);
 
   // every point of this shard is loaded (validated) before anything runs or is written
@@ -188,7 +188,7 @@ void addSweepCommand(CLI::App& app) {
                   "Monte Carlo axis KEY.PATH=LOW:HIGH, drawn uniformly, repeatable");
   cmd->add_option("--samples", args->samples, "Monte Carlo draws per grid point")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--sweep-seed", args->seed, "seed of the Monte Carlo draws");
+  cmd->add_option("--sweep-seed", args->seed, "seed of the Monte Carlo draws, in [0, 2^64 - 1]");
   cmd->add_option("--set", args->sets, "override applied to every point first, repeatable");
   cmd->add_option("--jobs,-j", args->jobs, "parallel runs (threads)")->check(CLI::PositiveNumber);
   cmd->add_option("--shard", args->shard, "run only shard i of N: points with index mod N = i")

@@ -1,0 +1,10 @@
+# The owcomm CLI against hostile and mistaken inputs, end to end through the binary (issue 17):
+# every file is made in a scratch folder at test time.
+if(TARGET owcomm AND TARGET owcomm_scenarios)
+  add_executable(owcomm-test-cli-inputs test_owcomm_inputs.cpp)
+  target_link_libraries(owcomm-test-cli-inputs PRIVATE GTest::gtest_main ow::warnings)
+  target_compile_definitions(owcomm-test-cli-inputs PRIVATE
+    OWCOMM_BINARY="$<TARGET_FILE:owcomm>" OWCOMM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(owcomm-test-cli-inputs owcomm)
+  gtest_discover_tests(owcomm-test-cli-inputs DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
+endif()
