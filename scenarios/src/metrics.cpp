@@ -104,6 +104,12 @@ LagResult estimateLag(const std::vector<double>& t, const Vec3Series& signal,
     }
     ms[static_cast<std::size_t>(k + max_shift)] = sum / static_cast<double>(last - first);
   }
+  return lagFromMeanSquares(ms, max_shift, dt, subsample);
+}
+
+LagResult lagFromMeanSquares(const std::vector<double>& ms, int max_shift, double dt,
+                             bool subsample) {
+  LagResult result{kNaN, kNaN, 0};
   const auto best_it = std::min_element(ms.begin(), ms.end());
   const int best = static_cast<int>(best_it - ms.begin()) - max_shift;
   result.shift_samples = best;

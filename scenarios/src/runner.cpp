@@ -14,6 +14,7 @@
 #include "ow/models/mjcf_to_urdf.hpp"
 #include "ow/scenarios/butterworth.hpp"
 #include "ow/scenarios/lipm.hpp"
+#include "ow/scenarios/online_metrics.hpp"
 #include "ow/scenarios/scenario_loader.hpp"
 #include "ow/sim/sensors/rng.hpp"
 
@@ -112,10 +113,44 @@ struct PushJump {
   Eigen::Vector2d xi_unpushed = Eigen::Vector2d::Zero();  // LIPM DCM without the push (W, m)
 };
 
-/// The DCM series the metrics compare, one sample per tick.
-struct DcmSeries {
-  std::vector<double> t;
-  Vec3Series truth, est, raw, lpf;
+/// The metrics of the three DCMs against the truth, accumulated tick by tick in memory bounded by
+/// the configuration (online_metrics.hpp), and the estimate's RMS error per minute.
+struct DcmErrors {
+  DcmErrors(const ScenarioSpec& spec, double dt)
+      : est(spec.settle_s, spec.max_lag_s, dt),
+        raw(spec.settle_s, spec.max_lag_s, dt),
+        lpf(spec.settle_s, spec.max_lag_s, dt),
+        settle_s(spec.settle_s) {
+    const auto minutes = static_cast<std::size_t>(std::ceil(spec.duration_s / 60.0));
+    minute_sum.assign(minutes, 0.0);
+    minute_count.assign(minutes, 0);
+  }
+  void add(double t, const Eigen::Vector3d& truth, const Eigen::Vector3d& xi_est,
+           const Eigen::Vector3d& xi_raw, const Eigen::Vector3d& xi_lpf) {
+    est.add(t, xi_est, truth);
+    raw.add(t, xi_raw, truth);
+    lpf.add(t, xi_lpf, truth);
+    const auto minute = static_cast<std::size_t>(std::max(0.0, t) / 60.0);
+    if (t < settle_s || minute >= minute_sum.size()) return;
+    minute_sum[minute] += (xi_est - truth).head<2>().squaredNorm();
+    ++minute_count[minute];
+  }
+  /// RMS of the estimate's horizontal error per minute of simulated time (after settle_s; null
+  /// for a minute without samples)
+  nlohmann::ordered_json perMinuteRms() const {
+    nlohmann::ordered_json out = nlohmann::ordered_json::array();
+    for (std::size_t k = 0; k < minute_sum.size(); ++k) {
+      out.push_back(minute_count[k] == 0
+                        ? nlohmann::ordered_json(nullptr)
+                        : nlohmann::ordered_json(
+                              std::sqrt(minute_sum[k] / static_cast<double>(minute_count[k]))));
+    }
+    return out;
+  }
+  OnlineHorizontalError est, raw, lpf;
+  double settle_s;
+  std::vector<double> minute_sum;
+  std::vector<std::size_t> minute_count;
 };
 
 /// What a run records at every tick: the series for the metrics, the low-pass baseline, the
@@ -137,28 +172,19 @@ class TickRecorder {
         lpf_{Butterworth2(spec.lpf_cutoff_hz, 1.0 / dt), Butterworth2(spec.lpf_cutoff_hz, 1.0 / dt),
              Butterworth2(spec.lpf_cutoff_hz, 1.0 / dt)},
         jumps_(pushes.size()),
-        first_push_(pushes.empty() ? kNaN : pushes.front().start) {
-    const auto n_expected = static_cast<std::size_t>(std::llround(spec.duration_s / dt));
-    for (Vec3Series* s : {&series_.truth, &series_.est, &series_.raw, &series_.lpf}) {
-      s->reserve(n_expected);
-    }
-    series_.t.reserve(n_expected);
-  }
+        first_push_(pushes.empty() ? kNaN : pushes.front().start),
+        errors_(spec, dt) {}
 
   void record(const ow::sim::StepRecord& r) {
     const Eigen::Vector3d v_lpf = lowPassVelocity(r);
     const Eigen::Vector3d xi_lpf = r.raw_com + b_ * v_lpf;
-    series_.t.push_back(r.t);
-    series_.truth.push_back(r.truth.dcm);
-    series_.est.push_back(r.est_dcm);
-    series_.raw.push_back(r.raw_dcm);
-    series_.lpf.push_back(xi_lpf);
+    errors_.add(r.t, r.truth.dcm, r.est_dcm, r.raw_dcm, xi_lpf);
     recordPrePush(r);
     const Eigen::Vector3d xi_lipm = trackJumps(r);
     if (csv_ != nullptr) writeRow(r, v_lpf, xi_lpf, xi_lipm);
   }
 
-  const DcmSeries& series() const { return series_; }
+  const DcmErrors& errors() const { return errors_; }
 
  private:
   /// The low-pass baseline: the kinematic CoM velocity through the Butterworth filter.
@@ -250,12 +276,12 @@ class TickRecorder {
   double dt_, b_, mass_, omega_;
   RunResult& result_;
   TimeseriesWriter* csv_;
-  DcmSeries series_;
   std::array<Butterworth2, 3> lpf_;
   bool first_ = true;
   std::vector<PushJump> jumps_;
   bool have_pre_push_ = false;
   double first_push_;
+  DcmErrors errors_;
   TimeseriesRow row_;
 };
 
@@ -282,13 +308,12 @@ std::unique_ptr<TimeseriesWriter> openOutputs(const RunOptions& options) {
 
 /// Every metric of the run: three DCMs against the truth, the LIPM jump, the fall; then the
 /// expectations.
-void computeMetrics(const ScenarioSpec& spec, const DcmSeries& d, RunResult& result) {
+void computeMetrics(const ScenarioSpec& spec, const DcmErrors& d, RunResult& result) {
   MetricValues& m = result.summary.metrics;
-  const double settle = spec.settle_s;
-  const auto errors = [&](const std::string& name, const Vec3Series& signal) {
-    m["dcm_" + name + "_rmse_m"] = horizontalErrorRms(d.t, signal, d.truth, settle);
-    m["dcm_" + name + "_max_m"] = horizontalErrorMax(d.t, signal, d.truth, settle);
-    m["dcm_" + name + "_lag_s"] = estimateLag(d.t, signal, d.truth, settle, spec.max_lag_s).lag_s;
+  const auto errors = [&](const std::string& name, const OnlineHorizontalError& signal) {
+    m["dcm_" + name + "_rmse_m"] = signal.rms();
+    m["dcm_" + name + "_max_m"] = signal.max();
+    m["dcm_" + name + "_lag_s"] = signal.lag().lag_s;
   };
   errors("est", d.est);
   errors("raw", d.raw);
@@ -404,8 +429,9 @@ RunResult runScenario(const ScenarioSpec& spec, const RunOptions& options) {
   if (options.progress) options.progress(1.0);
 
   // metrics, then the summary (the wall time last)
-  computeMetrics(spec, recorder.series(), result);
+  computeMetrics(spec, recorder.errors(), result);
   fillSummary(spec, config, result);
+  result.summary.extra["dcm_est_rmse_per_minute_m"] = recorder.errors().perMinuteRms();
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   result.summary.extra["wall_time_s"] = result.wall_time_s;

@@ -12,6 +12,7 @@
 
 #include "ow/scenarios/butterworth.hpp"
 #include "ow/scenarios/metrics.hpp"
+#include "ow/scenarios/online_metrics.hpp"
 
 namespace {
 
@@ -118,6 +119,50 @@ TEST(Metrics, LagRejectsNonUniformTime) {
   t[500] += 0.0004;
   Vec3Series a(t.size(), Vector3d::Zero());
   EXPECT_THROW(ow::scenarios::estimateLag(t, a, a, 0.1), std::invalid_argument);
+}
+
+// The runner computes RMS, max and lag online (bounded memory); summary.json's gated metrics are
+// bit-for-bit expectations, so the online values must equal the whole-series functions exactly:
+// EXPECT_EQ on doubles, no tolerance. Series that end early (a fall), start before and after
+// settle_s, shorter than the lag window, and with time stamps accumulated as the harness does.
+TEST(OnlineHorizontalError, EqualsTheWholeSeriesMetricsBitForBit) {
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0.0, 0.002);
+  for (const int n : {1, 2, 3, 50, 201, 202, 450, 3001, 7777}) {
+    for (const double settle : {0.0, 0.05, 0.5, 100.0}) {
+      const double dt = 0.001, max_lag = 0.1;
+      std::vector<double> t;
+      Vec3Series truth, signal;
+      ow::scenarios::OnlineHorizontalError online(settle, max_lag, dt);
+      double time = 0.0;
+      for (int i = 0; i < n; ++i) {
+        t.push_back(time);
+        truth.push_back(path(time));
+        signal.push_back(path(time - 0.0074) + Vector3d(noise(rng), noise(rng), noise(rng)));
+        online.add(t.back(), signal.back(), truth.back());
+        time += dt;  // accumulated: the steps differ in their last bits
+      }
+      SCOPED_TRACE("n " + std::to_string(n) + ", settle " + std::to_string(settle));
+      const auto same = [](double a, double b) {
+        return (std::isnan(a) && std::isnan(b)) || a == b;
+      };
+      EXPECT_PRED2(same, online.rms(), ow::scenarios::horizontalErrorRms(t, signal, truth, settle));
+      EXPECT_PRED2(same, online.max(), ow::scenarios::horizontalErrorMax(t, signal, truth, settle));
+      for (const bool subsample : {true, false}) {
+        const auto batch = ow::scenarios::estimateLag(t, signal, truth, settle, max_lag, subsample);
+        const auto streamed = online.lag(subsample);
+        EXPECT_PRED2(same, streamed.lag_s, batch.lag_s);
+        EXPECT_PRED2(same, streamed.rms_at_lag_m, batch.rms_at_lag_m);
+        EXPECT_EQ(streamed.shift_samples, batch.shift_samples);
+      }
+    }
+  }
+}
+
+TEST(OnlineHorizontalError, RejectsNonUniformTimeLikeTheWholeSeries) {
+  ow::scenarios::OnlineHorizontalError online(0.0, 0.01, 0.001);
+  for (const double t : {0.0, 0.001, 0.002, 0.0035, 0.0045}) online.add(t, path(t), path(t));
+  EXPECT_THROW(online.lag(), std::invalid_argument);
 }
 
 TEST(Butterworth2, DcGainIsOneAndResetIsSteady) {

@@ -62,6 +62,12 @@ LagResult estimateLag(const std::vector<double>& t, const Vec3Series& signal,
                       const Vec3Series& truth, double settle_s, double max_lag_s = 0.1,
                       bool subsample = true);
 
+/// The lag of estimateLag from the mean-square differences ms[k + max_shift] of the integer
+/// shifts k in [−max_shift, max_shift] at sampling step dt (s): the best shift, refined by the
+/// parabola unless `subsample` is false or the best shift is at the edge.
+LagResult lagFromMeanSquares(const std::vector<double>& ms, int max_shift, double dt,
+                             bool subsample);
+
 /// Mean over pushes of ‖Δξ_sim − Δξ_lipm‖_xy / ‖Δξ_lipm‖_xy: the relative error of the analytic
 /// LIPM DCM jump (Δξ = J / (m ω) per push) against the simulated true jump (1); pushes whose
 /// analytic horizontal jump is below 1e-12 m are skipped; NaN if no push remains; throws
