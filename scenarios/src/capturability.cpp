@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "ow/scenarios/lipm.hpp"
+#include "ow/scenarios/outputs.hpp"
 #include "ow/scenarios/scenario_loader.hpp"
 
 namespace ow::scenarios {
@@ -114,7 +115,7 @@ std::string capturabilityJsonLine(const ScenarioSpec& spec, const CapturabilityR
       {"omega_per_s", r.omega},
       {"trials", trials},
   };
-  return line.dump();
+  return jsonText(line);
 }
 
 std::string formatCapturabilityTable(const std::vector<CapturabilityResult>& results) {

@@ -202,8 +202,12 @@ nlohmann::ordered_json summaryToJson(const Summary& summary) {
   return j;
 }
 
+std::string jsonText(const nlohmann::ordered_json& json, int indent) {
+  return json.dump(indent, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
+}
+
 void writeSummaryJson(const std::filesystem::path& path, const Summary& summary) {
-  const std::string text = summaryToJson(summary).dump(2) + "\n";
+  const std::string text = jsonText(summaryToJson(summary), 2) + "\n";
   writeFileAtomically(path, text);
 }
 

@@ -109,7 +109,12 @@ struct Summary {
 /// all_passed, then extra); throws std::invalid_argument if extra clashes with a reserved key.
 nlohmann::ordered_json summaryToJson(const Summary& summary);
 
-/// Writes summaryToJson(summary) to `path` atomically, indented by 2.
+/// The text of `json` (indented by `indent`, one line if negative) with every byte sequence of its
+/// strings that is not valid UTF-8 replaced by U+FFFD: names and paths come from the file system
+/// (a scenario file named in Latin-1), and JSON must be UTF-8. Never throws for encoding.
+std::string jsonText(const nlohmann::ordered_json& json, int indent = -1);
+
+/// Writes jsonText(summaryToJson(summary), 2) to `path` atomically.
 void writeSummaryJson(const std::filesystem::path& path, const Summary& summary);
 
 }  // namespace ow::scenarios
