@@ -6,6 +6,7 @@ set(OWCOMM_SCENARIOS_SOURCES
   src/butterworth.cpp
   src/metrics.cpp
   src/online_metrics.cpp
+  src/run_folder.cpp
   src/outputs.cpp
   src/yaml_reader.cpp
   src/scenario_schema.cpp

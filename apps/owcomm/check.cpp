@@ -7,9 +7,11 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "inspect.hpp"
 #include "ow/scenarios/capturability.hpp"
+#include "ow/scenarios/run_folder.hpp"
 #include "ow/scenarios/runner.hpp"
 #include "ow/scenarios/scenario_loader.hpp"
 #include "ow/scenarios/sweep.hpp"
@@ -51,8 +53,12 @@ Checked checkOne(const sc::ScenarioSpec& spec, const CheckArgs& a) {
       sc::MetricValues m{{"max_recovered_impulse_ns", r.recovered_ns}};
       c.results = sc::evaluateExpectations(spec.expect, m);
     } else {
-      if (!a.out.empty()) options.out_dir = fs::path(a.out) / spec.name;
+      // each run's folder replaced as a whole, as `owcomm run --out` does (run_folder.hpp)
+      std::optional<sc::RunFolder> folder;
+      if (!a.out.empty()) folder.emplace(fs::path(a.out) / spec.name);
+      if (folder) options.out_dir = folder->staging();
       c.results = sc::runScenario(spec, options).summary.expectations;
+      if (folder) folder->publish();
     }
   } catch (const sc::SimulationError& e) {
     c.error = e.what();

@@ -1,6 +1,6 @@
 // owcomm: command-line front end of the OpenWalker CoMM. Exit codes: 0 ok, 1 expectation failed,
-// 2 usage error, 3 input file error, 4 simulation error, 5 no video (run --render, render; each
-// subcommand's --help says which).
+// 2 usage error (an --out that cannot be written included), 3 input file error, 4 simulation
+// error, 5 no video (run --render, render; each subcommand's --help says which).
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <string>
@@ -42,7 +42,8 @@ std::string versionText() {
 int main(int argc, char** argv) {
   CLI::App app{
       "owcomm: OpenWalker Center-of-Mass module tools.\n"
-      "Exit codes: 0 ok, 1 expectation failed (run, check), 2 usage error, 3 input file error,\n"
+      "Exit codes: 0 ok, 1 expectation failed (run, check), 2 usage error (an --out that\n"
+      "cannot be written included, found before simulating), 3 input file error,\n"
       "4 simulation error (run, sweep, check), 5 no video (run --render, render: OSMesa or\n"
       "ffmpeg missing; everything else is still written)."};
   app.require_subcommand(1);

@@ -7,6 +7,7 @@
 
 #include "inspect.hpp"
 #include "ow/renders/render_error.hpp"
+#include "ow/scenarios/run_folder.hpp"
 #include "ow/scenarios/runner.hpp"
 #include "ow/scenarios/scenario_loader.hpp"
 #include "render_cli.hpp"
@@ -29,6 +30,40 @@ struct RunArgs {
   VideoOptions video;
 };
 
+/// The files beside the run's outputs in `dir` (the staging folder): trajectory.bin, the support
+/// polygon, the report. In --json mode stdout is the JSON only, so the "wrote" line goes to stderr.
+void writeRunFiles(const RunArgs& a, const fs::path& dir, TrajectoryRecorder* recorder,
+                   const ow::scenarios::RunResult& r) {
+  std::ostream& log = a.json ? std::cerr : std::cout;
+  log << "wrote " << a.out << "/{" << (a.no_timeseries ? "" : "timeseries.csv,") << "summary.json";
+  if (recorder != nullptr) {
+    recorder->commit();
+    log << ",trajectory.bin";
+    if (writeSupportPolygonCsv(dir / "support_polygon.csv", r.support_polygon,
+                               recorder->polygonAfterSettle())) {
+      log << ",support_polygon.csv";
+    }
+  }
+  log << "}\n";
+  if (!a.no_timeseries) writeReportOrWarn("run", dir);  // the report plots timeseries.csv
+}
+
+/// Prints the metrics (table or JSON) and the failed expectations; returns the exit code.
+int printResult(const RunArgs& a, const std::string& name, const ow::scenarios::RunResult& r) {
+  if (a.json) {
+    std::cout << ow::scenarios::jsonText(ow::scenarios::summaryToJson(r.summary), 2) << "\n";
+  } else {
+    std::cout << ow::scenarios::formatRunReport(r);
+  }
+  for (const auto& e : r.summary.expectations) {
+    if (!e.pass) {
+      std::cerr << "owcomm run: " << name << ": expectation failed: " << e.metric << " = "
+                << e.value << ", " << ow::scenarios::toString(e.op) << " " << e.threshold << "\n";
+    }
+  }
+  return r.allPassed() ? kScenarioOk : kExpectationFailed;
+}
+
 int runMain(const RunArgs& a) {
   if (a.render && a.out.empty()) throw UsageError("--render needs --out DIR");
   if (a.render && a.no_trajectory)
@@ -37,17 +72,23 @@ int runMain(const RunArgs& a) {
   std::vector<std::string> overrides = a.sets;
   if (a.seed >= 0) overrides.insert(overrides.begin(), "seed=" + std::to_string(a.seed));
   const ow::scenarios::ScenarioSpec spec = ow::scenarios::loadScenarioFile(a.scenario, overrides);
+
+  // the run's folder: checked now, before simulating (OutputError: exit 2); every file goes to a
+  // staging folder that replaces DIR as a whole once the run's files are complete
+  std::optional<ow::scenarios::RunFolder> folder;
+  if (!a.out.empty()) folder.emplace(a.out);
   ow::scenarios::RunOptions options;
   options.repo_root = dataDir();
-  options.out_dir = a.out;
+  if (folder) options.out_dir = folder->staging();
   options.write_timeseries = !a.no_timeseries;
   ProgressBar bar("run " + spec.name);
   options.progress = [&bar](double f) { bar.update(f); };
 
-  // the trajectory for rendering (now or later with `owcomm render DIR`)
+  // the trajectory for rendering (now or later with `owcomm render DIR`), streamed to the folder
   std::optional<TrajectoryRecorder> recorder;
-  if (!a.out.empty() && !a.no_trajectory) {
-    recorder.emplace(spec, ow::scenarios::resolveModelPath(spec, dataDir()));
+  if (folder && !a.no_trajectory) {
+    recorder.emplace(spec, ow::scenarios::resolveModelPath(spec, dataDir()),
+                     folder->staging() / "trajectory.bin");
     options.on_start = [&recorder](const mjModel* m, const mjData* d) { recorder->start(m, d); };
     options.on_step = [&recorder](const ow::sim::StepRecord& r, const mjModel* m, const mjData* d) {
       recorder->step(r, m, d);
@@ -55,47 +96,17 @@ int runMain(const RunArgs& a) {
   }
   const ow::scenarios::RunResult r = ow::scenarios::runScenario(spec, options);
   bar.finish();
-  if (a.json) {
-    std::cout << ow::scenarios::summaryToJson(r.summary).dump(2) << "\n";
-  } else {
-    std::cout << ow::scenarios::formatRunReport(r);
-  }
-  for (const auto& e : r.summary.expectations) {
-    if (!e.pass) {
-      std::cerr << "owcomm run: " << spec.name << ": expectation failed: " << e.metric << " = "
-                << e.value << ", " << ow::scenarios::toString(e.op) << " " << e.threshold << "\n";
-    }
-  }
-  const int code = r.allPassed() ? kScenarioOk : kExpectationFailed;
-  if (a.out.empty()) return code;
-
-  // the files beside the run's outputs; in --json mode stdout is the JSON only
-  std::ostream& log = a.json ? std::cerr : std::cout;
-  const fs::path dir = a.out;
-  log << "wrote " << a.out << "/{" << (a.no_timeseries ? "" : "timeseries.csv,") << "summary.json";
-  if (recorder) {
-    const RunTrajectory& t = recorder->trajectory();
-    writeTrajectoryFile(dir / "trajectory.bin", t);
-    log << ",trajectory.bin";
-    if (writeSupportPolygonCsv(dir / "support_polygon.csv", t, r.support_polygon, spec.settle_s)) {
-      log << ",support_polygon.csv";
-    }
-  }
-  log << "}\n";
-  // never a stale video or trajectory of an earlier run beside this one, nor a report of it
-  std::error_code ec;
-  fs::remove(dir / "video.mp4", ec);
-  if (!recorder) fs::remove(dir / "trajectory.bin", ec);
-  if (a.no_timeseries) {
-    fs::remove(dir / "report.html", ec);  // the report plots timeseries.csv
-  } else {
-    writeReportOrWarn("run", dir);
-  }
+  const int code = printResult(a, spec.name, r);
+  if (!folder) return code;
+  writeRunFiles(a, folder->staging(), recorder ? &*recorder : nullptr, r);
+  folder->publish();
   if (!a.render) return code;
 
-  // the video last: without OSMesa or ffmpeg everything above is already written
+  // the video last, into the published folder: without OSMesa or ffmpeg everything above is
+  // already written, and a run killed while rendering leaves a whole run without video
+  const fs::path dir = folder->dir();
   try {
-    renderRunVideo(dir, recorder->trajectory(), a.video);
+    renderRunVideo(dir, readTrajectoryFile(dir / "trajectory.bin"), a.video);
   } catch (const ow::renders::RenderError& e) {
     std::cerr << "owcomm run: --render: no video: " << e.what() << "\n";
     return kRenderFailed;
@@ -119,7 +130,9 @@ void addRunCommand(CLI::App& app) {
       "support_polygon.csv and report.html atomically; with --render also video.mp4\n"
       "(docs/rendering.md).");
   cmd->add_option("scenario", args->scenario, "scenario YAML file")->required();
-  cmd->add_option("--out,-o", args->out, "output folder (created; default: write nothing)");
+  cmd->add_option("--out,-o", args->out,
+                  "output folder, replaced as a whole by the run (created; it may hold only an "
+                  "earlier run's files; default: write nothing)");
   cmd->add_option("--seed", args->seed, "master seed (same as --set seed=N)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--set", args->sets,

@@ -47,16 +47,14 @@ std::optional<ow::renders::Vec3> get3(const double* in) {
 
 }  // namespace
 
-TrajectoryRecorder::TrajectoryRecorder(const ow::scenarios::ScenarioSpec& spec, fs::path model_path)
-    : spec_(spec) {
-  trajectory_.model_path = fs::weakly_canonical(model_path).string();
-}
+TrajectoryRecorder::TrajectoryRecorder(const ow::scenarios::ScenarioSpec& spec, fs::path model_path,
+                                       fs::path path)
+    : spec_(spec), model_path_(fs::weakly_canonical(model_path).string()), path_(std::move(path)) {}
 
 void TrajectoryRecorder::start(const mjModel* m, const mjData* d) {
-  trajectory_.nq = m->nq;
-  trajectory_.data.clear();
-  const auto ticks = static_cast<std::size_t>(std::llround(spec_.duration_s / m->opt.timestep));
-  trajectory_.data.reserve((ticks + 1) * trajectory_.recordSize());
+  nq_ = m->nq;
+  samples_ = 0;
+  record_.assign(1 + static_cast<std::size_t>(nq_) + RunTrajectory::kOverlayDoubles, kNaN);
   qpos_now_.assign(d->qpos, d->qpos + m->nq);
   push_body_.clear();
   for (const auto& p : spec_.pushes)
@@ -65,16 +63,33 @@ void TrajectoryRecorder::start(const mjModel* m, const mjData* d) {
       std::sqrt(m->opt.gravity[0] * m->opt.gravity[0] + m->opt.gravity[1] * m->opt.gravity[1] +
                 m->opt.gravity[2] * m->opt.gravity[2]);
   if (g > 0.0) gravity_ = g;
+  polygon_after_settle_.clear();
+
+  // the header; the sample count is written by commit()
+  file_.emplace(path_);
+  const auto nq = static_cast<std::uint32_t>(nq_);
+  const auto record = static_cast<std::uint32_t>(record_.size());
+  const std::uint64_t samples = 0;
+  const auto path_len = static_cast<std::uint32_t>(model_path_.size());
+  std::string header(RunTrajectory::kMagic, sizeof(RunTrajectory::kMagic));
+  const auto append = [&header](const void* p, std::size_t n) {
+    header.append(static_cast<const char*>(p), n);
+  };
+  append(&kVersion, sizeof(kVersion));
+  append(&nq, sizeof(nq));
+  append(&record, sizeof(record));
+  append(&samples, sizeof(samples));
+  append(&path_len, sizeof(path_len));
+  header += model_path_;
+  file_->write(header);
 }
 
 void TrajectoryRecorder::step(const ow::sim::StepRecord& r, const mjModel* m, const mjData* d) {
-  const std::size_t n = trajectory_.recordSize();
-  const std::size_t at = trajectory_.data.size();
-  trajectory_.data.resize(at + n, kNaN);
-  double* rec = trajectory_.data.data() + at;
+  std::fill(record_.begin(), record_.end(), kNaN);
+  double* rec = record_.data();
   rec[0] = r.t;
   std::copy(qpos_now_.begin(), qpos_now_.end(), rec + 1);
-  double* o = rec + 1 + trajectory_.nq;
+  double* o = rec + 1 + nq_;
 
   // truth, estimate, its x-y covariance
   put3(o + kCom, r.truth.com);
@@ -92,7 +107,17 @@ void TrajectoryRecorder::step(const ow::sim::StepRecord& r, const mjModel* m, co
     put3(o + kCapturePoint, r.truth.com + r.truth.com_velocity / omega);
   }
   put3(o + kCop, r.truth.cop);  // NaN without contact: not drawn
+  writePush(r, d, o);
+  writePolygon(r, o);
+  file_->write(std::string_view(reinterpret_cast<const char*>(record_.data()),
+                                record_.size() * sizeof(double)));
+  ++samples_;
 
+  // the qpos of the next record's time: this tick's integrated state
+  std::copy(d->qpos, d->qpos + m->nq, qpos_now_.begin());
+}
+
+void TrajectoryRecorder::writePush(const ow::sim::StepRecord& r, const mjData* d, double* o) {
   // push: total force, point of application of the first push acting now (W)
   o[kPushActive] = 0.0;
   for (std::size_t i = 0; i < spec_.pushes.size(); ++i) {
@@ -107,39 +132,33 @@ void TrajectoryRecorder::step(const ow::sim::StepRecord& r, const mjModel* m, co
     put3(o + kPushForce, r.push_force);
     break;
   }
+}
 
-  // support polygon
+void TrajectoryRecorder::writePolygon(const ow::sim::StepRecord& r, double* o) {
   const int size = std::min(r.truth.support_polygon.size, RunTrajectory::kMaxPolygon);
   o[kPolygonSize] = size;
   for (int k = 0; k < size; ++k) {
     o[kPolygon + 2 * k] = r.truth.support_polygon.vertices[static_cast<std::size_t>(k)].x();
     o[kPolygon + 2 * k + 1] = r.truth.support_polygon.vertices[static_cast<std::size_t>(k)].y();
   }
-
-  // the qpos of the next record's time: this tick's integrated state
-  std::copy(d->qpos, d->qpos + m->nq, qpos_now_.begin());
+  // the report's polygon when there is no push: the first full one after settling
+  if (polygon_after_settle_.empty() && r.t >= spec_.settle_s && size >= 3) {
+    for (int k = 0; k < size; ++k)
+      polygon_after_settle_.emplace_back(o[kPolygon + 2 * k], o[kPolygon + 2 * k + 1]);
+  }
 }
 
-void writeTrajectoryFile(const fs::path& path, const RunTrajectory& trajectory) {
-  ow::scenarios::AtomicFile file(path);
-  const auto nq = static_cast<std::uint32_t>(trajectory.nq);
-  const auto record = static_cast<std::uint32_t>(trajectory.recordSize());
-  const auto samples = static_cast<std::uint64_t>(trajectory.samples());
-  const auto path_len = static_cast<std::uint32_t>(trajectory.model_path.size());
-  std::string header(RunTrajectory::kMagic, sizeof(RunTrajectory::kMagic));
-  const auto append = [&header](const void* p, std::size_t n) {
-    header.append(static_cast<const char*>(p), n);
-  };
-  append(&kVersion, sizeof(kVersion));
-  append(&nq, sizeof(nq));
-  append(&record, sizeof(record));
-  append(&samples, sizeof(samples));
-  append(&path_len, sizeof(path_len));
-  header += trajectory.model_path;
-  file.write(header);
-  file.write(std::string_view(reinterpret_cast<const char*>(trajectory.data.data()),
-                              samples * record * sizeof(double)));
-  file.commit();
+void TrajectoryRecorder::commit() {
+  if (!file_) throw std::runtime_error(path_.string() + ": commit before start");
+  // the sample count, at its place in the header (after magic, version, nq, record size)
+  std::FILE* f = file_->stream();
+  const long at = static_cast<long>(sizeof(RunTrajectory::kMagic) + 3 * sizeof(std::uint32_t));
+  if (f == nullptr || std::fseek(f, at, SEEK_SET) != 0 ||
+      std::fwrite(&samples_, sizeof(samples_), 1, f) != 1 || std::fseek(f, 0, SEEK_END) != 0) {
+    throw std::runtime_error(path_.string() +
+                             ": cannot write the sample count: " + std::strerror(errno));
+  }
+  file_->commit();
 }
 
 RunTrajectory readTrajectoryFile(const fs::path& path) {
@@ -228,21 +247,10 @@ ow::renders::Trajectory toRenderTrajectory(const RunTrajectory& t) {
   return out;
 }
 
-bool writeSupportPolygonCsv(const fs::path& path, const RunTrajectory& t,
-                            const std::vector<Eigen::Vector2d>& before_push, double settle_s) {
-  std::vector<Eigen::Vector2d> polygon;
-  if (before_push.size() >= 3) {
-    polygon = before_push;
-  } else {
-    for (std::size_t s = 0; s < t.samples() && polygon.empty(); ++s) {
-      const double* rec = t.data.data() + s * t.recordSize();
-      const double* o = rec + 1 + t.nq;
-      const int size = static_cast<int>(o[kPolygonSize]);
-      if (rec[0] < settle_s || size < 3) continue;
-      for (int k = 0; k < size; ++k)
-        polygon.emplace_back(o[kPolygon + 2 * k], o[kPolygon + 2 * k + 1]);
-    }
-  }
+bool writeSupportPolygonCsv(const fs::path& path, const std::vector<Eigen::Vector2d>& before_push,
+                            const std::vector<Eigen::Vector2d>& after_settle) {
+  const std::vector<Eigen::Vector2d>& polygon =
+      before_push.size() >= 3 ? before_push : after_settle;
   if (polygon.size() < 3) {
     std::error_code ec;
     fs::remove(path, ec);  // never a stale polygon of an earlier run

@@ -1,6 +1,6 @@
 // What a run records for rendering it later: per control tick the full qpos and the overlay
 // quantities (true CoM and DCM, estimated DCM and its covariance, LIPM capture point, CoP, support
-// polygon, push), kept in memory during the run and written to DIR/trajectory.bin, which
+// polygon, push), streamed to DIR/trajectory.bin during the run (one record at a time), which
 // `owcomm render DIR` turns into video.mp4. docs/rendering.md ("trajectory.bin") has the format.
 #pragma once
 
@@ -8,10 +8,12 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "ow/renders/video.hpp"
+#include "ow/scenarios/atomic_file.hpp"
 #include "ow/scenarios/scenario_spec.hpp"
 #include "ow/sim/harness.hpp"
 
@@ -38,32 +40,49 @@ struct RunTrajectory {
   std::size_t samples() const { return nq > 0 ? data.size() / recordSize() : 0; }
 };
 
-/// Fills a RunTrajectory from the runner's on_start / on_step hooks (RunOptions). Pairs each
-/// tick's record (state at t) with the qpos of the same time t: the qpos before the tick's
-/// integration, which the previous hook call (or on_start) saw. Allocates only when the buffer
-/// grows (reserved for the scenario's duration).
+/// Streams a run's trajectory.bin from the runner's on_start / on_step hooks (RunOptions), one
+/// record per tick, so its memory does not grow with the run. Pairs each tick's record (state at
+/// t) with the qpos of the same time t: the qpos before the tick's integration, which the
+/// previous hook call (or on_start) saw. The file appears under its name only on commit().
 class TrajectoryRecorder {
  public:
-  /// Remembers the scenario's pushes (body, point of application) and the MJCF path.
-  TrajectoryRecorder(const ow::scenarios::ScenarioSpec& spec, std::filesystem::path model_path);
+  /// Remembers the scenario's pushes (body, point of application), the MJCF path and the file to
+  /// write (`path`, through AtomicFile).
+  TrajectoryRecorder(const ow::scenarios::ScenarioSpec& spec, std::filesystem::path model_path,
+                     std::filesystem::path path);
 
-  /// RunOptions::on_start: sizes the buffer, resolves the pushed bodies, keeps qpos(0).
+  /// RunOptions::on_start: opens the file and writes its header, resolves the pushed bodies,
+  /// keeps qpos(0).
   void start(const mjModel* m, const mjData* d);
-  /// RunOptions::on_step: appends the sample of time r.t.
+  /// RunOptions::on_step: appends the record of time r.t.
   void step(const ow::sim::StepRecord& r, const mjModel* m, const mjData* d);
+  /// Writes the sample count into the header and makes the file appear; throws
+  /// std::runtime_error naming the file.
+  void commit();
 
-  const RunTrajectory& trajectory() const { return trajectory_; }
+  /// Records written so far.
+  std::uint64_t samples() const { return samples_; }
+  /// The first support polygon with >= 3 vertices at t >= settle_s (W, m; empty if none).
+  const std::vector<Eigen::Vector2d>& polygonAfterSettle() const { return polygon_after_settle_; }
 
  private:
+  /// The push part of the overlay `o` (first push acting at r.t).
+  void writePush(const ow::sim::StepRecord& r, const mjData* d, double* o);
+  /// The support polygon part of the overlay `o`; keeps the first full one after settle_s.
+  void writePolygon(const ow::sim::StepRecord& r, double* o);
+
   ow::scenarios::ScenarioSpec spec_;
-  RunTrajectory trajectory_;
+  std::string model_path_;
+  std::filesystem::path path_;
+  std::optional<ow::scenarios::AtomicFile> file_;
+  int nq_ = 0;
+  std::uint64_t samples_ = 0;
+  std::vector<double> record_;    // one record, reused
   std::vector<int> push_body_;    // MuJoCo body id per spec push (-1: unknown)
   std::vector<double> qpos_now_;  // qpos at the time of the next record
   double gravity_ = 9.81;         // |g| of the model (m/s²)
+  std::vector<Eigen::Vector2d> polygon_after_settle_;
 };
-
-/// Writes trajectory to path atomically (AtomicFile); throws std::runtime_error naming the file.
-void writeTrajectoryFile(const std::filesystem::path& path, const RunTrajectory& trajectory);
 
 /// Reads a trajectory.bin; throws InputError naming the file and what was expected.
 RunTrajectory readTrajectoryFile(const std::filesystem::path& path);
@@ -73,9 +92,10 @@ RunTrajectory readTrajectoryFile(const std::filesystem::path& path);
 ow::renders::Trajectory toRenderTrajectory(const RunTrajectory& trajectory);
 
 /// Writes the support polygon the report draws (docs/report.md) to path as "x,y" lines,
-/// atomically: the one before the first push, else the first one with >= 3 vertices after
-/// settle_s; returns false (and writes nothing) when there is none.
-bool writeSupportPolygonCsv(const std::filesystem::path& path, const RunTrajectory& trajectory,
-                            const std::vector<Eigen::Vector2d>& before_push, double settle_s);
+/// atomically: the one before the first push, else `after_settle` (TrajectoryRecorder's first
+/// one with >= 3 vertices after settle_s); returns false (and writes nothing) when there is none.
+bool writeSupportPolygonCsv(const std::filesystem::path& path,
+                            const std::vector<Eigen::Vector2d>& before_push,
+                            const std::vector<Eigen::Vector2d>& after_settle);
 
 }  // namespace ow::cli

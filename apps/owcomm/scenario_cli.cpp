@@ -9,6 +9,7 @@
 #include <system_error>
 
 #include "inspect.hpp"
+#include "ow/scenarios/run_folder.hpp"
 #include "ow/scenarios/runner.hpp"
 #include "ow/scenarios/scenario_loader.hpp"
 
@@ -16,7 +17,8 @@ namespace ow::cli {
 
 const char* const kExitCodeHelp =
     "Exit codes: 0 ok (every expectation passed), 1 an expectation failed (named on stderr),\n"
-    "2 usage error, 3 scenario file or --set malformed (nothing written), 4 simulation error\n"
+    "2 usage error (an --out path that cannot be written included, found before simulating),\n"
+    "3 scenario file or --set malformed (nothing written), 4 simulation error\n"
     "(a MuJoCo warning; a fall is the metric 'fell', not an error).";
 
 std::filesystem::path dataDir() {
@@ -77,6 +79,9 @@ void runCommand(const char* name, const std::function<int()>& body) {
     code = body();
   } catch (const UsageError& e) {
     std::cerr << "owcomm " << name << ": " << e.what() << "\n";
+    code = kScenarioUsageError;
+  } catch (const ow::scenarios::OutputError& e) {
+    std::cerr << "owcomm " << name << ": --out: " << e.what() << "\n";
     code = kScenarioUsageError;
   } catch (const ow::scenarios::ScenarioError& e) {
     std::cerr << "owcomm " << name << ": " << e.what() << "\n";

@@ -11,6 +11,7 @@
 #include "ow/renders/report.hpp"
 #include "ow/scenarios/atomic_file.hpp"
 #include "ow/scenarios/capturability.hpp"
+#include "ow/scenarios/run_folder.hpp"
 #include "ow/scenarios/runner.hpp"
 #include "ow/scenarios/scenario_loader.hpp"
 #include "ow/scenarios/sweep.hpp"
@@ -43,11 +44,14 @@ void emit(const std::string& out, const std::vector<std::string>& lines) {
     std::cout << text;
     return;
   }
-  sc::writeFileAtomically(out, text);
-  if (lines.empty()) return;  // an empty shard: nothing to report
   const std::filesystem::path jsonl = out;
   std::filesystem::path dir = jsonl;
   dir = jsonl.has_extension() ? dir.replace_extension() : dir += "_report";
+  // an earlier sweep's report goes before the new lines appear: never the two side by side
+  std::error_code ec;
+  std::filesystem::remove(dir / "report.html", ec);
+  sc::writeFileAtomically(out, text);
+  if (lines.empty()) return;  // an empty shard: nothing to report
   try {
     const ow::renders::SweepReport r = ow::renders::writeSweepReport(dir, jsonl);
     std::cerr << "owcomm sweep: wrote " << r.html.string()
@@ -129,7 +133,7 @@ int gridMain(const SweepArgs& a, const sc::Shard& shard) {
       line["error"] = e.what();
       ++failures;
     }
-    lines[k] = line.dump();
+    lines[k] = sc::jsonText(line);
     bar.update(static_cast<double>(++done) / static_cast<double>(mine.size()));
   });
   bar.finish();
@@ -149,6 +153,7 @@ int sweepMain(const SweepArgs& a) {
     throw UsageError(e.what());
   }
   if (a.jobs < 1) throw UsageError("--jobs: expected at least 1");
+  if (!a.out.empty()) sc::checkOutputFile(a.out);  // before anything runs (OutputError: exit 2)
   const bool bisect_mode = a.capturability || (a.grid.empty() && a.uniform.empty());
   if (bisect_mode && (!a.grid.empty() || !a.uniform.empty())) {
     throw UsageError("--capturability cannot be combined with --grid or --uniform");
