@@ -253,7 +253,7 @@ const Table<ow::sim::SensorFault>& faultTable() {
         .defaultText("**required**")
         .number("start_s", &F::start, Range::atLeast(0.0), "s", "< `duration_s`")
         .defaultText("**required**")
-        .number("duration_s", &F::duration, Range::openClosed(0.0, 600.0), "s", "")
+        .number("duration_s", &F::duration, Range::openClosed(0.0, 3600.0), "s", "")
         .defaultText("0.1; `gyro_bias_step`: to the end")
         .number("magnitude", &F::magnitude, Range::closed(-10.0, 10.0), "rad/s, rad",
                 "rad/s for `gyro_bias_step`, rad for `encoder_glitch`, unused for `imu_dropout`")
@@ -563,7 +563,7 @@ void addRunKeys(Table<ScenarioSpec>& t) {
               readDescription)
       .custom("model", "string (path)", "", "`" + S{}.model + "`", "non-empty",
               "MJCF of the world; see *Model path*", readModel)
-      .number("duration_s", &S::duration_s, Range::openClosed(0.0, 600.0), "s", "run length")
+      .number("duration_s", &S::duration_s, Range::openClosed(0.0, 3600.0), "s", "run length")
       .number("timestep_s", &S::timestep_s, Range::closed(1e-4, 0.01), "s", "physics step")
       .number("control_period_s", &S::control_period_s, Range::closed(1e-4, 0.1), "s",
               "must equal `timestep_s` (the harness runs the controller and both CoMMs at the "

@@ -241,7 +241,7 @@ TEST(ScenarioLoader, WrongTypeNamesWhatWasExpectedAndFound) {
   EXPECT_EQ(errorOf("estimator:\n  use_imu: maybe\n"),
             "s.yaml:2:12: estimator.use_imu: expected true or false, got maybe");
   EXPECT_EQ(errorOf("duration_s: \"5\"\n"),
-            "s.yaml:1:13: duration_s: expected a number in (0, 600], got \"5\" (a quoted string)");
+            "s.yaml:1:13: duration_s: expected a number in (0, 3600], got \"5\" (a quoted string)");
   EXPECT_EQ(errorOf("pushes: {start_s: 1}\n"),
             "s.yaml:1:9: pushes: expected a sequence of pushes, got a map");
   EXPECT_EQ(errorOf("pushes:\n  - start_s: 1\n    force_n: [1, 2]\n"),
@@ -258,8 +258,8 @@ TEST(ScenarioLoader, WrongTypeNamesWhatWasExpectedAndFound) {
 }
 
 TEST(ScenarioLoader, OutOfRangeNamesTheRange) {
-  EXPECT_EQ(errorOf("duration_s: 700\n"),
-            "s.yaml:1:13: duration_s: expected a number in (0, 600], got 700");
+  EXPECT_EQ(errorOf("duration_s: 4000\n"),
+            "s.yaml:1:13: duration_s: expected a number in (0, 3600], got 4000");
   EXPECT_EQ(errorOf("timestep_s: 0.05\n"),
             "s.yaml:1:13: timestep_s: expected a number in [0.0001, 0.01], got 0.05");
   EXPECT_EQ(errorOf("sensors:\n  faults:\n    - {type: imu_dropout, start_s: -1}\n"),
@@ -330,8 +330,8 @@ TEST(ScenarioLoader, OverridesChangeTheTreeBeforeValidation) {
 TEST(ScenarioLoader, BadOverridesAreReportedWithTheOverrideAsSource) {
   const std::string file = "pushes:\n  - {start_s: 1, impulse_ns: [10, 0, 0]}\n";
   // value columns count in the --set argument
-  EXPECT_EQ(errorOf(file, {"duration_s=700"}),
-            "<--set duration_s=700>:1:12: duration_s: expected a number in (0, 600], got 700");
+  EXPECT_EQ(errorOf(file, {"duration_s=4000"}),
+            "<--set duration_s=4000>:1:12: duration_s: expected a number in (0, 3600], got 4000");
   EXPECT_EQ(errorOf(file, {"pushes[0].impulse_ns=[30,0]"}),
             "<--set pushes[0].impulse_ns=[30,0]>:1:22: pushes[0].impulse_ns: expected a sequence "
             "of 3 numbers [x, y, z], got a sequence of 2 items");
@@ -361,8 +361,8 @@ TEST(ScenarioLoader, BadOverridesAreReportedWithTheOverrideAsSource) {
       startsWith(errorOf(file, {"pushes[0.start_s=1"}), "<--set pushes[0.start_s=1>:1:7: "));
   EXPECT_TRUE(startsWith(errorOf(file, {"seed=[1"}), "<--set seed=[1>:1:"));
   // the file is still checked; its errors keep the file as the source
-  EXPECT_EQ(errorOf("duration_s: 700\n", {"seed=3"}),
-            "s.yaml:1:13: duration_s: expected a number in (0, 600], got 700");
+  EXPECT_EQ(errorOf("duration_s: 4000\n", {"seed=3"}),
+            "s.yaml:1:13: duration_s: expected a number in (0, 3600], got 4000");
   // a later override of a whole subtree owns everything in it
   EXPECT_EQ(errorOf(file, {"pushes[0].start_s=2", "pushes[0]={start_s: -1, impulse_ns: [1,0,0]}"}),
             "<--set pushes[0]={start_s: -1, impulse_ns: [1,0,0]}>:1:21: pushes[0].start_s: "
