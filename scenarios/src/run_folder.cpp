@@ -43,15 +43,15 @@ bool isPlotFileName(const std::string& name) {
          ext == ".partial";
 }
 
-/// The first entry of `dir` that is not a run's (a file of isRunFileName, the report's plots/
-/// folder of plot files); empty if none.
-std::string foreignEntry(const fs::path& dir) {
+/// The first entry of `dir` (a run's folder, or with `plots` its plots/ folder) that is not a
+/// run's: a file of isRunFileName, the report's plots/ folder of plot files; empty if none.
+std::string foreignEntry(const fs::path& dir, bool plots = false) {
   std::error_code ec;
   for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
     const std::string name = e.path().filename().string();
-    if (e.is_regular_file() && isRunFileName(name)) continue;
-    if (name == "plots" && e.is_directory() && !e.is_symlink()) {
-      const std::string inner = foreignEntry(e.path());
+    if (e.is_regular_file() && (plots ? isPlotFileName(name) : isRunFileName(name))) continue;
+    if (!plots && name == "plots" && e.is_directory() && !e.is_symlink()) {
+      const std::string inner = foreignEntry(e.path(), true);
       if (inner.empty()) continue;
       return "plots/" + inner;
     }

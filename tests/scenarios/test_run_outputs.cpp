@@ -107,9 +107,9 @@ TEST(RunOutputs, KilledRunLeavesThePreviousRunWholeAndNothingThatLooksComplete) 
   const std::string summary_before = readFile(dir / "summary.json");
 
   // a long run into the same folder, killed once it has streamed some rows
-  const pid_t pid =
-      spawn({"run", scenario("standing"), "--set", "duration_s=300", "--out", dir.string()},
-            s.path / "killed.stderr");
+  const pid_t pid = spawn({"run", scenario("standing"), "--set", "expect={}", "--set",
+                           "duration_s=300", "--out", dir.string()},
+                          s.path / "killed.stderr");
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
   bool streaming = false;
   while (!streaming && std::chrono::steady_clock::now() < deadline) {
@@ -129,15 +129,16 @@ TEST(RunOutputs, KilledRunLeavesThePreviousRunWholeAndNothingThatLooksComplete) 
   EXPECT_EQ(filesIn(dir), before);
   EXPECT_EQ(readFile(dir / "summary.json"), summary_before);
   for (const auto& e : fs::recursive_directory_iterator(s.path)) {
-    if (!e.is_regular_file() || e.path().parent_path() == dir) continue;
+    const std::string path = e.path().string();
+    if (!e.is_regular_file() || path.rfind(dir.string() + "/", 0) == 0) continue;  // the old run
     const std::string name = e.path().filename().string();
     if (name == "stderr.txt" || name == "killed.stderr") continue;
     EXPECT_TRUE(name.ends_with(".partial")) << e.path() << " looks complete";
   }
 
   // the next run replaces the folder and clears the dead run's leftovers
-  const Result r = owcomm(s.path, {"run", scenario("standing"), "--set", "duration_s=0.6",
-                                   "--no-trajectory", "--out", dir.string()});
+  const Result r = owcomm(s.path, {"run", scenario("standing"), "--set", "expect={}", "--set",
+                                   "duration_s=0.6", "--no-trajectory", "--out", dir.string()});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(readFile(dir / "summary.json"), summary_before);
   std::set<std::string> left = filesIn(s.path);
@@ -153,8 +154,9 @@ TEST(RunOutputs, FinishedRunLeavesNoFileOfAnEarlierRun) {
   std::ofstream(dir / "video.mp4") << "an old video";
   std::ofstream(dir / "report.html") << "an old report";
   // neither trajectory nor timeseries: only summary.json belongs to the new run
-  const Result r = owcomm(s.path, {"run", scenario("standing"), "--set", "duration_s=0.6",
-                                   "--no-trajectory", "--no-timeseries", "--out", dir.string()});
+  const Result r =
+      owcomm(s.path, {"run", scenario("standing"), "--set", "expect={}", "--set", "duration_s=0.6",
+                      "--no-trajectory", "--no-timeseries", "--out", dir.string()});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(filesIn(dir), std::set<std::string>{"summary.json"});
   // and `owcomm render` finds no trajectory instead of rendering the old one
@@ -167,8 +169,8 @@ TEST(RunOutputs, FolderHoldingOtherFilesIsRefusedBeforeSimulating) {
   fs::create_directories(dir);
   std::ofstream(dir / "notes.txt") << "not a run's";
   const auto start = std::chrono::steady_clock::now();
-  const Result r = owcomm(
-      s.path, {"run", scenario("standing"), "--set", "duration_s=600", "--out", dir.string()});
+  const Result r = owcomm(s.path, {"run", scenario("standing"), "--set", "expect={}", "--set",
+                                   "duration_s=600", "--out", dir.string()});
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_EQ(r.code, 2) << r.err;
@@ -189,8 +191,8 @@ TEST(RunOutputs, UnwritableOutIsAUsageErrorBeforeSimulating) {
   };
   for (const auto& [out, message] : cases) {
     const auto start = std::chrono::steady_clock::now();
-    const Result r =
-        owcomm(s.path, {"run", scenario("standing"), "--set", "duration_s=600", "--out", out});
+    const Result r = owcomm(s.path, {"run", scenario("standing"), "--set", "expect={}", "--set",
+                                     "duration_s=600", "--out", out});
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     EXPECT_EQ(r.code, 2) << out << ": " << r.err;
@@ -201,8 +203,8 @@ TEST(RunOutputs, UnwritableOutIsAUsageErrorBeforeSimulating) {
     const fs::path ro = s.path / "read_only";
     fs::create_directories(ro);
     ::chmod(ro.c_str(), 0555);
-    const Result r = owcomm(s.path, {"run", scenario("standing"), "--set", "duration_s=600",
-                                     "--out", (ro / "run").string()});
+    const Result r = owcomm(s.path, {"run", scenario("standing"), "--set", "expect={}", "--set",
+                                     "duration_s=600", "--out", (ro / "run").string()});
     EXPECT_EQ(r.code, 2) << r.err;
     ::chmod(ro.c_str(), 0755);
   }
@@ -216,33 +218,41 @@ TEST(RunOutputs, UnwritableOutIsAUsageErrorBeforeSimulating) {
 TEST(RunOutputs, ScenarioFileNameNotUtf8GetsItsSummary) {
   Scratch s("utf8");
   const fs::path yaml = s.path / "caf\xe9-\xff.yaml";  // Latin-1 é and a stray byte
-  fs::copy_file(scenario("standing"), yaml);
+  // standing.yaml without its name: line, so the name is the file's (docs/scenarios.md)
+  std::string text = readFile(scenario("standing"));
+  text.erase(0, text.find('\n') + 1);
+  ASSERT_EQ(text.rfind("description:", 0), 0u) << text;
+  std::ofstream(yaml) << text;
   const fs::path dir = s.path / "run";
-  const Result r =
-      owcomm(s.path, {"run", yaml.string(), "--set", "duration_s=0.6", "--set",
-                      "model=" + std::string(OWCOMM_SOURCE_DIR) + "/models/owcomm_humanoid.xml",
-                      "--no-trajectory", "--out", dir.string()});
+  const Result r = owcomm(
+      s.path, {"run", yaml.string(), "--set", "duration_s=0.6", "--set", "expect={}", "--set",
+               "model=" + std::string(OWCOMM_SOURCE_DIR) + "/models/owcomm_humanoid.xml",
+               "--no-trajectory", "--out", dir.string()});
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string summary = readFile(dir / "summary.json");
   // the name, each invalid byte replaced by U+FFFD (EF BF BD)
   EXPECT_NE(summary.find("\"scenario\": \"caf\xef\xbf\xbd-\xef\xbf\xbd\""), std::string::npos)
       << summary;
+  EXPECT_NE(summary.find("caf\xef\xbf\xbd-\xef\xbf\xbd.yaml\""), std::string::npos) << summary;
   EXPECT_TRUE(fs::exists(dir / "timeseries.csv"));
 }
 
 TEST(RunOutputs, PeakMemoryDoesNotGrowWithDuration) {
   Scratch s("memory");
   const auto peak = [&](const std::string& duration) {
-    const Result r = owcomm(s.path, {"run", scenario("standing"), "--set", "duration_s=" + duration,
-                                     "--out", (s.path / ("run" + duration)).string()});
+    const Result r =
+        owcomm(s.path, {"run", scenario("standing"), "--set", "expect={}", "--set",
+                        "duration_s=" + duration, "--out", (s.path / ("run" + duration)).string()});
     EXPECT_EQ(r.code, 0) << r.err;
     return r.max_rss_kb;
   };
-  // 35 s more of trajectory and series held in memory would be 35 000 · (688 + 104) B = 28 MB
-  const long short_kb = peak("5");
-  const long long_kb = peak("40");
+  // the report plots at most 20 000 rows (ReportOptions::max_plot_rows, one per stride of
+  // ceil(rows / 20 000)): 40 s and 80 s both plot 20 000, so what grows between them is what the
+  // run holds; 40 s more of trajectory and series in memory would be 40 000 · (688 + 104) B = 32 MB
+  const long short_kb = peak("40");
+  const long long_kb = peak("80");
   EXPECT_LT(long_kb, short_kb + short_kb / 10)
-      << "5 s: " << short_kb << " kB, 40 s: " << long_kb << " kB";
+      << "40 s: " << short_kb << " kB, 80 s: " << long_kb << " kB";
 }
 
 }  // namespace
