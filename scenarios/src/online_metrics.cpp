@@ -100,10 +100,6 @@ LagResult OnlineHorizontalError::lag(bool subsample) const {
   if (step_max_ - dt > 1e-6 * dt || dt - step_min_ > 1e-6 * dt) {
     throw std::invalid_argument("estimateLag: expected uniform sampling");
   }
-  if (maxShiftOf(max_lag_s_, dt) != max_shift_) {
-    throw std::logic_error("OnlineHorizontalError: the mean step " + std::to_string(dt) +
-                           " s gives another shift range than the nominal step");
-  }
   if (n_ < static_cast<std::size_t>(max_shift_) + 1 || window_count_ == 0) return result;
 
   std::vector<double> ms(shift_sums_.size());

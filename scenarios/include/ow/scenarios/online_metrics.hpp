@@ -1,7 +1,8 @@
 // The horizontal DCM error metrics of metrics.hpp computed while a run goes, in memory bounded by
 // the configuration (max_lag_s / timestep_s samples), not by the run's duration: RMS, max and lag
 // of one signal against the truth, each bit-for-bit the value horizontalErrorRms,
-// horizontalErrorMax and estimateLag return on the whole series (the same sums in the same order).
+// horizontalErrorMax and estimateLag return on the whole series (the same sums in the same order;
+// lag(): the shift range from the nominal step, see there).
 #pragma once
 
 #include <Eigen/Core>
@@ -27,9 +28,12 @@ class OnlineHorizontalError {
   double rms() const;
   /// horizontalErrorMax of the samples so far (m).
   double max() const;
-  /// estimateLag of the samples so far; throws std::invalid_argument for non-uniform sampling,
-  /// std::logic_error if the mean step of the samples implies another shift range than
-  /// nominal_dt_s did.
+  /// estimateLag of the samples so far, with one difference: the shift range is
+  /// floor(max_lag_s / nominal_dt_s + 1e-9), where estimateLag derives it from the mean step of
+  /// the time stamps. Those are MuJoCo's accumulated time, whose mean step at 1 ms drifts with
+  /// the run's length (600 s: 0.99999999998788 ms; 3600 s: 1.0000000000763 ms, which makes
+  /// estimateLag's range ±99 instead of ±100 samples); the nominal step keeps ±max_lag_s.
+  /// Throws std::invalid_argument for non-uniform sampling.
   LagResult lag(bool subsample = true) const;
 
  private:
