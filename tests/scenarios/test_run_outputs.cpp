@@ -239,20 +239,21 @@ TEST(RunOutputs, ScenarioFileNameNotUtf8GetsItsSummary) {
 
 TEST(RunOutputs, PeakMemoryDoesNotGrowWithDuration) {
   Scratch s("memory");
+  // trajectory.bin and the metrics, without timeseries.csv and so without the report, whose
+  // plot table grows up to its 20 000-row maximum (ReportOptions::max_plot_rows)
   const auto peak = [&](const std::string& duration) {
-    const Result r =
-        owcomm(s.path, {"run", scenario("standing"), "--set", "expect={}", "--set",
-                        "duration_s=" + duration, "--out", (s.path / ("run" + duration)).string()});
+    const Result r = owcomm(s.path, {"run", scenario("standing"), "--set", "expect={}", "--set",
+                                     "duration_s=" + duration, "--no-timeseries", "--out",
+                                     (s.path / ("run" + duration)).string()});
     EXPECT_EQ(r.code, 0) << r.err;
     return r.max_rss_kb;
   };
-  // the report plots at most 20 000 rows (ReportOptions::max_plot_rows, one per stride of
-  // ceil(rows / 20 000)): 40 s and 80 s both plot 20 000, so what grows between them is what the
-  // run holds; 40 s more of trajectory and series in memory would be 40 000 · (688 + 104) B = 32 MB
-  const long short_kb = peak("40");
-  const long long_kb = peak("80");
+  // held in memory, 25 s more of trajectory and series would be 25 000 · (688 + 104) B = 20 MB
+  // (measured before the streaming: 20.3 MB at 5 s, 36.8 MB at 30 s; after: 14.3 and 14.2 MB)
+  const long short_kb = peak("5");
+  const long long_kb = peak("30");
   EXPECT_LT(long_kb, short_kb + short_kb / 10)
-      << "40 s: " << short_kb << " kB, 80 s: " << long_kb << " kB";
+      << "5 s: " << short_kb << " kB, 30 s: " << long_kb << " kB";
 }
 
 }  // namespace
