@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Soak: one long run (default scenarios/soak_1h.yaml: 1 h simulated, a push every 5 s) with every
+# output written, under /usr/bin/time -v. Prints the peak RSS, the wall time, whether the robot
+# fell, and the estimate's horizontal DCM RMS per minute (summary.json's
+# dcm_est_rmse_per_minute_m): mean, first, last and largest minute, and the minutes without a
+# finite value (a NaN in the estimate makes its minute null). Not part of ctest or owcomm check
+# (the hour takes minutes of wall time and ~5 GB of disk); README, "Soak", has the figures.
+#
+#   scripts/soak.sh [SCENARIO] [OUT_DIR] [owcomm run options...]
+#   OWCOMM=build/apps/owcomm/owcomm scripts/soak.sh scenarios/soak_1h.yaml /tmp/soak --no-trajectory
+set -euo pipefail
+owcomm=${OWCOMM:-build/apps/owcomm/owcomm}
+scenario=${1:-scenarios/soak_1h.yaml}
+out=${2:-runs/soak}
+shift $(( $# > 2 ? 2 : $# ))
+log=$(mktemp)
+trap 'rm -f "$log"' EXIT
+
+code=0
+/usr/bin/time -v "$owcomm" run "$scenario" --out "$out" --json "$@" > "$log.json" 2> "$log" || code=$?
+summary="$out/summary.json"
+[[ -f "$summary" ]] || { echo "soak: no $summary (exit $code)"; grep -v "^\s" "$log" | head -5; exit 1; }
+
+rss_kb=$(sed -n 's/^\s*Maximum resident set size (kbytes): //p' "$log")
+wall=$(sed -n 's/^\s*Elapsed (wall clock) time (h:mm:ss or m:ss): //p' "$log")
+echo "soak: $scenario -> $out (exit $code)"
+echo "peak RSS: $((rss_kb / 1024)) MB ($rss_kb kB); wall time $wall"
+jq -r '"simulated: \(.duration_s) s, \(.pushes | length) pushes, fell: \(.metrics.fell), " +
+       "DCM est RMS \(.metrics.dcm_est_rmse_m * 1000 | . * 1000 | round / 1000) mm, " +
+       "max \(.metrics.dcm_est_max_m * 1000 | . * 100 | round / 100) mm"' "$summary"
+jq -r '.dcm_est_rmse_per_minute_m as $m | ($m | map(select(. != null))) as $f |
+       "per-minute DCM est RMS (mm): \($m | length) minutes, mean \(($f | add / length) * 1000 | . * 1000 | round / 1000), " +
+       "first \($m[0] * 1000 | . * 1000 | round / 1000), last \($m[-1] * 1000 | . * 1000 | round / 1000), " +
+       "max \(($f | max) * 1000 | . * 1000 | round / 1000), non-finite minutes \(($m | length) - ($f | length))"' "$summary"
+rm -f "$log.json"
+exit "$code"
