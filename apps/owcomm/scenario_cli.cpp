@@ -11,6 +11,7 @@
 #include <system_error>
 
 #include "inspect.hpp"
+#include "ow/scenarios/run_folder.hpp"
 #include "ow/scenarios/runner.hpp"
 #include "ow/scenarios/scenario_loader.hpp"
 
@@ -18,7 +19,8 @@ namespace ow::cli {
 
 const char* const kExitCodeHelp =
     "Exit codes: 0 ok (every expectation passed), 1 an expectation failed (named on stderr),\n"
-    "2 usage error, 3 scenario file or --set malformed, or a file refused by an input limit\n"
+    "2 usage error (an --out path that cannot be written included, found before simulating),\n"
+    "3 scenario file or --set malformed, or a file refused by an input limit\n"
     "(docs/scenarios.md \"Input limits\"; nothing written), 4 simulation error (a MuJoCo\n"
     "warning; a fall is the metric 'fell', not an error).";
 
@@ -91,6 +93,9 @@ void runCommand(const char* name, const std::function<int()>& body) {
     code = body();
   } catch (const UsageError& e) {
     std::cerr << "owcomm " << name << ": " << e.what() << "\n";
+    code = kScenarioUsageError;
+  } catch (const ow::scenarios::OutputError& e) {
+    std::cerr << "owcomm " << name << ": --out: " << e.what() << "\n";
     code = kScenarioUsageError;
   } catch (const ow::scenarios::ScenarioError& e) {
     std::cerr << "owcomm " << name << ": " << e.what() << "\n";
