@@ -173,23 +173,27 @@ void Harness::buildRobotSide() {
 }
 
 void Harness::mapFaults() {
-  // faults: the hinge index of each encoder glitch
+  // faults: the hinge index of each encoder fault's joint, the axes in range
+  std::vector<int> joint_index;
   for (const SensorFault& f : config_.faults) {
     int index = -1;
-    if (f.type == SensorFault::Type::kEncoderGlitch) {
+    const bool on_joint =
+        f.type == SensorFault::Type::kEncoderGlitch || f.type == SensorFault::Type::kEncoderStuck;
+    if (on_joint) {
       for (int i = 0; i < n_joints_; ++i) {
         if (joint_names_[static_cast<std::size_t>(i)] == f.joint) index = i;
       }
       if (index < 0) {
-        throw std::invalid_argument(config_.model_path + ": encoder_glitch joint '" + f.joint +
+        throw std::invalid_argument(config_.model_path + ": encoder fault joint '" + f.joint +
                                     "': expected a hinge joint of the model");
       }
     }
-    if (f.type == SensorFault::Type::kGyroBiasStep && (f.axis < 0 || f.axis > 2)) {
-      throw std::invalid_argument("gyro_bias_step axis: expected 0, 1 or 2");
-    }
-    glitch_joint_.push_back(index);
+    if (f.axis < 0 || f.axis > 2) throw std::invalid_argument("fault axis: expected 0, 1 or 2");
+    if (f.bit < 0 || f.bit > 63) throw std::invalid_argument("fault bit: expected 0..63");
+    joint_index.push_back(index);
   }
+  faults_ = std::make_unique<FaultInjector>(config_.faults, std::move(joint_index), config_.seed,
+                                            n_joints_);
 }
 
 const StepRecord& Harness::step() {
@@ -224,52 +228,48 @@ void Harness::stepPhysics(double t) {
 }
 
 void Harness::sense(double t) {
+  faults_->beginTick(t);
+  // the IMU at its site, then the encoders (glitched or stuck angles enter before the model, so
+  // they are quantized and differentiated like a real bad reading; the controller sees them too)
+  senseImu();
+  q_sensed_ = q_true_;
+  faults_->onJointAngles(q_sensed_);
+  const EncoderReading& enc = encoders_.step(t, q_sensed_);
+  input_.stamp = faults_->stamp(t);
+  input_.q = enc.q;
+  input_.dq = enc.dq;
+  faults_->onEncoders(input_.q, input_.dq);
+  // the ankles
+  senseAnkles();
+}
+
+void Harness::senseImu() {
   const mjData* d = world_.data();
-  // the IMU at its site
   ImuTruth imu_truth;
   imu_truth.I_f = Eigen::Map<const Eigen::Vector3d>(d->sensordata + imu_acc_);
   imu_truth.I_omega = Eigen::Map<const Eigen::Vector3d>(d->sensordata + imu_gyro_);
   const mjtNum* qs = d->sensordata + imu_quat_;
   imu_truth.W_q_I = Eigen::Quaterniond(qs[0], qs[1], qs[2], qs[3]);
-  ImuReading imu = imu_.step(t, imu_truth);
-  // injected faults: glitches enter the encoders (quantized, differentiated), the IMU ones its
-  // output
-  q_sensed_ = q_true_;
-  bool imu_dropout = false;
-  for (std::size_t i = 0; i < config_.faults.size(); ++i) {
-    const SensorFault& f = config_.faults[i];
-    if (!f.activeAt(t)) continue;
-    switch (f.type) {
-      case SensorFault::Type::kImuDropout:
-        imu_dropout = true;
-        break;
-      case SensorFault::Type::kGyroBiasStep:
-        imu.I_omega[f.axis] += f.magnitude;
-        break;
-      case SensorFault::Type::kEncoderGlitch:
-        q_sensed_[glitch_joint_[i]] += f.magnitude;
-        break;
-    }
-  }
-  const EncoderReading& enc = encoders_.step(t, q_sensed_);
-  // the robot side's input: encoders, the IMU (every field NaN while it drops out), the ankles
-  input_.stamp = t;
-  input_.q = enc.q;
-  input_.dq = enc.dq;
+  // an impact beyond the range enters the model, which clips it; the other IMU faults act on
+  // its output, a dropout on everything the robot side receives (every field NaN)
+  faults_->onImuTruth(imu_truth);
+  ImuReading imu = imu_.step(record_.t, imu_truth);
+  faults_->onImuReading(imu);
   input_.imu = imu.toImuSensor();
-  if (imu_dropout) {
-    constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-    input_.imu.linear_acceleration.setConstant(nan);
-    input_.imu.angular_velocity.setConstant(nan);
-    input_.imu.orientation = ow::Quaternion(nan, nan, nan, nan);
+  faults_->onImuSensor(input_.imu);
+}
+
+void Harness::senseAnkles() {
+  const mjData* d = world_.data();
+  ForceTorqueModel* model[2] = {&ft_left_, &ft_right_};
+  for (int side = 0; side < 2; ++side) {
+    Wrench w;
+    w << Eigen::Map<const Eigen::Vector3d>(d->sensordata + ft_force_[side]),
+        Eigen::Map<const Eigen::Vector3d>(d->sensordata + ft_torque_[side]);
+    faults_->onWrenchTruth(side, w);
+    input_.ankle_wrench[side] = model[side]->step(record_.t, w).S_wrench;
+    faults_->onWrench(side, input_.ankle_wrench[side]);
   }
-  Wrench w;
-  w << Eigen::Map<const Eigen::Vector3d>(d->sensordata + ft_force_[0]),
-      Eigen::Map<const Eigen::Vector3d>(d->sensordata + ft_torque_[0]);
-  input_.ankle_wrench[0] = ft_left_.step(t, w).S_wrench;
-  w << Eigen::Map<const Eigen::Vector3d>(d->sensordata + ft_force_[1]),
-      Eigen::Map<const Eigen::Vector3d>(d->sensordata + ft_torque_[1]);
-  input_.ankle_wrench[1] = ft_right_.step(t, w).S_wrench;
 }
 
 void Harness::commandJoints(double dt) {

@@ -22,34 +22,13 @@
 #include "ow/estimator/kinematics/kinematics.hpp"
 #include "ow/robot/robot_pipeline.hpp"
 #include "ow/sim/controller.hpp"
+#include "ow/sim/fault_injector.hpp"
 #include "ow/sim/ground_truth.hpp"
 #include "ow/sim/push.hpp"
 #include "ow/sim/sensors/sensors.hpp"
 #include "ow/sim/world.hpp"
 
 namespace ow::sim {
-
-/// A fault injected into the real robot's sensor stream, active during [start, start + duration).
-struct SensorFault {
-  enum class Type {
-    kImuDropout,     ///< the IMU driver reports no sample: every IMU field NaN to the CoMM
-    kGyroBiasStep,   ///< `magnitude` (rad/s) added to the gyro reading on IMU-frame `axis`
-    kEncoderGlitch,  ///< `magnitude` (rad) added to the angle of `joint` before its encoder
-  };
-  Type type = Type::kImuDropout;
-  /// start time (s) and duration (s; infinity = to the end of the run)
-  double start = 0.0;
-  double duration = 0.1;
-  /// rad/s for kGyroBiasStep, rad for kEncoderGlitch, unused for kImuDropout
-  double magnitude = 0.0;
-  /// IMU-frame axis (0 = x, 1 = y, 2 = z) of a kGyroBiasStep
-  int axis = 0;
-  /// MJCF hinge joint of a kEncoderGlitch (checked by the Harness constructor)
-  std::string joint;
-
-  /// true if the fault acts at time t (s)
-  bool activeAt(double t) const noexcept { return t >= start && t < start + duration; }
-};
 
 /// Everything that defines a run. defaultHarnessConfig() fills the project humanoid's values.
 struct HarnessConfig {
@@ -189,6 +168,8 @@ class Harness {
   // stages of step()
   void stepPhysics(double t);
   void sense(double t);
+  void senseImu();
+  void senseAnkles();
   void commandJoints(double dt);
   void recordRobotSide(const ow::RobotOutput& robot);
   void control(double dt);
@@ -216,8 +197,8 @@ class Harness {
   std::unique_ptr<BalanceController> controller_;
   Eigen::VectorXd q_true_, q_cmd_, q_cmd_prev_;
   std::array<Eigen::Vector3d, 2> ankle_anchor_{};
-  std::vector<int> glitch_joint_;  // fault i → hinge index of its joint (-1: not a glitch)
-  Eigen::VectorXd q_sensed_;       // true angles plus active encoder glitches
+  std::unique_ptr<FaultInjector> faults_;  // the configured sensor faults
+  Eigen::VectorXd q_sensed_;               // true angles with glitched / stuck joints
   bool first_tick_ = true;
   StepRecord record_;
 };
