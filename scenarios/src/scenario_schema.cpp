@@ -3,6 +3,7 @@
 // with the cross-field checks, and the docs' rendering of the same tables.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <optional>
 
@@ -244,27 +245,82 @@ const Table<ow::sim::SensorFault>& faultTable() {
   using F = ow::sim::SensorFault;
   static const Table<F> t = [] {
     Table<F> t;
-    t.choice("type", &F::type,
-             std::vector<std::pair<std::string, FaultType>>{
-                 {"imu_dropout", FaultType::kImuDropout},
-                 {"gyro_bias_step", FaultType::kGyroBiasStep},
-                 {"encoder_glitch", FaultType::kEncoderGlitch}},
-             "no IMU sample / a gyro bias appears / an encoder reads off")
+    t.choice("type", &F::type, faultTypeNames(), "what is injected: the table below")
         .defaultText("**required**")
         .number("start_s", &F::start, Range::atLeast(0.0), "s", "< `duration_s`")
         .defaultText("**required**")
         .number("duration_s", &F::duration, Range::openClosed(0.0, 600.0), "s", "")
-        .defaultText("0.1; `gyro_bias_step`: to the end")
-        .number("magnitude", &F::magnitude, Range::closed(-10.0, 10.0), "rad/s, rad",
-                "rad/s for `gyro_bias_step`, rad for `encoder_glitch`, unused for `imu_dropout`")
+        .defaultText("0.1; `gyro_bias_step`, `stamp_jump`: to the end; spikes, bit flips: one tick")
+        .number("magnitude", &F::magnitude, Range::closed(-100000.0, 100000.0), "by type",
+                "unit and range by type: the table below")
         .choice("axis", &F::axis,
                 std::vector<std::pair<std::string, int>>{{"x", 0}, {"y", 1}, {"z", 2}},
-                "IMU-frame axis of a `gyro_bias_step`")
-        .text("joint", &F::joint, "required for, and only allowed with, `encoder_glitch`")
-        .defaultText("—");
+                "sensor-frame axis of an IMU or F/T fault; the quaternion component of a "
+                "`quat_bit_flip`")
+        .text("joint", &F::joint,
+              "required for, and only allowed with, `encoder_glitch` and `encoder_stuck`")
+        .defaultText("—")
+        .choice("side", &F::side,
+                std::vector<std::pair<std::string, F::Side>>{
+                    {"left", F::Side::kLeft}, {"right", F::Side::kRight}, {"both", F::Side::kBoth}},
+                "the ankle F/T sensor(s) of `ft_dropout` and `ft_saturation`")
+        .integer("bit", &F::bit, 52, 62, "",
+                 "the exponent bit of the IEEE-754 double a `*_bit_flip` flips");
     return t;
   }();
   return t;
+}
+
+/// The largest |magnitude| a fault type takes (0: magnitude unused), and its unit.
+std::pair<double, const char*> magnitudeLimit(FaultType type) {
+  switch (type) {
+    case FaultType::kGyroBiasStep:
+      return {10.0, "rad/s"};
+    case FaultType::kEncoderGlitch:
+      return {10.0, "rad"};
+    case FaultType::kGyroSpike:
+      return {10000.0, "rad/s"};
+    case FaultType::kAccelSpike:
+    case FaultType::kAccelClipping:
+      return {100000.0, "m/s²"};
+    case FaultType::kFtSaturation:
+      return {100000.0, "N"};
+    case FaultType::kStampJitter:
+      return {1.0, "s"};
+    case FaultType::kStampJump:
+      return {10.0, "s"};
+    default:
+      return {0.0, ""};
+  }
+}
+
+/// Cross-field checks of one fault: the keys its type needs or refuses, its magnitude's range.
+void checkFault(Reader& r, const Node& node, const std::string& path, ow::sim::SensorFault& f) {
+  const std::string name = toString(f.type);
+  const bool on_joint = f.type == FaultType::kEncoderGlitch || f.type == FaultType::kEncoderStuck;
+  const std::string joint = child(path, "joint");
+  if (on_joint && !r.has(joint)) {
+    r.ctx().fail(node, path, "a joint key (" + name + ")", "a fault without it");
+  }
+  if (!on_joint && r.has(joint)) {
+    r.ctx().fail(r.keyAt(joint), joint, "no joint (only encoder_glitch and encoder_stuck)",
+                 "a joint", true);
+  }
+  const std::string side = child(path, "side");
+  const bool on_ft = f.type == FaultType::kFtDropout || f.type == FaultType::kFtSaturation;
+  if (!on_ft && r.has(side)) {
+    r.ctx().fail(r.keyAt(side), side, "no side (only ft_dropout and ft_saturation)", "a side",
+                 true);
+  }
+  const std::string magnitude = child(path, "magnitude");
+  const auto [limit, unit] = magnitudeLimit(f.type);
+  if (r.has(magnitude) && std::abs(f.magnitude) > limit) {
+    char expected[96];
+    std::snprintf(expected, sizeof expected, "a number in [%g, %g] %s (%s)", -limit, limit, unit,
+                  name.c_str());
+    if (limit == 0.0) std::snprintf(expected, sizeof expected, "no magnitude (%s)", name.c_str());
+    r.ctx().fail(r.nodeAt(magnitude), magnitude, expected, formatNumber(f.magnitude));
+  }
 }
 
 ow::sim::SensorFault readFault(Reader& r, const Node& node, const std::string& path) {
@@ -275,16 +331,12 @@ ow::sim::SensorFault readFault(Reader& r, const Node& node, const std::string& p
   if (!r.has(child(path, "start_s"))) {
     r.ctx().fail(node, path, "a start_s key", "a fault without it");
   }
-  if (f.type == FaultType::kGyroBiasStep && !r.has(child(path, "duration_s"))) {
-    f.duration = INFINITY;
+  if (!r.has(child(path, "duration_s"))) {
+    if (f.type == FaultType::kGyroBiasStep || f.type == FaultType::kStampJump)
+      f.duration = INFINITY;
+    if (ow::sim::SensorFault::isOneTick(f.type)) f.duration = 0.0;
   }
-  const std::string joint = child(path, "joint");
-  if (f.type == FaultType::kEncoderGlitch && !r.has(joint)) {
-    r.ctx().fail(node, path, "a joint key (encoder_glitch)", "a fault without it");
-  }
-  if (f.type != FaultType::kEncoderGlitch && r.has(joint)) {
-    r.ctx().fail(r.keyAt(joint), joint, "no joint (only encoder_glitch has one)", "a joint", true);
-  }
+  checkFault(r, node, path, f);
   return f;
 }
 
@@ -596,6 +648,8 @@ const Table<ScenarioSpec>& topTable() {
         .seed("seed", &S::seed, "master seed of every random stream")
         .custom("expect", "map metric → threshold", "", "`{}`", "",
                 "checked after the run: `expect` below", readExpect)
+        .integer("check_seeds", &S::check_seeds, 1, 64, "",
+                 "`owcomm check` runs the scenario on seeds 1..N when N > 1 (each seed gated)")
         .custom("sweep", "map", "", "absent", "", "present = the run is a sweep: `sweep` below",
                 readSweep);
     return t;

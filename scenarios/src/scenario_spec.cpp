@@ -52,14 +52,30 @@ std::filesystem::path resolveModelPath(const ScenarioSpec& spec,
                       spec.model + " (tried " + list + ")");
 }
 
+const std::vector<std::pair<std::string, FaultType>>& faultTypeNames() {
+  static const std::vector<std::pair<std::string, FaultType>> names = {
+      {"imu_dropout", FaultType::kImuDropout},
+      {"gyro_bias_step", FaultType::kGyroBiasStep},
+      {"encoder_glitch", FaultType::kEncoderGlitch},
+      {"gyro_spike", FaultType::kGyroSpike},
+      {"accel_spike", FaultType::kAccelSpike},
+      {"accel_clipping", FaultType::kAccelClipping},
+      {"accel_bit_flip", FaultType::kAccelBitFlip},
+      {"gyro_bit_flip", FaultType::kGyroBitFlip},
+      {"quat_bit_flip", FaultType::kQuatBitFlip},
+      {"encoder_stuck", FaultType::kEncoderStuck},
+      {"ft_dropout", FaultType::kFtDropout},
+      {"ft_saturation", FaultType::kFtSaturation},
+      {"stamp_jitter", FaultType::kStampJitter},
+      {"stamp_repeat", FaultType::kStampRepeat},
+      {"stamp_jump", FaultType::kStampJump},
+      {"kinematics_late", FaultType::kKinematicsLate}};
+  return names;
+}
+
 const char* toString(FaultType type) {
-  switch (type) {
-    case FaultType::kImuDropout:
-      return "imu_dropout";
-    case FaultType::kGyroBiasStep:
-      return "gyro_bias_step";
-    case FaultType::kEncoderGlitch:
-      return "encoder_glitch";
+  for (const auto& [name, t] : faultTypeNames()) {
+    if (t == type) return name.c_str();
   }
   return "?";
 }

@@ -15,6 +15,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ow/estimator/com_estimator_config.hpp"
@@ -72,7 +73,7 @@ struct ForceTorqueSpec {
   ow::sim::ForceTorqueConfig config = ow::sim::ft_presets::atiAxia80M20();
 };
 
-/// Kinds of injected sensor fault (YAML imu_dropout, gyro_bias_step, encoder_glitch).
+/// Kinds of injected sensor fault (YAML imu_dropout, gyro_bias_step, encoder_glitch, …).
 using FaultType = ow::sim::SensorFault::Type;
 
 /// Sensor models of the run.
@@ -80,8 +81,8 @@ struct SensorsSpec {
   ImuSpec imu;
   EncoderSpec encoders;
   ForceTorqueSpec ft;
-  /// injected faults (YAML sensors.faults[i]); a gyro_bias_step without duration_s lasts to the
-  /// end (duration infinity)
+  /// injected faults (YAML sensors.faults[i]); a gyro_bias_step or stamp_jump without duration_s
+  /// lasts to the end (duration infinity), a spike or bit flip one tick (duration 0)
   std::vector<ow::sim::SensorFault> faults;
 };
 
@@ -174,6 +175,9 @@ struct ScenarioSpec {
   std::uint64_t seed = 1;
   /// thresholds checked after the run, in file order
   std::vector<Expectation> expect;
+  /// `owcomm check` runs the scenario on seeds 1..check_seeds when it is above 1 (every seed's
+  /// expectations must hold), else once at `seed`
+  int check_seeds = 1;
   /// present iff the scenario is a sweep
   std::optional<SweepSpec> sweep;
 
@@ -201,7 +205,10 @@ ComEstimatorConfig toCommandedEstimatorConfig(const ScenarioSpec& spec);
 std::filesystem::path resolveModelPath(const ScenarioSpec& spec,
                                        const std::filesystem::path& repo_root);
 
-/// YAML spelling of a fault type ("imu_dropout", "gyro_bias_step", "encoder_glitch").
+/// Every fault type with its YAML spelling ("imu_dropout", "gyro_bias_step", …), in the order
+/// the docs and the errors list them.
+const std::vector<std::pair<std::string, FaultType>>& faultTypeNames();
+/// YAML spelling of a fault type ("imu_dropout", "gyro_bias_step", "encoder_glitch", …).
 const char* toString(FaultType type);
 /// Spelling of an expectation op in summary.json ("max", "min", "eq").
 const char* toString(ExpectOp op);
