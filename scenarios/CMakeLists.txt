@@ -5,6 +5,7 @@ set(OWCOMM_SCENARIOS_SOURCES
   src/atomic_file.cpp
   src/butterworth.cpp
   src/metrics.cpp
+  src/recovery.cpp
   src/outputs.cpp
   src/yaml_reader.cpp
   src/scenario_schema.cpp

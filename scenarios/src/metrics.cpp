@@ -43,6 +43,9 @@ const std::vector<MetricInfo>& metricCatalog() {
        "mean relative error of the analytic LIPM DCM jump vs the simulated one"},
       {"fell", "bool", true, "the robot fell (pelvis below the fall height)"},
       {"max_recovered_impulse_ns", "N s", false, "largest impulse recovered in a sweep"},
+      {"recovery_time_s", "s", false,
+       "worst over the sensor faults of the time from a fault's end until the estimated DCM's "
+       "error stays below 2x its fault-free level (null if one never recovers)"},
   };
   return catalog;
 }

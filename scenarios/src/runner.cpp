@@ -280,6 +280,43 @@ std::unique_ptr<TimeseriesWriter> openOutputs(const RunOptions& options) {
   return std::make_unique<TimeseriesWriter>(options.out_dir / "timeseries.csv");
 }
 
+/// The end of fault f (s): a fault lasting to the end acts from its start, a one-tick fault ends
+/// one tick after it.
+double faultEnd(const ow::sim::SensorFault& f, double dt) {
+  if (std::isinf(f.duration)) return f.start;
+  return f.start + (f.duration > 0.0 ? f.duration : dt);
+}
+
+/// recovery_time_s: per fault, the estimate's horizontal error against the RMS error over
+/// [settle_s, first fault), observed until the next fault starts or the run ends; the worst.
+void computeRecovery(const ScenarioSpec& spec, const DcmSeries& d, RunResult& result) {
+  const std::vector<ow::sim::SensorFault>& faults = spec.sensors.faults;
+  double worst = kNaN;
+  if (!faults.empty() && !d.t.empty()) {
+    std::vector<double> error(d.t.size());
+    for (std::size_t k = 0; k < d.t.size(); ++k) {
+      error[k] = (d.est[k] - d.truth[k]).head<2>().norm();
+    }
+    const double dt = spec.timestep_s;
+    double first = INFINITY;
+    for (const ow::sim::SensorFault& f : faults) first = std::min(first, f.start);
+    worst = 0.0;
+    for (const ow::sim::SensorFault& f : faults) {
+      const double end = faultEnd(f, dt);
+      double until = d.t.back() + dt;
+      for (const ow::sim::SensorFault& g : faults) {
+        if (&g != &f && g.start >= end) until = std::min(until, g.start);
+      }
+      result.recoveries.push_back(recoveryTime(d.t, error, spec.settle_s, first, end, until));
+      worst = std::max(worst, result.recoveries.back().recovery_time_s);
+    }
+    for (const RecoveryResult& r : result.recoveries) {
+      if (std::isnan(r.recovery_time_s)) worst = kNaN;
+    }
+  }
+  result.summary.metrics["recovery_time_s"] = worst;
+}
+
 /// Every metric of the run: three DCMs against the truth, the LIPM jump, the fall; then the
 /// expectations.
 void computeMetrics(const ScenarioSpec& spec, const DcmSeries& d, RunResult& result) {
@@ -302,6 +339,7 @@ void computeMetrics(const ScenarioSpec& spec, const DcmSeries& d, RunResult& res
           : lipmDcmJumpErrorRel(result.simulated_jumps, result.lipm_jumps);
   m["fell"] = result.sim.fell ? 1.0 : 0.0;
   m["max_recovered_impulse_ns"] = kNaN;
+  computeRecovery(spec, d, result);
   result.summary.expectations = evaluateExpectations(spec.expect, m);
 }
 
@@ -340,6 +378,20 @@ void fillSummary(const ScenarioSpec& spec, const ow::sim::HarnessConfig& config,
   x["steps"] = result.sim.steps;
   x["fall_time_s"] = result.sim.fell ? number(result.sim.fall_time) : nullptr;
   x["max_com_drift_m"] = result.sim.max_com_drift;
+  if (spec.sensors.faults.empty()) return;
+  nlohmann::ordered_json recovery = nlohmann::ordered_json::array();
+  for (std::size_t i = 0; i < result.recoveries.size(); ++i) {
+    const ow::sim::SensorFault& f = spec.sensors.faults[i];
+    const RecoveryResult& r = result.recoveries[i];
+    recovery.push_back({{"type", toString(f.type)},
+                        {"start_s", f.start},
+                        {"end_s", faultEnd(f, spec.timestep_s)},
+                        {"nominal_m", number(r.nominal_m)},
+                        {"threshold_m", number(r.threshold_m)},
+                        {"recovery_time_s", number(r.recovery_time_s)},
+                        {"reason", r.reason}});
+  }
+  x["recovery"] = recovery;
 }
 
 }  // namespace

@@ -5,6 +5,7 @@ set(OWCOMM_SCENARIOS_TEST_SOURCES
   test_scenario_loader.cpp
   test_scenario_schema.cpp
   test_metrics.cpp
+  test_recovery.cpp
   test_outputs.cpp
   test_runner.cpp
 )

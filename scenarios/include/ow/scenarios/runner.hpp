@@ -14,6 +14,7 @@
 
 #include "ow/scenarios/metrics.hpp"
 #include "ow/scenarios/outputs.hpp"
+#include "ow/scenarios/recovery.hpp"
 #include "ow/scenarios/scenario_spec.hpp"
 #include "ow/sim/harness.hpp"
 
@@ -61,6 +62,8 @@ struct RunResult {
   /// total mass of the simulated robot (kg) and ω = 1/b (1/s) of its LIPM
   double mass = 0.0;
   double omega = 0.0;
+  /// per sensor fault (spec order): its recovery (metric recovery_time_s = the worst)
+  std::vector<RecoveryResult> recoveries;
   /// wall-clock time of the run (s)
   double wall_time_s = 0.0;
 
