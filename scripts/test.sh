@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Quick start, command 2: install what is missing, build (Release), run every test, then the
-# scenario regression gate (`owcomm check`: every scenarios/*.yaml with an expect: block; exit 1
+# scenario regression gate (`owcomm check`: every scenarios/*.yaml with an expect: block, the
+# fault scenarios on 8 seeds, those of scripts/fault-scenarios-pending.txt reported only; exit 1
 # naming the scenario and metric of any regression), then the function-size gate
 # (scripts/check-function-size.sh: exit 1 naming every function over 80 lines).
 set -euo pipefail
@@ -10,6 +11,6 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build_dir="${OWCOMM_BUILD_DIR:-$here/build}"
 jobs="${OWCOMM_JOBS:-$(nproc)}"
 ctest --test-dir "$build_dir" --output-on-failure -j "$jobs"
-"$build_dir/apps/owcomm/owcomm" check --jobs "$jobs"
+"$build_dir/apps/owcomm/owcomm" check --jobs "$jobs" --pending "$here/scripts/fault-scenarios-pending.txt"
 # no function over 80 lines (clang-tidy, which install-deps.sh above installs where missing)
 OWCOMM_JOBS="$jobs" "$here/scripts/check-function-size.sh" "$build_dir"

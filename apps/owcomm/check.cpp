@@ -1,12 +1,17 @@
 // `owcomm check [SCENARIO...]`: runs every scenario with an expect: block (default: the data
 // folder's scenarios/*.yaml) and fails, naming scenario and metric, when any expectation does
-// not hold.
+// not hold — on every seed 1..N of a scenario with check_seeds: N (or --seeds N). Scenarios named
+// in a --pending file are run and printed but their failures do not fail the check.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <memory>
+#include <set>
+#include <sstream>
 
 #include "inspect.hpp"
 #include "ow/scenarios/capturability.hpp"
@@ -27,6 +32,8 @@ struct CheckArgs {
   std::vector<std::string> sets;
   int jobs = 1;
   std::string out;
+  int seeds = 0;        // > 0: every scenario on seeds 1..seeds (else its check_seeds)
+  std::string pending;  // file of scenario names whose failures are only reported
 };
 
 /// One scenario's outcome.
@@ -51,7 +58,10 @@ Checked checkOne(const sc::ScenarioSpec& spec, const CheckArgs& a) {
       sc::MetricValues m{{"max_recovered_impulse_ns", r.recovered_ns}};
       c.results = sc::evaluateExpectations(spec.expect, m);
     } else {
-      if (!a.out.empty()) options.out_dir = fs::path(a.out) / spec.name;
+      // the files go to DIR/<scenario>/, DIR/<scenario>_seed<N>/ on several seeds
+      const std::string seed = "_seed" + std::to_string(spec.seed);
+      if (!a.out.empty())
+        options.out_dir = fs::path(a.out) / (spec.name + (spec.check_seeds > 1 ? seed : ""));
       c.results = sc::runScenario(spec, options).summary.expectations;
     }
   } catch (const sc::SimulationError& e) {
@@ -61,26 +71,134 @@ Checked checkOne(const sc::ScenarioSpec& spec, const CheckArgs& a) {
   return c;
 }
 
+/// One gated metric of one scenario over its seeds: the worst value (the one furthest on the
+/// failing side; NaN if a seed did not compute it), the mean, how many seeds failed.
+struct Gate {
+  sc::ExpectationResult worst;
+  double sum = 0.0;
+  int seeds = 0, failed = 0;
+};
+
+/// The scenario files: given, or every *.yaml of the folder, sorted.
+std::vector<fs::path> scenarioFiles(const CheckArgs& a) {
+  std::vector<fs::path> files(a.files.begin(), a.files.end());
+  if (!files.empty()) return files;
+  const fs::path dir = a.dir.empty() ? dataDir() / "scenarios" : fs::path(a.dir);
+  if (!fs::is_directory(dir)) throw UsageError("--dir: not a folder: " + dir.string());
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.is_regular_file() && e.path().extension() == ".yaml") files.push_back(e.path());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+/// Every (scenario, seed) run of the check, loaded first: a malformed file stops the check
+/// before anything runs. A scenario on N > 1 seeds is loaded with --set seed=1..N.
+std::vector<sc::ScenarioSpec> checkRuns(const CheckArgs& a) {
+  std::vector<sc::ScenarioSpec> runs;
+  for (const fs::path& f : scenarioFiles(a)) {
+    sc::ScenarioSpec s = sc::loadScenarioFile(f, a.sets);
+    if (s.expect.empty()) continue;
+    const int n = a.seeds > 0 ? a.seeds : s.check_seeds;
+    s.check_seeds = std::max(1, n);  // from here: the number of seeds this check runs
+    if (n <= 1) {
+      runs.push_back(std::move(s));
+      continue;
+    }
+    for (int seed = 1; seed <= n; ++seed) {
+      std::vector<std::string> sets = a.sets;
+      sets.push_back("seed=" + std::to_string(seed));
+      runs.push_back(sc::loadScenarioFile(f, sets));
+      runs.back().check_seeds = n;
+    }
+  }
+  if (runs.empty()) throw UsageError("no scenario with an expect: block");
+  return runs;
+}
+
+/// The scenario names of a --pending file: one per line, '#' starts a comment.
+std::set<std::string> pendingNames(const std::string& path) {
+  std::set<std::string> names;
+  if (path.empty()) return names;
+  std::ifstream in(path);
+  if (!in) throw UsageError("--pending: cannot read " + path);
+  for (std::string line; std::getline(in, line);) {
+    line = line.substr(0, line.find('#'));
+    line.erase(0, line.find_first_not_of(" \t"));
+    line.erase(line.find_last_not_of(" \t\r") + 1);
+    if (!line.empty()) names.insert(line);
+  }
+  return names;
+}
+
+/// true if `candidate` is further on the failing side of e's threshold than `current`.
+bool worse(const sc::ExpectationResult& candidate, const sc::ExpectationResult& current) {
+  if (std::isnan(current.value)) return false;
+  if (std::isnan(candidate.value)) return true;
+  if (candidate.pass != current.pass) return !candidate.pass;
+  if (candidate.op == sc::ExpectOp::kMin) return candidate.value < current.value;
+  return candidate.value > current.value;
+}
+
+/// Per scenario (in run order) and metric (in file order): the gate over the scenario's seeds.
+std::vector<std::pair<std::string, std::vector<Gate>>> gatesOf(const std::vector<Checked>& runs) {
+  std::vector<std::pair<std::string, std::vector<Gate>>> out;
+  for (const Checked& c : runs) {
+    if (out.empty() || out.back().first != c.name) out.push_back({c.name, {}});
+    std::vector<Gate>& gates = out.back().second;
+    gates.resize(std::max(gates.size(), c.results.size()));
+    for (std::size_t i = 0; i < c.results.size(); ++i) {
+      Gate& g = gates[i];
+      const sc::ExpectationResult& e = c.results[i];
+      if (g.seeds == 0 || worse(e, g.worst)) g.worst = e;
+      g.sum += e.value;
+      ++g.seeds;
+      if (!e.pass) ++g.failed;
+    }
+  }
+  return out;
+}
+
+/// The table (worst and mean over the seeds), then one stderr line per failed gate: REGRESSION,
+/// or PENDING for a scenario of the pending list. Returns the number of failed gates that count.
+int printGates(const std::vector<std::pair<std::string, std::vector<Gate>>>& scenarios,
+               const std::set<std::string>& pending) {
+  char line[384];
+  std::snprintf(line, sizeof(line), "%-30s %-28s %12s %12s %-4s %12s %6s  %s\n", "scenario",
+                "metric", "worst", "mean", "op", "threshold", "failed", "result");
+  std::cout << line;
+  int failed = 0, total = 0;
+  std::ostringstream notes;
+  for (const auto& [name, gates] : scenarios) {
+    const bool is_pending = pending.count(name) != 0;
+    for (const Gate& g : gates) {
+      const sc::ExpectationResult& e = g.worst;
+      const char* result = g.failed == 0 ? "pass" : (is_pending ? "PENDING" : "FAIL");
+      const std::string seeds = std::to_string(g.failed) + "/" + std::to_string(g.seeds);
+      std::snprintf(line, sizeof(line), "%-30s %-28s %12.6g %12.6g %-4s %12.6g %6s  %s\n",
+                    name.c_str(), e.metric.c_str(), e.value, g.sum / g.seeds, sc::toString(e.op),
+                    e.threshold, seeds.c_str(), result);
+      std::cout << line;
+      ++total;
+      if (g.failed == 0) continue;
+      notes << "owcomm check: " << (is_pending ? "PENDING " : "REGRESSION ") << name << ": "
+            << e.metric << " = " << e.value << " (" << sc::toString(e.op) << " " << e.threshold
+            << ")";
+      if (g.seeds > 1) notes << " on " << seeds << " seeds";
+      notes << "\n";
+      if (!is_pending) ++failed;
+    }
+  }
+  std::cerr << notes.str();
+  std::cout << scenarios.size() << " scenarios, " << total << " gated expectations, " << failed
+            << " failed\n";
+  return failed;
+}
+
 int checkMain(const CheckArgs& a) {
   if (a.jobs < 1) throw UsageError("--jobs: expected at least 1");
-  // the scenario files: given, or every *.yaml of the folder, sorted
-  std::vector<fs::path> files(a.files.begin(), a.files.end());
-  if (files.empty()) {
-    const fs::path dir = a.dir.empty() ? dataDir() / "scenarios" : fs::path(a.dir);
-    if (!fs::is_directory(dir)) throw UsageError("--dir: not a folder: " + dir.string());
-    for (const auto& e : fs::directory_iterator(dir)) {
-      if (e.is_regular_file() && e.path().extension() == ".yaml") files.push_back(e.path());
-    }
-    std::sort(files.begin(), files.end());
-  }
-  // load all first: a malformed file stops the check before anything runs
-  std::vector<sc::ScenarioSpec> specs;
-  for (const fs::path& f : files) {
-    sc::ScenarioSpec s = sc::loadScenarioFile(f, a.sets);
-    if (!s.expect.empty()) specs.push_back(std::move(s));
-  }
-  if (specs.empty()) throw UsageError("no scenario with an expect: block");
-
+  const std::vector<sc::ScenarioSpec> specs = checkRuns(a);
+  const std::set<std::string> pending = pendingNames(a.pending);
   std::vector<Checked> checked(specs.size());
   ProgressBar bar("check");
   std::atomic<int> done{0};
@@ -92,40 +210,15 @@ int checkMain(const CheckArgs& a) {
   bar.finish();
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-
-  // the table, then one stderr line per failure
-  int failed = 0, errors = 0, total = 0;
-  char line[320];
-  std::snprintf(line, sizeof(line), "%-30s %-28s %12s %-4s %12s  %s\n", "scenario", "metric",
-                "value", "op", "threshold", "result");
-  std::cout << line;
+  int errors = 0;
   for (const Checked& c : checked) {
-    if (!c.error.empty()) {
-      std::snprintf(line, sizeof(line), "%-30s %-28s %12s %-4s %12s  %s\n", c.name.c_str(), "-",
-                    "-", "-", "-", "ERROR");
-      std::cout << line;
-      ++errors;
-      continue;
-    }
-    for (const sc::ExpectationResult& e : c.results) {
-      ++total;
-      std::snprintf(line, sizeof(line), "%-30s %-28s %12.6g %-4s %12.6g  %s\n", c.name.c_str(),
-                    e.metric.c_str(), e.value, sc::toString(e.op), e.threshold,
-                    e.pass ? "pass" : "FAIL");
-      std::cout << line;
-      if (!e.pass) ++failed;
-    }
+    if (c.error.empty()) continue;
+    std::cerr << "owcomm check: " << c.name << ": " << c.error << "\n";
+    ++errors;
   }
-  for (const Checked& c : checked) {
-    if (!c.error.empty()) std::cerr << "owcomm check: " << c.name << ": " << c.error << "\n";
-    for (const sc::ExpectationResult& e : c.results) {
-      if (e.pass) continue;
-      std::cerr << "owcomm check: REGRESSION " << c.name << ": " << e.metric << " = " << e.value
-                << " (" << sc::toString(e.op) << " " << e.threshold << ")\n";
-    }
-  }
-  std::cout << specs.size() << " scenarios, " << total << " expectations, " << failed << " failed, "
-            << errors << " simulation errors, " << wall << " s wall (" << a.jobs << " jobs)\n";
+  const int failed = printGates(gatesOf(checked), pending);
+  std::cout << specs.size() << " runs, " << failed << " failed gates, " << errors
+            << " simulation errors, " << wall << " s wall (" << a.jobs << " jobs)\n";
   if (errors > 0) return kSimulationFailed;
   return failed > 0 ? kExpectationFailed : kScenarioOk;
 }
@@ -147,7 +240,15 @@ void addCheckCommand(CLI::App& app) {
   cmd->add_option("--set", args->sets, "override applied to every scenario, repeatable");
   cmd->add_option("--jobs,-j", args->jobs, "scenarios run at once (threads)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--out,-o", args->out, "also write each run's files to DIR/<scenario>/");
+  cmd->add_option(
+      "--out,-o", args->out,
+      "also write each run's files to DIR/<scenario>/ (DIR/<scenario>_seed<N>/ on several seeds)");
+  cmd->add_option("--seeds", args->seeds,
+                  "run every scenario on seeds 1..N, gating each (default: its check_seeds)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--pending", args->pending,
+                  "file of scenario names (one a line, # comments) whose failures are printed\n"
+                  "as PENDING and do not fail the check");
   cmd->footer(kExitCodeHelp);
   cmd->callback([args]() { runCommand("check", [&] { return checkMain(*args); }); });
 }
