@@ -62,7 +62,7 @@ RecoveryResult recoveryTime(const std::vector<double>& t, const std::vector<doub
     for (std::size_t i = k; i < k + w; ++i) sum += error[i] * error[i];
     for (;; --k) {
       if (t[k] < fault_end - 0.5 * dt) break;
-      const double rms = std::sqrt(std::max(0.0, sum) / static_cast<double>(w));
+      const double rms = std::sqrt((sum < 0.0 ? 0.0 : sum) / static_cast<double>(w));  // NaN stays
       if (!(rms <= r.threshold_m)) break;
       recovered_at = t[k];
       if (k == 0) break;
