@@ -101,6 +101,8 @@ Harness::Harness(const HarnessConfig& config)
 
   q_true_ = posture;
   q_sensed_ = posture;
+  q_control_ = posture;
+  dq_control_ = Eigen::VectorXd::Zero(posture.size());
   q_cmd_ = posture;
   q_cmd_prev_ = posture;
 }
@@ -238,6 +240,9 @@ void Harness::sense(double t) {
   input_.stamp = faults_->stamp(t);
   input_.q = enc.q;
   input_.dq = enc.dq;
+  // the joint controllers read the encoders on time; late kinematics reach the robot side only
+  q_control_ = enc.q;
+  dq_control_ = enc.dq;
   faults_->onEncoders(input_.q, input_.dq);
   // the ankles
   senseAnkles();
@@ -318,7 +323,7 @@ void Harness::control(double dt) {
   const std::array<double, 2> load = {pipeline_->output().feet[0].load,
                                       pipeline_->output().feet[1].load};
   const ControllerOutput& u =
-      controller_->update(input_.q, input_.dq, record_.controller_dcm, load, dt);
+      controller_->update(q_control_, dq_control_, record_.controller_dcm, load, dt);
   mjData* d = world_.data();
   for (int i = 0; i < n_joints_; ++i) {
     d->ctrl[actuator_of_[static_cast<std::size_t>(i)]] = u.torque[i];

@@ -197,8 +197,9 @@ class Harness {
   std::unique_ptr<BalanceController> controller_;
   Eigen::VectorXd q_true_, q_cmd_, q_cmd_prev_;
   std::array<Eigen::Vector3d, 2> ankle_anchor_{};
-  std::unique_ptr<FaultInjector> faults_;  // the configured sensor faults
-  Eigen::VectorXd q_sensed_;               // true angles with glitched / stuck joints
+  std::unique_ptr<FaultInjector> faults_;   // the configured sensor faults
+  Eigen::VectorXd q_sensed_;                // true angles with glitched / stuck joints
+  Eigen::VectorXd q_control_, dq_control_;  // the encoders as the joint controllers read them
   bool first_tick_ = true;
   StepRecord record_;
 };
