@@ -131,14 +131,16 @@ TEST(FaultInjector, FlipBitFlipsOneExponentBit) {
   EXPECT_EQ(flipBit(1.0, 63), -1.0);  // the sign bit, for contrast
 }
 
-TEST(FaultInjector, EachOutputFaultActsOnItsTicksOnly) {
-  struct Case {
-    Type type;
-    double magnitude;
-    int ticks;
-    std::function<bool(const Tick& got, const Tick& clean, const Tick& previous)> check;
-  };
-  const std::vector<Case> cases = {
+/// One output fault: its type, magnitude, ticks, and what the faulted tick must read.
+struct Case {
+  Type type;
+  double magnitude;
+  int ticks;
+  std::function<bool(const Tick& got, const Tick& clean, const Tick& previous)> check;
+};
+
+std::vector<Case> outputCases() {
+  return {
       {Type::kImuDropout, 0, kLength,
        [](const Tick& g, const Tick&, const Tick&) {
          return std::isnan(g.sensor.linear_acceleration.x()) &&
@@ -186,7 +188,10 @@ TEST(FaultInjector, EachOutputFaultActsOnItsTicksOnly) {
       {Type::kKinematicsLate, 0, kLength,
        [](const Tick& g, const Tick&, const Tick& p) { return g.q == p.q && g.dq == p.dq; }},
   };
-  for (const Case& c : cases) {
+}
+
+TEST(FaultInjector, EachOutputFaultActsOnItsTicksOnly) {
+  for (const Case& c : outputCases()) {
     SensorFault f = fault(c.type, c.magnitude, c.ticks);
     f.axis = 1;
     if (SensorFault::isOneTick(c.type)) f.duration = 0.0;  // the loader's default: one tick
