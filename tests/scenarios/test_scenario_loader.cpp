@@ -277,6 +277,37 @@ TEST(ScenarioLoader, OutOfRangeNamesTheRange) {
             "1.00499");
 }
 
+TEST(ScenarioLoader, FaultTypesCheckTheirOwnKeysAndMagnitudes) {
+  const std::string f = "sensors:\n  faults:\n    - ";
+  // defaults by type: a spike or bit flip one tick (duration 0), a clock jump to the end
+  ScenarioSpec s = loadScenarioString(
+      f + "{type: gyro_spike, start_s: 1, magnitude: 1000}\n    - {type: stamp_jump, start_s: 1, "
+          "magnitude: 0.05}\n    - {type: ft_dropout, start_s: 1, side: left}\n",
+      "s.yaml");
+  ASSERT_EQ(s.sensors.faults.size(), 3u);
+  EXPECT_EQ(s.sensors.faults[0].duration, 0.0);
+  EXPECT_TRUE(std::isinf(s.sensors.faults[1].duration));
+  EXPECT_EQ(s.sensors.faults[2].side, ow::sim::SensorFault::Side::kLeft);
+  EXPECT_EQ(s.sensors.faults[2].duration, 0.1);
+  // a magnitude beyond its type's range, one given to a type without one
+  EXPECT_EQ(errorOf(f + "{type: encoder_glitch, start_s: 1, magnitude: 20, joint: l_knee}\n"),
+            "s.yaml:3:53: sensors.faults[0].magnitude: expected a number in [-10, 10] rad "
+            "(encoder_glitch), got 20");
+  EXPECT_EQ(errorOf(f + "{type: ft_dropout, start_s: 1, magnitude: 2}\n"),
+            "s.yaml:3:49: sensors.faults[0].magnitude: expected no magnitude (ft_dropout), got 2");
+  // keys only some types take
+  EXPECT_EQ(errorOf(f + "{type: encoder_stuck, start_s: 1}\n"),
+            "s.yaml:3:7: sensors.faults[0]: expected a joint key (encoder_stuck), got a fault "
+            "without it");
+  EXPECT_EQ(errorOf(f + "{type: gyro_spike, start_s: 1, side: left}\n"),
+            "s.yaml:3:38: sensors.faults[0].side: expected no side (only ft_dropout and "
+            "ft_saturation), got a side");
+  EXPECT_EQ(errorOf(f + "{type: gyro_bit_flip, start_s: 1, bit: 63}\n"),
+            "s.yaml:3:46: sensors.faults[0].bit: expected an integer in [52, 62], got 63");
+  EXPECT_EQ(errorOf("check_seeds: 0\n"),
+            "s.yaml:1:14: check_seeds: expected an integer in [1, 64], got 0");
+}
+
 TEST(ScenarioLoader, ForceAndImpulseTogetherIsOneError) {
   const std::string text =
       "pushes:\n  - body: torso\n    start_s: 1.0\n    force_n: [100, 0, 0]\n"
