@@ -7,6 +7,7 @@ set(OWCOMM_SCENARIOS_SOURCES
   src/metrics.cpp
   src/online_metrics.cpp
   src/run_folder.cpp
+  src/recovery.cpp
   src/outputs.cpp
   src/yaml_reader.cpp
   src/scenario_schema.cpp
