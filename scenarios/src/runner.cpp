@@ -128,7 +128,8 @@ struct DcmErrors {
       : est(spec.settle_s, spec.max_lag_s, dt),
         raw(spec.settle_s, spec.max_lag_s, dt),
         lpf(spec.settle_s, spec.max_lag_s, dt),
-        settle_s(spec.settle_s) {
+        settle_s(spec.settle_s),
+        keep_error_series(!spec.sensors.faults.empty()) {
     const auto minutes = static_cast<std::size_t>(std::ceil(spec.duration_s / 60.0));
     minute_sum.assign(minutes, 0.0);
     minute_count.assign(minutes, 0);
@@ -138,6 +139,10 @@ struct DcmErrors {
     est.add(t, xi_est, truth);
     raw.add(t, xi_raw, truth);
     lpf.add(t, xi_lpf, truth);
+    if (keep_error_series) {
+      error_t.push_back(t);
+      error.push_back((xi_est - truth).head<2>().norm());
+    }
     const auto minute = static_cast<std::size_t>(std::max(0.0, t) / 60.0);
     if (t < settle_s || minute >= minute_sum.size()) return;
     minute_sum[minute] += (xi_est - truth).head<2>().squaredNorm();
@@ -157,6 +162,10 @@ struct DcmErrors {
   }
   OnlineHorizontalError est, raw, lpf;
   double settle_s;
+  /// the estimate's horizontal error per tick, for recovery_time_s: kept only in a run with
+  /// sensor faults (16 bytes per tick: 58 MB for an hour)
+  bool keep_error_series;
+  std::vector<double> error_t, error;
   std::vector<double> minute_sum;
   std::vector<std::size_t> minute_count;
 };
@@ -323,25 +332,22 @@ double faultEnd(const ow::sim::SensorFault& f, double dt) {
 
 /// recovery_time_s: per fault, the estimate's horizontal error against the RMS error over
 /// [settle_s, first fault), observed until the next fault starts or the run ends; the worst.
-void computeRecovery(const ScenarioSpec& spec, const DcmSeries& d, RunResult& result) {
+void computeRecovery(const ScenarioSpec& spec, const DcmErrors& d, RunResult& result) {
   const std::vector<ow::sim::SensorFault>& faults = spec.sensors.faults;
   double worst = kNaN;
-  if (!faults.empty() && !d.t.empty()) {
-    std::vector<double> error(d.t.size());
-    for (std::size_t k = 0; k < d.t.size(); ++k) {
-      error[k] = (d.est[k] - d.truth[k]).head<2>().norm();
-    }
+  if (!faults.empty() && !d.error_t.empty()) {
+    const std::vector<double>& error = d.error;
     const double dt = spec.timestep_s;
     double first = INFINITY;
     for (const ow::sim::SensorFault& f : faults) first = std::min(first, f.start);
     worst = 0.0;
     for (const ow::sim::SensorFault& f : faults) {
       const double end = faultEnd(f, dt);
-      double until = d.t.back() + dt;
+      double until = d.error_t.back() + dt;
       for (const ow::sim::SensorFault& g : faults) {
         if (&g != &f && g.start >= end) until = std::min(until, g.start);
       }
-      result.recoveries.push_back(recoveryTime(d.t, error, spec.settle_s, first, end, until));
+      result.recoveries.push_back(recoveryTime(d.error_t, error, spec.settle_s, first, end, until));
       worst = std::max(worst, result.recoveries.back().recovery_time_s);
     }
     for (const RecoveryResult& r : result.recoveries) {
