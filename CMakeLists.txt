@@ -18,12 +18,25 @@ option(OWCOMM_WITH_URDF "Build the URDF kinematics (needs urdfdom)" ON)
 option(OWCOMM_BUILD_TESTS "Build the tests" ON)
 option(OWCOMM_BUILD_BENCH "Build owcomm-bench (needs Google Benchmark)" ON)
 option(OWCOMM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(OWCOMM_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; implies OWCOMM_SANITIZE)" OFF)
 
 # warnings live on an interface target, not in global flags (ruckig style)
 add_library(owcomm_warnings INTERFACE)
 target_compile_options(owcomm_warnings INTERFACE -Wall -Wextra -Wpedantic)
 add_library(ow::warnings ALIAS owcomm_warnings)
 
+if(OWCOMM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "OWCOMM_FUZZ needs clang (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}: "
+                        "configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  set(OWCOMM_SANITIZE ON CACHE BOOL "" FORCE)
+  # every library gets libFuzzer's coverage counters; the fuzz targets link its runtime
+  # (fuzz/CMakeLists.txt), the tests of the same build run without it under ASan + UBSan
+  # without trace-cmp: on the numerical code it instruments every index comparison of Eigen's
+  # loops, half the tick targets' time, and finds nothing the counters do not
+  add_compile_options(-fsanitize=fuzzer-no-link -fno-sanitize-coverage=trace-cmp)
+endif()
 if(OWCOMM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
@@ -54,6 +67,9 @@ add_subdirectory(apps)
 
 if(OWCOMM_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(OWCOMM_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 if(OWCOMM_BUILD_BENCH)
   find_package(benchmark REQUIRED)

@@ -1,0 +1,14 @@
+name: fault_imu_dropout
+description: 20 N s forward push, the IMU drops out for 50 ms in the middle of it
+sensors:
+  faults:
+    - {type: imu_dropout, start_s: 1.03, duration_s: 0.05}
+pushes:
+  - {body: pelvis, start_s: 1.0, duration_s: 0.1, impulse_ns: [20, 0, 0]}
+expect:
+  dcm_est_rmse_m: {max: 0.0031}  # regression gate; measured 2.5 mm
+  dcm_est_to_raw_rmse_ratio: {max: 0.333}  # >= 3x better than raw; measured 0.036
+  dcm_est_to_lpf_rmse_ratio: {max: 1.0}  # beats the low-pass baseline; measured 0.511
+  dcm_est_lag_s: {min: -0.010, max: 0.010}  # target |lag| <= 5 ms NOT met; measured -7.6 ms
+  lipm_dcm_jump_error_rel: {max: 0.16}  # target 0.10 NOT met (whole-body angular momentum, docs/scenarios.md); measured 0.119
+  fell: false

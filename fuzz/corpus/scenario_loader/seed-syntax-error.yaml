@@ -1,0 +1,3 @@
+name: broken
+duration_s: [1.0
+  - x: {

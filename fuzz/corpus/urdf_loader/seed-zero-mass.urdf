@@ -1,0 +1,1 @@
+<robot name="z"><link name="a"/></robot>
