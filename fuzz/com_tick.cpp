@@ -112,8 +112,9 @@ void spoil(int field, double raw, Tick& t) {
 /// The stamp of a tick on `clock` (s), and the clock after it. A period that would take the clock
 /// beyond 1e9 s (32 years) is a wrong stamp, not a clock: the clock goes on by 1 ms.
 double stampOf(const Tick& t, double& clock) {
+  // a period that is not positive is a sample stamped in the past: the clock does not go back
   const double next = clock + t.dt;
-  if (t.glitch || !(std::abs(next) < 1e9)) {
+  if (t.glitch || !(t.dt > 0.0) || !(std::abs(next) < 1e9)) {
     clock += 1e-3;
     if (t.glitch && plausibleOnly() && std::isfinite(t.glitch_stamp)) {
       return clock + std::clamp(t.glitch_stamp, -1.0, 1.0);

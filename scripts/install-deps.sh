@@ -11,6 +11,7 @@ packages=(
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev
   ffmpeg gnuplot-nox
   clang-tidy
+  clang libclang-rt-14-dev ccache python3
 )
 
 missing=()

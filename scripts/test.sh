@@ -2,7 +2,9 @@
 # Quick start, command 2: install what is missing, build (Release), run every test, then the
 # scenario regression gate (`owcomm check`: every scenarios/*.yaml with an expect: block; exit 1
 # naming the scenario and metric of any regression), then the function-size gate
-# (scripts/check-function-size.sh: exit 1 naming every function over 80 lines).
+# (scripts/check-function-size.sh: exit 1 naming every function over 80 lines), then the fast
+# unit tests under ASan + UBSan and the fuzz targets that are on, each for a bounded time
+# (scripts/test-sanitized.sh, scripts/fuzz.sh: clang, build-fuzz/; docs/fuzzing.md).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$here/scripts/install-deps.sh"
@@ -13,3 +15,6 @@ ctest --test-dir "$build_dir" --output-on-failure -j "$jobs"
 "$build_dir/apps/owcomm/owcomm" check --jobs "$jobs"
 # no function over 80 lines (clang-tidy, which install-deps.sh above installs where missing)
 OWCOMM_JOBS="$jobs" "$here/scripts/check-function-size.sh" "$build_dir"
+# the unit tests under ASan + UBSan, then each fuzz target that is on for $OWCOMM_FUZZ_SECONDS
+OWCOMM_JOBS="$jobs" "$here/scripts/test-sanitized.sh"
+OWCOMM_JOBS="$jobs" "$here/scripts/fuzz.sh"
