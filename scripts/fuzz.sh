@@ -13,7 +13,8 @@
 #   scripts/fuzz.sh --long [TARGET]  TARGET (default robot_tick) for $OWCOMM_FUZZ_RUNS executions
 #                                    (default 1e7), its mode as listed, prints exec/s
 #   scripts/fuzz.sh --build-only
-# $OWCOMM_FUZZ_BUILD_DIR (default build-fuzz), $OWCOMM_JOBS (default nproc); reproducers and the
+# $OWCOMM_FUZZ_BUILD_DIR (default build-fuzz), $OWCOMM_JOBS (default nproc), $OWCOMM_FUZZ_NO_BUILD
+# (set: use the targets as built); reproducers and the
 # log of a failing run go to $OWCOMM_FUZZ_OUT (default build-fuzz/fuzz-out).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -47,6 +48,7 @@ deep_inputs=(
 )
 
 build() {
+  [ -n "${OWCOMM_FUZZ_NO_BUILD:-}" ] && return 0
   CCACHE_BASEDIR="${CCACHE_BASEDIR:-$(dirname "$here")}" cmake -S "$here" -B "$build_dir" \
     -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
     -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DOWCOMM_FUZZ=ON -DOWCOMM_BUILD_BENCH=OFF >/dev/null
