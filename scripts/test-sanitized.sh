@@ -3,7 +3,8 @@
 # (-fno-sanitize-recover=all: the first report fails the run), built in the fuzz build
 # (scripts/fuzz.sh: clang, OWCOMM_FUZZ=ON, build-fuzz/, ccache): the estimator, the URDF
 # kinematics, the robot-side pipeline and the scenario loader / metrics. The harness-driven tests
-# (the scenario runner, the MuJoCo cross-checks, sim/, renders/) are left to the Release ctest:
+# (the scenario runner, the MuJoCo cross-checks, sim/, renders/) and the allocation-counting
+# executable (its malloc interposer does not start under clang's ASan) are left to the Release ctest:
 # under the sanitizers they would take most of the CI's budget (docs/fuzzing.md, measured).
 #
 #   scripts/test-sanitized.sh        builds and runs them; exit 1 naming the failing executable
@@ -17,7 +18,6 @@ me="test-sanitized.sh"
 # executable (under build_dir/tests) | gtest filter
 suites=(
   "estimator/owcomm-test-estimator *"
-  "estimator/owcomm-test-estimator-noalloc *"
   "kinematics/owcomm-test-kinematics *"
   "robot/owcomm-test-robot *"
   "scenarios/owcomm-test-scenarios -Runner.*:Sweep.Capturability*"
