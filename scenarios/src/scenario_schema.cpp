@@ -428,6 +428,12 @@ void addEstimatorNumbers(Table<ow::ComModuleConfig>& t) {
       .number("kinematics_only_accel_density", e(&E::kinematics_only_accel_density),
               Range::openClosed(0.0, 1e3), "m/s²/√Hz",
               "constant-velocity model when use_imu is false")
+      .number("imu_hold_time", e(&E::imu_hold_time), Range::closed(0.0, 100.0), "s",
+              "an IMU channel missing this long is held at its last sample; beyond, the "
+              "constant-velocity model below and the kinematic rate")
+      .number("imu_dropout_accel_density", e(&E::imu_dropout_accel_density),
+              Range::openClosed(0.0, 1e3), "m/s²/√Hz",
+              "constant-velocity model during an IMU dropout beyond imu_hold_time")
       .number("nominal_com_height", e(&E::nominal_com_height), Range::openClosed(0.0, 10.0), "m",
               "Δz of b = √(Δz/g); the default is the project humanoid's (library: 0.85 m)")
       .number("support_height", e(&E::support_height), Range::closed(-100.0, 100.0), "m",

@@ -320,10 +320,11 @@ TEST(ComEstimatorPlausibility, EveryFlagHasADistinctName) {
   EXPECT_EQ(names.size(), 28u);
 }
 
-// A 0.5 s IMU dropout (every channel NaN) that starts with a push, on the synthetic LIPM:
-// holding the last good specific force through it integrated the push's acceleration for half a
-// second. Within 0.5 s of the IMU's return the DCM error is back to the fault-free run's (3 seeds;
-// RMS over [t_end + 0.5 s, t_end + 1.5 s] at most 1.5× the fault-free one, plus 0.2 mm).
+// A 0.5 s IMU dropout (every channel NaN) that starts with a push, on the synthetic LIPM, with
+// the constant-velocity fallback after 50 ms: holding the last good specific force through it
+// integrates the push's acceleration for half a second (6× the fault-free error after it). Within
+// 0.5 s of the IMU's return the DCM error is back to the fault-free run's (3 seeds; RMS over [t_end
+// + 0.5 s, t_end + 1.5 s] at most 1.5× the fault-free one, plus 0.2 mm).
 TEST(ComEstimatorRecovery, ImuDropoutDuringAPushRecoversWithinHalfASecond) {
   const double start = 1.0, end = 1.5;
   for (std::uint64_t seed : {1u, 2u, 3u}) {
@@ -334,6 +335,7 @@ TEST(ComEstimatorRecovery, ImuDropoutDuringAPushRecoversWithinHalfASecond) {
     c.nominal_com_height = s.com_height;
     c.gravity = s.gravity;
     c.M_p_I = s.M_p_I;
+    c.imu_hold_time = 0.05;  // the fallback after 50 ms (the default holds for 1 s)
     const ComEstimatorModel model(c);
     ComEstimator nominal(model), faulty(model);
     const double b = std::sqrt(s.com_height / s.gravity);
