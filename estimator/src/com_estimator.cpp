@@ -301,8 +301,49 @@ struct ComEstimator::Snapshot {
   bool accel_input_started;
 };
 
-UpdateStatus ComEstimator::update(const ComInput& in) noexcept {
+double ComEstimator::advanceTime(const ComInput& in, const Screened& sc,
+                                 UpdateStatus& st) noexcept {
   const ComEstimatorConfig& c = model_->config();
+  // reject non-increasing or too close, reset after a timeout (without valid measurements the
+  // old state is kept and the next valid tick resets), flag a jump
+  const double dt = in.stamp - last_stamp_;
+  if (!(dt > 0.0)) {
+    st.set(UpdateFlag::kTimestampNotIncreasing);
+    return 0.0;
+  }
+  if (dt < c.min_period) {
+    st.set(UpdateFlag::kTimestampTooClose);
+    return 0.0;
+  }
+  if (dt > c.max_period) st.set(UpdateFlag::kTimestampJump);
+  if (dt > c.reset_timeout) {
+    if (initialize(in, sc, st)) st.set(UpdateFlag::kReset);
+    return 0.0;
+  }
+  last_stamp_ = in.stamp;
+  // an IMU channel missing for longer than imu_hold_time is not held any more: the translation
+  // predicts as a constant-velocity model, the orientation with the kinematic rate
+  accel_missing_ = sc.accel_ok ? 0.0 : accel_missing_ + dt;
+  gyro_missing_ = sc.gyro_ok ? 0.0 : gyro_missing_ + dt;
+  imu_translation_ = c.use_imu && accel_missing_ <= c.imu_hold_time;
+  return dt;
+}
+
+ComEstimator::Snapshot ComEstimator::snapshot() const noexcept {
+  return Snapshot{{axes_[0].state(), axes_[1].state(), axes_[2].state()},
+                  {axes_[0].covariance(), axes_[1].covariance(), axes_[2].covariance()},
+                  orientation_.snapshot(),
+                  last_omega_W_,
+                  omega_dot_W_,
+                  last_r_,
+                  last_f_,
+                  last_gyro_,
+                  relative_velocity_,
+                  accel_input_,
+                  accel_input_started_};
+}
+
+UpdateStatus ComEstimator::update(const ComInput& in) noexcept {
   UpdateStatus st;
   if (!finite(in.stamp)) {
     st.set(UpdateFlag::kTimestampInvalid);
@@ -317,41 +358,11 @@ UpdateStatus ComEstimator::update(const ComInput& in) noexcept {
     return st;
   }
 
-  // time: reject non-increasing, reset after a timeout (without valid measurements the old
-  // state is kept and the next valid tick resets), flag a jump
-  const double dt = in.stamp - last_stamp_;
-  if (!(dt > 0.0)) {
-    st.set(UpdateFlag::kTimestampNotIncreasing);
-    return st;
-  }
-  if (dt < c.min_period) {
-    st.set(UpdateFlag::kTimestampTooClose);
-    return st;
-  }
-  if (dt > c.max_period) st.set(UpdateFlag::kTimestampJump);
-  if (dt > c.reset_timeout) {
-    if (initialize(in, sc, st)) st.set(UpdateFlag::kReset);
-    return st;
-  }
-  last_stamp_ = in.stamp;
-  // an IMU channel missing for longer than imu_hold_time is not held any more: the translation
-  // predicts as a constant-velocity model, the orientation with the kinematic rate
-  accel_missing_ = sc.accel_ok ? 0.0 : accel_missing_ + dt;
-  gyro_missing_ = sc.gyro_ok ? 0.0 : gyro_missing_ + dt;
-  imu_translation_ = c.use_imu && accel_missing_ <= c.imu_hold_time;
-
+  // time: the step since the last tick, or the tick ends here (rejected, or a reset)
+  const double dt = advanceTime(in, sc, st);
+  if (!(dt > 0.0)) return st;
   // keep every piece of state, to put it back should anything turn non-finite
-  const Snapshot saved{{axes_[0].state(), axes_[1].state(), axes_[2].state()},
-                       {axes_[0].covariance(), axes_[1].covariance(), axes_[2].covariance()},
-                       orientation_.snapshot(),
-                       last_omega_W_,
-                       omega_dot_W_,
-                       last_r_,
-                       last_f_,
-                       last_gyro_,
-                       relative_velocity_,
-                       accel_input_,
-                       accel_input_started_};
+  const Snapshot saved = snapshot();
 
   // orientation: gyro propagation, corrected by the IMU attitude and the kinematic rotation
   const Eigen::Vector3d gyro = propagateOrientation(in, sc, dt, st);

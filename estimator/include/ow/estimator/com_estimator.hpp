@@ -148,6 +148,10 @@ class ComEstimator {
 
   // stages of update()
   Screened screen(const ComInput& in, UpdateStatus& st) const noexcept;
+  // the step since the last accepted tick (s), or 0 when this tick ends here: rejected for its
+  // stamp, or re-initialized after a gap beyond reset_timeout
+  double advanceTime(const ComInput& in, const Screened& sc, UpdateStatus& st) noexcept;
+  Snapshot snapshot() const noexcept;
   static void screenImu(const ImuSensor& imu, const ComEstimatorConfig& c, Screened& sc,
                         UpdateStatus& st) noexcept;
   void screenKinematics(const ComInput& in, Screened& sc, UpdateStatus& st) const noexcept;
