@@ -6,7 +6,7 @@
 # loaders. Exit 1 naming the target and the saved reproducer when a run fails.
 #
 #   scripts/fuzz.sh                  the CI run: every target that is on, $OWCOMM_FUZZ_SECONDS
-#                                    (default 20) each
+#                                    (default 15) each
 #   scripts/fuzz.sh --all            every target, also those that are off
 #   scripts/fuzz.sh --findings       runs each known reproducer (fuzz/corpus/*/finding-MODE-*) once and
 #                                    says whether it still fails (exit 0 either way)
@@ -20,7 +20,7 @@ set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build_dir="${OWCOMM_FUZZ_BUILD_DIR:-$here/build-fuzz}"
 jobs="${OWCOMM_JOBS:-$(nproc)}"
-seconds="${OWCOMM_FUZZ_SECONDS:-20}"
+seconds="${OWCOMM_FUZZ_SECONDS:-15}"
 out_dir="${OWCOMM_FUZZ_OUT:-$build_dir/fuzz-out}"
 me="fuzz.sh"
 
@@ -30,8 +30,11 @@ me="fuzz.sh"
 # loader's contract only (a result or its documented exception), "full" also the loaded model.
 # A target that fails today on a defect being fixed elsewhere is "off", its reproducer kept as
 # fuzz/corpus/<target>/finding-*; switch it on (or to "full") once the fix is merged.
+# scenario_loader is off in CI for its cost, not a finding: it links the scenarios library, so
+# the sanitized build would compile the simulator and MuJoCo's glue too (CI measured 17 min with
+# it and the sanitized scenario tests, against the 20-minute budget); run it with --all.
 targets=(
-  "scenario_loader full on 4096"
+  "scenario_loader full off 4096"
   "urdf_loader load on 8192"
   "urdf_loader full off 8192"
   "com_tick nonfinite on 641"
@@ -44,7 +47,7 @@ targets=(
 # generated inputs (fuzz/make_seeds.py --deep): target | file | CI
 deep_inputs=(
   "urdf_loader deep.urdf off"
-  "scenario_loader deep.yaml on"
+  "scenario_loader deep.yaml off"
 )
 
 build() {

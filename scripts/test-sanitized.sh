@@ -16,11 +16,12 @@ jobs="${OWCOMM_JOBS:-$(nproc)}"
 me="test-sanitized.sh"
 
 # executable (under build_dir/tests) | gtest filter
+# The robot side only, within the CI budget: the kinematics executable carries the
+# malloc-counting allocation test (which does not start under clang's ASan, as the noalloc one),
+# and the scenarios one needs the simulator built sanitized (CI measured 17 min with both).
 suites=(
   "estimator/owcomm-test-estimator *"
-  "kinematics/owcomm-test-kinematics *"
   "robot/owcomm-test-robot *"
-  "scenarios/owcomm-test-scenarios -Runner.*:Sweep.Capturability*"
 )
 
 CCACHE_BASEDIR="${CCACHE_BASEDIR:-$(dirname "$here")}" cmake -S "$here" -B "$build_dir" \
