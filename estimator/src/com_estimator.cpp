@@ -23,6 +23,12 @@ double lowPassGain(double dt, double hz) noexcept {
   return dt / (dt + 1.0 / (2.0 * kPi * hz));
 }
 
+// white acceleration density of the constant-velocity model: the commanded robot's (no IMU), or
+// the real robot's during an IMU dropout
+double constantVelocityAccelDensity(const ComEstimatorConfig& c) noexcept {
+  return c.use_imu ? c.imu_dropout_accel_density : c.kinematics_only_accel_density;
+}
+
 bool finite(double v) {
   return std::isfinite(v);
 }
@@ -527,7 +533,7 @@ void ComEstimator::updateStepConstants(double dt) noexcept {
       c.accel_input_cutoff_hz > 0.0 ? lowPassGain(dt, c.accel_input_cutoff_hz) : 0.0;
   // kinematics only (no IMU, or its accelerometer missing): constant velocity driven by white
   // acceleration, bias decoupled
-  const double a_k = c.use_imu ? c.imu_dropout_accel_density : c.kinematics_only_accel_density;
+  const double a_k = constantVelocityAccelDensity(c);
   const double q_k = a_k * a_k;
   discretizeComAxis(dt, q_k, 0.0, process_kinematic_);
   process_kinematic_.F.col(2).head<2>().setZero();
@@ -750,7 +756,7 @@ void ComEstimator::computeOutputs(const Eigen::Vector3d& I_f, const Eigen::Vecto
 
   // DCM ζ = c + b ċ (per axis J = [1, b, 0]) and ζ̇ = ċ + b c̈ (J = [0, 1, −b] plus the sampled
   // accelerometer noise)
-  const double a_k = c.use_imu ? c.imu_dropout_accel_density : c.kinematics_only_accel_density;
+  const double a_k = constantVelocityAccelDensity(c);
   const double sampled_acc_var =
       imu_translation_ ? c.accel_noise_density * c.accel_noise_density / c.nominal_period
                        : a_k * a_k / c.nominal_period;
