@@ -16,6 +16,6 @@ ctest --test-dir "$build_dir" --output-on-failure -j "$jobs"
 OWCOMM_JOBS="$jobs" "$here/scripts/check-function-size.sh" "$build_dir"
 # Not here (yet): the unit tests under ASan + UBSan and the fuzz targets (scripts/test-sanitized.sh,
 # scripts/fuzz.sh; docs/fuzzing.md). On a fresh clone they took the CI to 20 min 45 s, and
-# com_tick (nonfinite) found a non-finite input with a clean status (its reproducer:
-# fuzz/corpus/com_tick/finding-nonfinite-clean-status-at-tick-6): back in once that is fixed and
+# com_tick (nonfinite) found a non-finite input with a clean status (fixed: the kinematic angular rate, now
+# screened, fuzz/corpus/com_tick/seed-nan-kinematic-angular-rate): back in once
 # the sanitized build fits the budget.

@@ -476,6 +476,8 @@ void ComEstimator::screenKinematics(const ComInput& in, Screened& sc,
   if (!sc.covariance_ok && !allNaN(in.kinematic_covariance)) {
     st.set(UpdateFlag::kCovarianceRejected);
   }
+  sc.angular_rate_ok = insideFullScale(in.W_v_M.tail<3>(), c.gyro_full_scale);
+  if (!sc.angular_rate_ok) st.set(UpdateFlag::kAngularVelocityRejected);
   sc.lever_arm_ok = in.W_r_IM.allFinite() && in.W_r_IM.norm() <= c.max_lever_arm;
   if (!sc.lever_arm_ok && !in.W_r_IM.array().isNaN().all()) {
     st.set(UpdateFlag::kLeverArmRejected);
@@ -489,14 +491,14 @@ Eigen::Vector3d ComEstimator::propagateOrientation(const ComInput& in, const Scr
   Eigen::Vector3d gyro = sc.gyro_ok ? in.imu.angular_velocity : last_gyro_;
   const Eigen::Vector3d W_w = in.W_v_M.tail<3>();
   if (!c.use_imu) {
-    gyro = W_w.allFinite() ? Eigen::Vector3d(orientation_.orientation().conjugate() * W_w)
-                           : Eigen::Vector3d::Zero();
-  } else if (gyro_missing_ > c.imu_hold_time && W_w.allFinite()) {
+    gyro = sc.angular_rate_ok ? Eigen::Vector3d(orientation_.orientation().conjugate() * W_w)
+                              : last_gyro_;
+  } else if (gyro_missing_ > c.imu_hold_time && sc.angular_rate_ok) {
     // no gyro for longer than imu_hold_time: the kinematic rate, the bias added back (predict
     // takes it off)
     gyro = orientation_.orientation().conjugate() * W_w + orientation_.gyroBias();
   }
-  if (sc.gyro_ok) last_gyro_ = gyro;
+  if (c.use_imu ? sc.gyro_ok : sc.angular_rate_ok) last_gyro_ = gyro;
   orientation_.predict(gyro, dt);
   const Eigen::Quaterniond predicted = orientation_.orientation();
   const int gated_before = orientation_.gatedRun().count;

@@ -36,6 +36,7 @@ constexpr FlagName kUpdateFlagNames[] = {
     {static_cast<std::uint32_t>(UpdateFlag::kCovarianceRejected), "covariance_rejected"},
     {static_cast<std::uint32_t>(UpdateFlag::kLeverArmRejected), "lever_arm_rejected"},
     {static_cast<std::uint32_t>(UpdateFlag::kOrientationReset), "orientation_reset"},
+    {static_cast<std::uint32_t>(UpdateFlag::kAngularVelocityRejected), "angular_velocity_rejected"},
 };
 }  // namespace
 

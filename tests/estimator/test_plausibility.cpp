@@ -236,6 +236,37 @@ TEST_F(Standing, LeverArmFarTooLongIsNotUsed) {
   EXPECT_LT(speed(), 1e-3);
 }
 
+// Found by fuzz/com_tick (nonfinite mode): a NaN in the kinematic angular rate (W_v_M's rotational
+// part), which the estimator without an IMU (the commanded robot's) integrates, was replaced by a
+// zero rate with a clean status. Now flagged, and the last good rate is held: a robot turning at
+// 0.5 rad/s about z keeps turning through five bad ticks.
+TEST(ComEstimatorPlausibility, NonFiniteKinematicRateIsFlaggedAndTheLastGoodRateHeld) {
+  const ComEstimatorModel model = ComEstimatorModel(ComEstimatorConfig{}).withoutImu();
+  ComEstimator est(model);
+  const double rate = 0.5;
+  auto turning = [&](int k) {
+    ComInput in = standing(k * 1e-3);
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(rate * k * 1e-3, Eigen::Vector3d::UnitZ()).matrix();
+    in.W_T_M.topLeftCorner<3, 3>() = R;
+    in.W_v_M.tail<3>() = Eigen::Vector3d(0.0, 0.0, rate);
+    return in;
+  };
+  int k = 1;
+  for (; k <= 500; ++k) ASSERT_TRUE(est.update(turning(k)).accepted());
+  const double yaw_before = est.estimate().pose[5];
+  for (const double bad : {std::nan(""), std::numeric_limits<double>::infinity(), 1e300}) {
+    ComInput in = turning(k++);
+    in.W_v_M(4) = bad;
+    in.W_T_M.topLeftCorner<3, 3>().setConstant(std::nan(""));  // only the rate to go by
+    const UpdateStatus st = est.update(in);
+    EXPECT_TRUE(st.has(UpdateFlag::kAngularVelocityRejected)) << bad;
+    EXPECT_TRUE(outputsFinite(est)) << bad;
+  }
+  // three ticks at the held 0.5 rad/s: the yaw went on by 1.5 mrad (not 0, as with a zero rate)
+  EXPECT_NEAR(est.estimate().pose[5] - yaw_before, 3 * rate * 1e-3, 2e-4);
+  EXPECT_TRUE(est.update(turning(k)).clean());
+}
+
 // A spike inside the full scale (30 rad/s for 1 ms: 0.03 rad) is integrated and puts the
 // orientation beyond both measurements' gates; before, it stayed there for good. The gated run
 // shows no drift (a step), so the restart keeps the gyro bias.
@@ -312,12 +343,12 @@ TEST(ComEstimatorPlausibility, NewSettingsAreValidated) {
 // Every flag bit up to the last one has its own name (the table status.cpp derives them from).
 TEST(ComEstimatorPlausibility, EveryFlagHasADistinctName) {
   std::set<std::string> names;
-  for (int bit = 0; bit <= 27; ++bit) {
+  for (int bit = 0; bit <= 28; ++bit) {
     const char* name = ow::toString(static_cast<UpdateFlag>(1u << bit));
     EXPECT_STRNE(name, "unknown") << bit;
     names.insert(name);
   }
-  EXPECT_EQ(names.size(), 28u);
+  EXPECT_EQ(names.size(), 29u);
 }
 
 // A 0.5 s IMU dropout (every channel NaN) that starts with a push, on the synthetic LIPM, with

@@ -142,6 +142,7 @@ class ComEstimator {
     bool velocity_ok = false;            // every velocity component usable
     bool covariance_ok = false;          // the input's kinematic covariance is used
     bool lever_arm_ok = false;           // the input's lever arm W_r_IM is used
+    bool angular_rate_ok = false;        // the kinematic angular rate W_v_M.tail<3>() is usable
   };
   // everything a failed tick puts back: the filters, the rates and the low-passes' memories
   struct Snapshot;

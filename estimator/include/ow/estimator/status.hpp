@@ -37,6 +37,8 @@ enum class UpdateFlag : std::uint32_t {
   kCovarianceRejected = 1u << 25,    ///< input kinematic covariance not symmetric PD: config used
   kLeverArmRejected = 1u << 26,      ///< input lever arm not finite or too long: config used
   kOrientationReset = 1u << 27,      ///< orientation gated too long: restarted from a measurement
+  kAngularVelocityRejected = 1u << 28,  ///< kinematic angular rate NaN/Inf or beyond the gyro's
+                                        ///< full scale: the last good rate used where it is read
 };
 
 /// A set of the flags of the enum `Flag`, whose values are distinct bits of a 32-bit word (a
