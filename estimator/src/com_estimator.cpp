@@ -231,6 +231,7 @@ void ComEstimator::clear() noexcept {
   orientation_unused_ = 0;
   out_ = ComEstimate{};
   last_stamp_ = 0.0;
+  clock_back_.clear();
 }
 
 UpdateStatus ComEstimator::update(double stamp, const HomogeneousTransformation& W_T_M,
@@ -314,9 +315,17 @@ double ComEstimator::advanceTime(const ComInput& in, const Screened& sc,
   // old state is kept and the next valid tick resets), flag a jump
   const double dt = in.stamp - last_stamp_;
   if (!(dt > 0.0)) {
-    st.set(UpdateFlag::kTimestampNotIncreasing);
+    if (clock_back_.observe(in.stamp) < c.max_consecutive_rejections) {
+      st.set(UpdateFlag::kTimestampNotIncreasing);
+      return 0.0;
+    }
+    // the clock went back and stayed there: a new clock, the state re-initialized on it
+    st.set(UpdateFlag::kClockRestarted);
+    clock_back_.clear();
+    if (initialize(in, sc, st)) st.set(UpdateFlag::kReset);
     return 0.0;
   }
+  clock_back_.clear();
   if (dt < c.min_period) {
     st.set(UpdateFlag::kTimestampTooClose);
     return 0.0;

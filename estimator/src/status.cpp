@@ -37,6 +37,7 @@ constexpr FlagName kUpdateFlagNames[] = {
     {static_cast<std::uint32_t>(UpdateFlag::kLeverArmRejected), "lever_arm_rejected"},
     {static_cast<std::uint32_t>(UpdateFlag::kOrientationReset), "orientation_reset"},
     {static_cast<std::uint32_t>(UpdateFlag::kAngularVelocityRejected), "angular_velocity_rejected"},
+    {static_cast<std::uint32_t>(UpdateFlag::kClockRestarted), "clock_restarted"},
 };
 }  // namespace
 

@@ -236,6 +236,41 @@ TEST_F(Standing, LeverArmFarTooLongIsNotUsed) {
   EXPECT_LT(speed(), 1e-3);
 }
 
+// Found by fuzz/com_tick (full mode): a stamp of 7e283 s was accepted (a gap beyond reset_timeout:
+// a reset) and every later true stamp was timestamp_not_increasing, for ever. Now 100
+// (max_consecutive_rejections) increasing stamps behind it restart the clock.
+TEST_F(Standing, StampFarAheadLocksOutOnlyUntilTheClockIsTakenAsRestarted) {
+  ComInput far = standing(7e283);
+  ASSERT_TRUE(step(far).has(UpdateFlag::kReset));
+  int restarted_at = -1;
+  for (int k = 1; k <= 200; ++k) {
+    const UpdateStatus st = step(standing(t()));
+    if (k < 100) {
+      EXPECT_TRUE(st.has(UpdateFlag::kTimestampNotIncreasing)) << k;
+    }
+    if (st.has(UpdateFlag::kClockRestarted)) {
+      restarted_at = k;
+      EXPECT_TRUE(st.has(UpdateFlag::kReset));
+    }
+  }
+  EXPECT_EQ(restarted_at, 100);
+  const double now = t();
+  EXPECT_TRUE(step(standing(now)).clean());
+  EXPECT_DOUBLE_EQ(est.estimate().stamp, now);
+  EXPECT_LT(dcmError(), 1e-3);
+}
+
+// A stamp stall (the same stamp 300 times) or a clock going back and forth is not a new clock.
+TEST_F(Standing, StalledOrJitteringStampsNeverRestartTheClock) {
+  const double last = est.estimate().stamp;
+  for (int k = 0; k < 300; ++k) {
+    const UpdateStatus st = est.update(standing(last - (k % 2) * 1e-3));
+    EXPECT_TRUE(st.has(UpdateFlag::kTimestampNotIncreasing));
+    EXPECT_FALSE(st.has(UpdateFlag::kClockRestarted));
+  }
+  EXPECT_TRUE(step(standing(t())).clean());
+}
+
 // Found by fuzz/com_tick (nonfinite mode): a NaN in the kinematic angular rate (W_v_M's rotational
 // part), which the estimator without an IMU (the commanded robot's) integrates, was replaced by a
 // zero rate with a clean status. Now flagged, and the last good rate is held: a robot turning at
@@ -343,12 +378,12 @@ TEST(ComEstimatorPlausibility, NewSettingsAreValidated) {
 // Every flag bit up to the last one has its own name (the table status.cpp derives them from).
 TEST(ComEstimatorPlausibility, EveryFlagHasADistinctName) {
   std::set<std::string> names;
-  for (int bit = 0; bit <= 28; ++bit) {
+  for (int bit = 0; bit <= 29; ++bit) {
     const char* name = ow::toString(static_cast<UpdateFlag>(1u << bit));
     EXPECT_STRNE(name, "unknown") << bit;
     names.insert(name);
   }
-  EXPECT_EQ(names.size(), 29u);
+  EXPECT_EQ(names.size(), 30u);
 }
 
 // A 0.5 s IMU dropout (every channel NaN) that starts with a push, on the synthetic LIPM, with

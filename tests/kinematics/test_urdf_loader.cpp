@@ -195,6 +195,25 @@ TEST(UrdfLoaderErrors, BadMassValues) {
   EXPECT_NE(msg.find("negative"), std::string::npos) << msg;
 }
 
+// Found by fuzz/urdf_loader (full mode): a link of 1e308 kg with its inertial origin at 1e308 m
+// loaded, and the CoM at q = 0 was Inf. Masses, origins and inertias are now bounded
+// (input_limits.hpp), each refusal naming the element's line.
+TEST(UrdfLoaderErrors, MagnitudesNoRobotHasAreRefused) {
+  auto [msg, line] = loadError(edited("<mass value=\"0.3\"/>", "<mass value=\"1e308\"/>"));
+  EXPECT_NE(msg.find("link 'hand': expected a mass of at most"), std::string::npos) << msg;
+  EXPECT_EQ(line, lineOf(test::kBranchingUrdf, "<link name=\"hand\">"));
+  std::tie(msg, line) =
+      loadError(edited("<origin xyz=\"0.02 0 0\"/>", "<origin xyz=\"1e308 0 0\"/>"));
+  EXPECT_NE(msg.find("link 'hand' <inertial>: expected an origin within"), std::string::npos)
+      << msg;
+  std::tie(msg, line) = loadError(edited("ixx=\"0.001\"", "ixx=\"1e300\""));
+  EXPECT_NE(msg.find("<inertial>: expected an origin within"), std::string::npos) << msg;
+  const std::string far = edited("<origin xyz=\"0 0 -0.3\"/>", "<origin xyz=\"0 0 -3e4\"/>");
+  std::tie(msg, line) = loadError(far);
+  EXPECT_NE(msg.find("<origin xyz>: expected components within"), std::string::npos) << msg;
+  EXPECT_GT(line, 0);
+}
+
 TEST(UrdfLoaderErrors, UnsupportedAndUnknownJointTypes) {
   auto [msg, line] = loadError(edited("type=\"prismatic\"", "type=\"floating\""));
   EXPECT_NE(msg.find("'floating' is not supported"), std::string::npos) << msg;

@@ -219,6 +219,49 @@ TEST(RobotPipeline, TimestampGoingBackIsRejectedAndChangesNothing) {
   EXPECT_EQ(a.pipeline.attitude().baseOrientation(), b.pipeline.attitude().baseOrientation());
 }
 
+// Found by fuzz/robot_tick (full mode): one sample stamped 1e300 s was accepted (finite,
+// increasing) and the fused attitude propagated over 1e300 s was not finite; every later (true)
+// stamp was then behind it and rejected for ever. Now the gap is not propagated over (one
+// nominal period), and after the CoMM's max_consecutive_rejections (100) increasing stamps behind
+// it the clock is taken as restarted: the CoM estimators start again and the pipeline is back on
+// the kinematics.
+TEST(RobotPipeline, StampFarAheadIsNotPropagatedOverAndTheTrueClockComesBack) {
+  Standing b;
+  b.run(200);
+  RobotInput far = b.in;
+  far.stamp = 1e300;
+  const RobotOutput& o = b.pipeline.update(far);
+  EXPECT_TRUE(o.status.has(RobotFlag::kTimestampGap));
+  expectFinite(b.pipeline);
+  int restarted_at = -1;
+  for (int k = 1; k <= 300; ++k) {
+    const RobotOutput& t = b.tick();
+    expectFinite(b.pipeline);
+    if (t.status.has(RobotFlag::kClockRestarted)) restarted_at = k;
+    if (k < 100) {
+      EXPECT_TRUE(t.real_status.has(UpdateFlag::kTimestampNotIncreasing)) << k;
+    }
+  }
+  EXPECT_EQ(restarted_at, 100);
+  const RobotOutput& last = b.pipeline.output();
+  EXPECT_TRUE(last.status.accepted());
+  EXPECT_TRUE(last.real_status.accepted());
+  EXPECT_LT((last.real->pose.head<3>() - last.W_T_M.topRightCorner<3, 1>()).norm(), 1e-3);
+  EXPECT_LT((last.W_T_M.topRightCorner<3, 1>() - standingCom()).norm(), 1e-3);
+}
+
+// A stalled clock (the same stamp 300 times) is never taken for a restarted one.
+TEST(RobotPipeline, StalledClockIsRejectedWithoutARestart) {
+  Standing b;
+  b.run(100);
+  for (int k = 0; k < 300; ++k) {
+    const RobotOutput& o = b.pipeline.update(b.in);
+    EXPECT_TRUE(o.status.has(RobotFlag::kTimestampRejected));
+    EXPECT_FALSE(o.status.has(RobotFlag::kClockRestarted));
+  }
+  EXPECT_TRUE(b.tick().status.accepted());
+}
+
 /// Lifts the right foot for 300 ticks, swinging it 0.2 rad forward at the hip and 0.1 rad at the
 /// knee (the left foot carries the robot), then lands it there; `glitch` adds a knee encoder
 /// glitch of that size from 3 ticks before the landing to 5 after. Returns the tick the foot was
@@ -314,7 +357,7 @@ TEST(RobotPipelineModel, BadDescriptionOrSettingIsNamed) {
 
 TEST(RobotStatusNames, EveryFlagHasAName) {
   char buf[512];
-  for (std::uint32_t bit = 1; bit <= static_cast<std::uint32_t>(RobotFlag::kFeetPlaced);
+  for (std::uint32_t bit = 1; bit <= static_cast<std::uint32_t>(RobotFlag::kClockRestarted);
        bit <<= 1) {
     EXPECT_STRNE(toString(static_cast<RobotFlag>(bit)), "unknown") << bit;
   }

@@ -199,6 +199,34 @@ void readParentJoint(const kin_detail::XmlJoint& xml_joint, const urdf::Joint& u
   }
 }
 
+/// Throws ModelLoadError unless `link`'s values are where a robot's can be (input_limits.hpp): a
+/// mass of 1e308 at 1e308 m made the CoM Inf.
+void checkMagnitudes(const Link& link, int link_line, int joint_line,
+                     const std::string& source_name) {
+  const auto within = [](const auto& v, double limit) {
+    return v.allFinite() && v.cwiseAbs().maxCoeff() <= limit;
+  };
+  const std::string where = "link '" + link.name + "'";
+  if (!(link.mass <= kMaxLinkMass)) {
+    throw ModelLoadError(source_name, link_line,
+                         where + ": expected a mass of at most " + std::to_string(kMaxLinkMass) +
+                             " kg, got " + std::to_string(link.mass));
+  }
+  if (!within(link.L_p_C, kMaxModelLength) ||
+      !within(link.L_I_C, kMaxLinkMass * kMaxModelLength * kMaxModelLength)) {
+    throw ModelLoadError(source_name, link_line,
+                         where + " <inertial>: expected an origin within " +
+                             std::to_string(kMaxModelLength) +
+                             " m and a finite inertia of at most mass limit × length limit²");
+  }
+  if (!within(link.P_p_J, kMaxModelLength)) {
+    throw ModelLoadError(source_name, joint_line,
+                         "joint '" + link.joint_name +
+                             "' <origin xyz>: expected components within " +
+                             std::to_string(kMaxModelLength) + " m");
+  }
+}
+
 /// The links in the tree's depth-first order (parents first), each with its inertial and the
 /// joint from its parent.
 void addLinks(const kin_detail::XmlTree& tree, const urdf::ModelInterface& urdf_model,
@@ -211,11 +239,13 @@ void addLinks(const kin_detail::XmlTree& tree, const urdf::ModelInterface& urdf_
     link.name = tree.links[k].name;
     new_index[k] = static_cast<int>(model.links.size());
     readInertial(urdf_model.getLink(link.name), link);
-    if (const int pj = tree.parent_joint[k]; pj >= 0) {
+    const int pj = tree.parent_joint[k];
+    if (pj >= 0) {
       const kin_detail::XmlJoint& xml_joint = tree.joints[pj];
       link.parent = new_index[xml_index.at(xml_joint.parent)];  // parents come first
       readParentJoint(xml_joint, *urdf_model.getJoint(xml_joint.name), source_name, model, link);
     }
+    checkMagnitudes(link, tree.links[k].line, pj >= 0 ? tree.joints[pj].line : 0, source_name);
     model.links.push_back(std::move(link));
   }
 }

@@ -22,6 +22,8 @@ constexpr FlagName kRobotFlagNames[] = {
     {static_cast<std::uint32_t>(RobotFlag::kFootReanchored), "foot_reanchored"},
     {static_cast<std::uint32_t>(RobotFlag::kFootLevelled), "foot_levelled"},
     {static_cast<std::uint32_t>(RobotFlag::kFeetPlaced), "feet_placed"},
+    {static_cast<std::uint32_t>(RobotFlag::kTimestampGap), "timestamp_gap"},
+    {static_cast<std::uint32_t>(RobotFlag::kClockRestarted), "clock_restarted"},
 };
 
 std::string invalid(const std::string& what) {
@@ -208,16 +210,36 @@ const RobotOutput& RobotPipeline::update(const RobotInput& in) noexcept {
 }
 
 bool RobotPipeline::acceptStamp(double stamp) noexcept {
-  if (!std::isfinite(stamp) || (started_ && !(stamp > out_.stamp))) {
+  // the CoMM's rules: not finite, not after the last (until the clock is taken as restarted),
+  // closer than min_period: rejected, the tick ends here
+  const ComEstimatorConfig& c = model_->config().comm.estimator;
+  const double gap = stamp - out_.stamp;
+  const bool behind = started_ && !(gap > 0.0);
+  const bool restarted =
+      behind && std::isfinite(stamp) && clock_back_.observe(stamp) >= c.max_consecutive_rejections;
+  UpdateStatus rejected;
+  if (!std::isfinite(stamp)) {
+    rejected.set(UpdateFlag::kTimestampInvalid);
+  } else if (behind && !restarted) {
+    rejected.set(UpdateFlag::kTimestampNotIncreasing);
+  } else if (started_ && !behind && gap < c.min_period) {
+    rejected.set(UpdateFlag::kTimestampTooClose);
+  }
+  if (rejected.bits() != 0) {
     out_.status.set(RobotFlag::kTimestampRejected);
-    const UpdateFlag f =
-        std::isfinite(stamp) ? UpdateFlag::kTimestampNotIncreasing : UpdateFlag::kTimestampInvalid;
-    out_.real_status = UpdateStatus{};
-    out_.real_status.set(f);
-    out_.commanded_status = out_.real_status;
+    out_.real_status = out_.commanded_status = rejected;
     return false;
   }
-  dt_ = started_ ? stamp - out_.stamp : model_->config().comm.estimator.nominal_period;
+  clock_back_.clear();
+  // a new clock: the CoM estimators start again on it; the attitude and the odometry are not
+  // propagated over a restart or a gap beyond reset_timeout (one nominal period instead)
+  if (restarted) {
+    comm_.clear();
+    out_.status.set(RobotFlag::kClockRestarted);
+  }
+  if (started_ && !restarted && gap > c.reset_timeout) out_.status.set(RobotFlag::kTimestampGap);
+  const bool propagate = started_ && !restarted && gap <= c.reset_timeout;
+  dt_ = propagate ? gap : c.nominal_period;
   return true;
 }
 

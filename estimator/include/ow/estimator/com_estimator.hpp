@@ -96,6 +96,24 @@ inline bool insideFullScale(const Eigen::Vector3d& v, double full_scale) noexcep
   return v.allFinite() && v.cwiseAbs().maxCoeff() < full_scale;
 }
 
+/// The stamps behind the last accepted one, counted while they increase among themselves: a
+/// clock that went back (restarted, or one wrong stamp far ahead accepted before) and stays back.
+/// A stall (equal stamps) or a jitter starts the count again.
+class ClockBackRun {
+ public:
+  /// counts `stamp`, which is not after the last accepted one; returns the run's length
+  int observe(double stamp) noexcept {
+    count_ = count_ > 0 && stamp > last_ ? count_ + 1 : 1;
+    last_ = stamp;
+    return count_;
+  }
+  void clear() noexcept { count_ = 0; }
+
+ private:
+  int count_ = 0;
+  double last_ = 0.0;
+};
+
 /// The CoM estimator of one robot (real or commanded). Construct from a model, then call
 /// update() once per control tick. update() is noexcept, allocates nothing and runs in bounded
 /// time (no loops that depend on the data).
@@ -194,6 +212,8 @@ class ComEstimator {
   ComEstimate out_;
   bool initialized_ = false;
   double last_stamp_ = 0.0;
+  ClockBackRun
+      clock_back_;  // stamps behind last_stamp_: after max_consecutive_rejections, a new clock
   int rejections_ = 0;
   int velocity_rejections_ = 0;   // consecutive ticks with the kinematic velocity rejected
   int orientation_unused_ = 0;    // consecutive ticks with the restart measurement gated

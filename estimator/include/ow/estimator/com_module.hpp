@@ -42,6 +42,12 @@ class ComModule {
   /// One tick with full inputs (lever arm, kinematic covariance) for each robot.
   ComModuleOutput update(const ComInput& real, const ComInput& commanded) noexcept;
 
+  /// Forgets both estimators' state; the next valid tick re-initializes them.
+  void clear() noexcept {
+    real_.clear();
+    commanded_.clear();
+  }
+
   const ComEstimator& real() const noexcept { return real_; }
   const ComEstimator& commanded() const noexcept { return commanded_; }
 

@@ -20,6 +20,10 @@ inline constexpr std::uintmax_t kMaxRobotFileBytes = std::uintmax_t{16} << 20;
 inline constexpr int kMaxXmlDepth = 256;
 /// most links of a URDF (bodies of an MJCF in `owcomm inspect`); a humanoid has 30 to 60
 inline constexpr int kMaxLinks = 10000;
+/// heaviest link of a URDF (kg) and farthest origin (inertial or joint, m, per component): far
+/// beyond any robot's, so that sums of mass × position over kMaxLinks links stay finite
+inline constexpr double kMaxLinkMass = 1e6;
+inline constexpr double kMaxModelLength = 1e3;
 
 /// An input file refused before it was parsed: not a regular file, empty, larger than its limit,
 /// or nested deeper than kMaxXmlDepth. what() is "FILE: reason" or "FILE:LINE: reason".

@@ -39,6 +39,8 @@ enum class UpdateFlag : std::uint32_t {
   kOrientationReset = 1u << 27,      ///< orientation gated too long: restarted from a measurement
   kAngularVelocityRejected = 1u << 28,  ///< kinematic angular rate NaN/Inf or beyond the gyro's
                                         ///< full scale: the last good rate used where it is read
+  kClockRestarted = 1u << 29,  ///< max_consecutive_rejections increasing stamps behind the last
+                               ///< accepted one: the clock taken as restarted, state re-initialized
 };
 
 /// A set of the flags of the enum `Flag`, whose values are distinct bits of a 32-bit word (a

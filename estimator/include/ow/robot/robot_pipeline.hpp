@@ -142,6 +142,9 @@ enum class RobotFlag : std::uint32_t {
   kFootReanchored = 1u << 10,      ///< a foot that landed again was re-anchored
   kFootLevelled = 1u << 11,        ///< a re-anchored foot lying flat again was levelled
   kFeetPlaced = 1u << 12,          ///< first tick without setFootPoses(): feet put on the floor
+  kTimestampGap = 1u << 13,        ///< gap beyond the CoMM's reset_timeout: not propagated over it
+  kClockRestarted = 1u << 14,  ///< the CoMM's max_consecutive_rejections increasing stamps behind
+                               ///< the last accepted one: a new clock, the CoM estimators restarted
 };
 
 /// Set of RobotFlag returned by RobotPipeline::update().
@@ -296,11 +299,12 @@ class RobotPipeline {
   std::array<double, 2> weight_{1.0, 1.0};
   std::array<double, 2> odometry_weight_{1.0, 1.0};
   std::array<FootPivot, 2> pivots_{};
-  double dt_ = 0.0;                                     // this tick's period (s)
-  bool started_ = false;                                // a tick was accepted
-  bool feet_given_ = false;                             // setFootPoses() was called
-  bool joints_ok_ = false;                              // this tick's measured angles are finite
-  bool last_odometry_ok_ = false;                       // the last real odometry pass was finite
+  double dt_ = 0.0;                // this tick's period (s)
+  ClockBackRun clock_back_;        // stamps behind the last accepted one (the CoMM's rule)
+  bool started_ = false;           // a tick was accepted
+  bool feet_given_ = false;        // setFootPoses() was called
+  bool joints_ok_ = false;         // this tick's measured angles are finite
+  bool last_odometry_ok_ = false;  // the last real odometry pass was finite
   std::array<double, 2> last_weight_{1.0, 1.0};         // stance weights of the last tick
   std::array<bool, 2> level_pending_{false, false};     // landed, not yet flat (kFused)
   std::array<bool, 2> reanchor_pending_{false, false};  // landed on suspect kinematics (kFused)
