@@ -15,7 +15,11 @@ add_library(ow::estimator ALIAS owcomm_estimator)
 target_include_directories(owcomm_estimator PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(owcomm_estimator PUBLIC Eigen3::Eigen PRIVATE ow::warnings)
+# utf8cpp (header-only, input_limits.cpp): a build-time dependency only, not exported
+find_package(utf8cpp REQUIRED)
+target_link_libraries(owcomm_estimator
+  PUBLIC Eigen3::Eigen
+  PRIVATE $<BUILD_INTERFACE:utf8cpp> ow::warnings)
 target_compile_features(owcomm_estimator PUBLIC cxx_std_20)
 set_target_properties(owcomm_estimator PROPERTIES EXPORT_NAME estimator POSITION_INDEPENDENT_CODE ON)
 

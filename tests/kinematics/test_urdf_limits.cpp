@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -142,6 +143,34 @@ TEST(UrdfLimits, NestingScanSkipsCommentsCdataDeclarationsAndQuotedBrackets) {
   EXPECT_EQ(o.root_line, 4);
   EXPECT_EQ(o.depth, 3);  // robot > link > x
   EXPECT_THROW(scanXmlNesting(xml, "scan.xml", 2), InputFileError);
+}
+
+// Found by fuzz/urdf_loader (full mode): a URDF ending in an entity followed by 0xFF bytes made
+// TinyXML 2.6 (urdfdom's parser) read past the end of its buffer (AddressSanitizer:
+// heap-buffer-overflow in TiXmlBase::GetEntity). The text is now checked to be UTF-8 first.
+TEST(UrdfLimits, TextThatIsNotUtf8IsRefusedWithLineAndColumnBeforeTinyXmlSeesIt) {
+  std::string xml = chain(2);
+  const std::size_t at = xml.find("<link name=\"l1\"");
+  xml.insert(at, "&\xff\xff\xff");
+  const int line = 1 + static_cast<int>(std::count(xml.begin(), xml.begin() + at, '\n'));
+  const int column = static_cast<int>(at - xml.rfind('\n', at));
+  try {
+    loadUrdfString(xml, "latin.urdf");
+    ADD_FAILURE() << "loaded";
+  } catch (const ModelLoadError& e) {
+    EXPECT_EQ(e.line(), line);
+    EXPECT_NE(std::string(e.what()).find("byte 0xFF at column " + std::to_string(column + 1) +
+                                         " is not valid UTF-8"),
+              std::string::npos)
+        << e.what();
+  }
+  // a NUL byte, and valid multi-byte text (a comment in Japanese, an accented name) loads
+  std::string nul = chain(2);
+  nul.insert(nul.find("<link"), std::string(1, '\0'));
+  EXPECT_THROW(loadUrdfString(nul, "nul.urdf"), ModelLoadError);
+  std::string utf8 = chain(2);
+  utf8.insert(utf8.find("<link"), "<!-- \u811a \u00e9 -->");
+  EXPECT_NO_THROW(loadUrdfString(utf8, "utf8.urdf"));
 }
 
 TEST(UrdfLimits, ImpossibleInertiaAndInvertedLimitsAreWarnedAboutByName) {

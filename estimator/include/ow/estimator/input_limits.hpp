@@ -64,10 +64,16 @@ struct XmlOutline {
   int depth = 0;
 };
 
+/// Throws InputFileError "FILE:LINE: byte 0xFF at column C is not UTF-8 …" unless `text` is valid
+/// UTF-8 without NUL bytes (XML without an encoding declaration must be UTF-8; TinyXML 2.6, which
+/// urdfdom uses, reads past the end of a buffer that ends in a truncated sequence).
+void checkUtf8Text(std::string_view text, const std::string& file);
+
 /// Scans `xml` once, without recursion or allocation per element, for the nesting of its
 /// elements (comments, CDATA, processing instructions, declarations and quoted attribute values
-/// are skipped; a malformed text is left to the parser to report). Throws InputFileError
-/// "FILE:LINE: <tag>: elements nested deeper than max_depth …" at the first element too deep.
+/// are skipped; a malformed text is left to the parser to report), after checkUtf8Text(). Throws
+/// InputFileError "FILE:LINE: <tag>: elements nested deeper than max_depth …" at the first
+/// element too deep.
 XmlOutline scanXmlNesting(std::string_view xml, const std::string& file,
                           int max_depth = kMaxXmlDepth);
 
