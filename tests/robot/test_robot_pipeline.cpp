@@ -250,6 +250,25 @@ TEST(RobotPipeline, StampFarAheadIsNotPropagatedOverAndTheTrueClockComesBack) {
   EXPECT_LT((last.W_T_M.topRightCorner<3, 1>() - standingCom()).norm(), 1e-3);
 }
 
+// Found by fuzz/robot_tick (full mode): a first sample whose joints are NaN returned before the
+// CoM estimators ran, with null estimate pointers (a caller reading *out.real crashed) and
+// clean CoMM statuses. The estimates exist from construction, flagged not_initialized.
+TEST(RobotPipeline, FirstSampleWithoutJointsHasEstimatesFlaggedNotInitialized) {
+  Standing b;
+  ASSERT_NE(b.pipeline.output().real, nullptr);
+  b.in.q[1] = nan("");
+  const RobotOutput& o = b.tick();
+  EXPECT_TRUE(o.status.has(RobotFlag::kJointPositionRejected));
+  ASSERT_NE(o.real, nullptr);
+  ASSERT_NE(o.commanded, nullptr);
+  EXPECT_TRUE(o.real_status.has(UpdateFlag::kNotInitialized));
+  EXPECT_TRUE(o.commanded_status.has(UpdateFlag::kNotInitialized));
+  b.in.q[1] = 0.0;
+  b.run(100);
+  EXPECT_TRUE(b.pipeline.output().real_status.clean());
+  EXPECT_LT((b.pipeline.output().real->pose.head<3>() - standingCom()).norm(), 1e-3);
+}
+
 // A stalled clock (the same stamp 300 times) is never taken for a restarted one.
 TEST(RobotPipeline, StalledClockIsRejectedWithoutARestart) {
   Standing b;

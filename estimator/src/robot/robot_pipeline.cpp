@@ -171,7 +171,13 @@ RobotPipeline::RobotPipeline(const RobotPipelineModel& model)
       real_(model.robot(), model.jointNames(), odometryConfig(model, true)),
       commanded_(model.robot(), model.jointNames(), odometryConfig(model, false)),
       attitude_(model.attitudeConfig(), model.B_R_I()),
-      comm_(model.config().comm) {}
+      comm_(model.config().comm) {
+  // the estimates exist (not initialized) before the first tick: a caller may read them at once
+  out_.real = &comm_.real().estimate();
+  out_.commanded = &comm_.commanded().estimate();
+  out_.real_status.set(UpdateFlag::kNotInitialized);
+  out_.commanded_status = out_.real_status;
+}
 
 void RobotPipeline::setFootPoses(const Eigen::Vector3d& W_p_left, const Eigen::Matrix3d& W_R_left,
                                  const Eigen::Vector3d& W_p_right,

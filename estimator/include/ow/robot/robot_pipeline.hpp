@@ -201,7 +201,8 @@ struct RobotOutput {
   CartesianVelocity W_v_Mc = CartesianVelocity::Zero();
   /// the CoMM outputs for the real and the commanded robot, and their statuses; the estimates
   /// live in the pipeline's CoMM (no copy per tick): valid while the pipeline lives, so a copy of
-  /// this output that outlives it must copy *real / *commanded too
+  /// this output that outlives it must copy *real / *commanded too. Never null: before the
+  /// estimators start (statuses not_initialized) they hold default values
   const ComEstimate* real = nullptr;
   const ComEstimate* commanded = nullptr;
   UpdateStatus real_status;
