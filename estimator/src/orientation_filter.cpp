@@ -138,24 +138,34 @@ void OrientationFilter::trackRun(const Eigen::Quaterniond* q, const Eigen::Vecto
   run_.last = *q;
 }
 
-bool OrientationFilter::restart(double sigma_theta) noexcept {
-  if (run_.count == 0) return false;
+bool OrientationFilter::driftRate(Eigen::Vector3d& slope, double& variance) const noexcept {
+  if (run_.count < 3) return false;
   const double sigma = restart_source_ == OrientationSource::kImu
                            ? noise_.imu_orientation_stddev
                            : noise_.kinematic_orientation_stddev;
-  double bias_var = kf_.covariance()(1, 1);
-  // the drift rate: the residuals' least-squares slope and its variance σ² n / (n Σt² − (Σt)²)
+  // the residuals' least-squares slope and its variance σ² n / (n Σt² − (Σt)²)
   const double n = run_.count;
   const double den = n * run_.sum_tt - run_.sum_t * run_.sum_t;
+  if (!(den > 0.0)) return false;
+  const Eigen::Vector3d s = (n * run_.sum_tz - run_.sum_t * run_.sum_z) / den;
+  const double var = sigma * sigma * n / den;
+  if (!(s.squaredNorm() > 9.0 * 3.0 * var)) return false;
+  slope = s;
+  variance = var;
+  return true;
+}
+
+bool OrientationFilter::restart(double sigma_theta) noexcept {
+  if (run_.count == 0) return false;
+  double bias_var = kf_.covariance()(1, 1);
+  Eigen::Vector3d slope;
+  double slope_var = 0.0;
+  const bool drifting = driftRate(slope, slope_var);
   q_ = run_.last.normalized();
   bias_ = run_.bias_at_start;
-  if (run_.count >= 3 && den > 0.0) {
-    const Eigen::Vector3d slope = (n * run_.sum_tz - run_.sum_t * run_.sum_z) / den;
-    const double slope_var = sigma * sigma * n / den;
-    if (slope.squaredNorm() > 9.0 * 3.0 * slope_var) {
-      bias_ -= q_.conjugate() * slope;  // dz/dt = −W_R_I Δb
-      bias_var = std::max(bias_var, slope_var);
-    }
+  if (drifting) {
+    bias_ -= q_.conjugate() * slope;  // dz/dt = −W_R_I Δb
+    bias_var = std::max(bias_var, slope_var);
   }
   Kf::StateMatrix P;
   P << sigma_theta * sigma_theta, 0.0, 0.0, bias_var;

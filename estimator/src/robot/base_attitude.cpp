@@ -9,9 +9,8 @@ namespace ow {
 
 BaseAttitudeFilter::BaseAttitudeFilter(const BaseAttitudeConfig& config,
                                        const Eigen::Matrix3d& B_R_I) noexcept
-    : config_(config), B_R_I_(B_R_I) {
-  filter_.configure(orientationNoiseOf(config), chiSquaredQuantile(config.gate_probability, 3),
-                    OrientationSource::kKinematic);
+    : config_(config), B_R_I_(B_R_I), gate3_(chiSquaredQuantile(config.gate_probability, 3)) {
+  filter_.configure(orientationNoiseOf(config), gate3_, OrientationSource::kKinematic);
 }
 
 void BaseAttitudeFilter::reset(const Eigen::Matrix3d& W_R_B) noexcept {
@@ -19,6 +18,7 @@ void BaseAttitudeFilter::reset(const Eigen::Matrix3d& W_R_B) noexcept {
                 config_.kinematic_orientation_stddev);
   initialized_ = true;
   kinematic_rejections_ = 0;
+  drift_reference_ = false;
 }
 
 void BaseAttitudeFilter::predict(const Eigen::Vector3d& I_omega, double dt) noexcept {
@@ -39,22 +39,57 @@ OrientationCorrection BaseAttitudeFilter::correct(const Eigen::Quaterniond* imu_
   // a rejected foot counts against the filter only while the IMU attitude sides with the foot
   // (two sources against one) and the filter is beyond the IMU's own standard deviation from
   // it. A foot whose anchor is off (landed on its toe, crept) is the foot's fault, and the gate
-  // is right to keep rejecting it: the IMU then agrees with the filter
-  bool outvoted = false;
-  if (kin != nullptr && !used.kinematic_used && imu_W_q_I != nullptr) {
-    const double filter_to_imu = before.angularDistance(*imu_W_q_I);
-    outvoted = filter_to_imu > config_.imu_orientation_stddev &&
-               q_kin.angularDistance(*imu_W_q_I) < filter_to_imu;
+  // is right to keep rejecting it: the IMU then agrees with the filter. A tick without both is
+  // no vote: the count stays (a flat foot that flickered to its edge for one tick had restarted
+  // the count, and a 1 rad/s bias step went 0.8 s unanswered, fault_gyro_bias_step_large)
+  if (kin != nullptr && imu_W_q_I != nullptr) {
+    bool outvoted = false;
+    if (!used.kinematic_used) {
+      const double filter_to_imu = before.angularDistance(*imu_W_q_I);
+      outvoted = filter_to_imu > config_.imu_orientation_stddev &&
+                 q_kin.angularDistance(*imu_W_q_I) < filter_to_imu;
+    }
+    kinematic_rejections_ = outvoted ? kinematic_rejections_ + 1 : 0;
   }
-  if (!outvoted) {
-    kinematic_rejections_ = 0;
-  } else if (++kinematic_rejections_ >= config_.max_kinematic_rejections) {
+  const bool drifting = driftConfirmed(before, imu_W_q_I, kin);
+  if (kinematic_rejections_ >= config_.max_kinematic_rejections || drifting) {
     // from the foot, the gyro bias corrected by the drift its rejected orientations showed
     filter_.restart(config_.kinematic_orientation_stddev);
     kinematic_rejections_ = 0;
+    drift_reference_ = false;
     ++restarts_;
   }
   return used;
+}
+
+bool BaseAttitudeFilter::driftConfirmed(const Eigen::Quaterniond& before,
+                                        const Eigen::Quaterniond* imu_W_q_I,
+                                        const Eigen::Quaterniond* kinematic_W_q_I) noexcept {
+  const OrientationFilter::GatedRun& run = filter_.gatedRun();
+  if (run.count == 0) drift_reference_ = false;
+  if (run.count == 0 || kinematic_W_q_I == nullptr || imu_W_q_I == nullptr) return false;
+  // both residuals against the orientation they were gated on
+  const Eigen::Vector3d z_kin = rotationVector(*kinematic_W_q_I * before.conjugate());
+  const Eigen::Vector3d z_imu = rotationVector(*imu_W_q_I * before.conjugate());
+  if (!drift_reference_) {
+    z_kin_ref_ = z_kin;
+    z_imu_ref_ = z_imu;
+    drift_reference_ = true;
+    return false;
+  }
+  if (run.count < config_.drift_min_rejections) return false;
+  // the foot's residuals drift at a significant rate and have moved beyond the gate's radius
+  // since the run began (a robot rocking on its soles showed a 5σ rate of 7 mrad/s over 0.4 s
+  // of sparse flat ticks that had moved 3 mrad, an LSB or two: balancer_raw_dcm), and the IMU's
+  // moved as the foot's did
+  Eigen::Vector3d slope;
+  double slope_variance = 0.0;
+  if (!filter_.driftRate(slope, slope_variance)) return false;
+  const Eigen::Vector3d moved_kin = z_kin - z_kin_ref_;
+  const Eigen::Vector3d moved_imu = z_imu - z_imu_ref_;
+  const double gate_radius = std::sqrt(gate3_) * config_.kinematic_orientation_stddev;
+  if (!(moved_kin.norm() > gate_radius)) return false;
+  return (moved_imu - moved_kin).norm() < 0.5 * moved_kin.norm();
 }
 
 Eigen::Matrix3d BaseAttitudeFilter::baseOrientation() const noexcept {

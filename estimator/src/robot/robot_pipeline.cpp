@@ -77,6 +77,7 @@ std::string checkConfig(const RobotPipelineConfig& c) {
     return "attitude.gate_probability: expected a number in (0, 1)";
   }
   if (a.max_kinematic_rejections < 1) return "attitude.max_kinematic_rejections: expected >= 1";
+  if (a.drift_min_rejections < 3) return "attitude.drift_min_rejections: expected >= 3";
   if (!(c.joint_angle_variance >= 0.0) || !(c.joint_velocity_variance >= 0.0) ||
       !std::isfinite(c.joint_angle_variance + c.joint_velocity_variance)) {
     return "joint_angle_variance, joint_velocity_variance: expected finite numbers >= 0";

@@ -91,6 +91,12 @@ class OrientationFilter {
   /// the restart source's current run of gated measurements (count 0: its last one was used)
   const GatedRun& gatedRun() const noexcept { return run_; }
 
+  /// The current gated run's drift rate (dz/dt, rad/s, W: the least-squares slope of its
+  /// residuals) into `slope` and its per-axis variance into `variance`; true if the rate is
+  /// significant (beyond three of its standard deviations, at least three measurements), false
+  /// (outputs untouched) otherwise.
+  bool driftRate(Eigen::Vector3d& slope, double& variance) const noexcept;
+
   /// Restarts from the restart source's last gated measurement, with per-axis orientation
   /// standard deviation sigma_theta: the gyro bias goes back to its value before the run (other
   /// measurements may have pulled it meanwhile), corrected by the run's drift rate where that

@@ -43,6 +43,15 @@ struct BaseAttitudeConfig {
   /// offset). Without the IMU's vote a foot anchored wrongly (landed on its toe) would restart it
   /// wrongly
   int max_kinematic_rejections = 100;
+  /// the restart also comes after this many gated flat-foot orientations (not necessarily in a
+  /// row) once they drift away from the filter at a significant least-squares rate and the IMU
+  /// attitude has moved away from the filter by the same rotation since the run began (within
+  /// half of it): a gyro bias step, which both sources see as the same ramp, while a foot anchored
+  /// wrongly is a constant offset the IMU does not share. The vote above waits for the filter to
+  /// be imu_orientation_stddev off: 50 ms at a 1 rad/s bias step, then 100 ticks more, 0.15 rad
+  /// in all (fault_gyro_bias_step_large). 20 ticks give the rate to σ_kin √(12/20³)/Δt ≈ 4 % of a
+  /// 1 rad/s step with the default σ_kin and a 1 kHz tick; not tuned on a scenario
+  int drift_min_rejections = 20;
 };
 
 /// Gyro-propagated base attitude corrected by a flat stance foot and the IMU attitude. Works on
@@ -61,7 +70,9 @@ class BaseAttitudeFilter {
 
   /// Corrects with the IMU attitude W_q_I (null: none this tick) and the stance foot's kinematic
   /// base orientation W_R_B (null: no foot flat). Returns what was used; restarts from W_R_B
-  /// after max_kinematic_rejections gated ones in a row that the IMU attitude sided with.
+  /// after max_kinematic_rejections gated ones in a row that the IMU attitude sided with (a tick
+  /// without a flat foot or without the IMU attitude is no vote and breaks no row), or once the
+  /// gated ones drift as the IMU attitude does (drift_min_rejections).
   OrientationCorrection correct(const Eigen::Quaterniond* imu_W_q_I,
                                 const Eigen::Matrix3d* kinematic_W_R_B) noexcept;
 
@@ -78,11 +89,20 @@ class BaseAttitudeFilter {
  private:
   BaseAttitudeConfig config_;
   Eigen::Matrix3d B_R_I_;
+  double gate3_;  ///< χ² threshold of a 3-D orientation residual at gate_probability
   OrientationFilter filter_;
   Eigen::Vector3d last_gyro_ = Eigen::Vector3d::Zero();
   bool initialized_ = false;
+  /// whether the IMU attitude drifts from the filter as the gated foot does (see correct())
+  bool driftConfirmed(const Eigen::Quaterniond& before, const Eigen::Quaterniond* imu_W_q_I,
+                      const Eigen::Quaterniond* kinematic_W_q_I) noexcept;
+
   int kinematic_rejections_ = 0;
   int restarts_ = 0;
+  /// the foot's and the IMU's residuals (rotation vectors, W) at the gated run's first tick with
+  /// both; valid while drift_reference_
+  Eigen::Vector3d z_kin_ref_ = Eigen::Vector3d::Zero(), z_imu_ref_ = Eigen::Vector3d::Zero();
+  bool drift_reference_ = false;
 };
 
 }  // namespace ow
