@@ -508,7 +508,7 @@ Eigen::Vector3d ComEstimator::propagateOrientation(const ComInput& in, const Scr
     gyro = orientation_.orientation().conjugate() * W_w + orientation_.gyroBias();
   }
   if (c.use_imu ? sc.gyro_ok : sc.angular_rate_ok) last_gyro_ = gyro;
-  orientation_.predict(gyro, dt);
+  orientation_.predict(gyro, dt, dt > c.max_period ? kGapRateStddev : 0.0);
   const Eigen::Quaterniond predicted = orientation_.orientation();
   const int gated_before = orientation_.gatedRun().count;
   const OrientationCorrection oc =

@@ -39,7 +39,8 @@ void OrientationFilter::reset(const Eigen::Quaterniond& W_q_I, double sigma_thet
   run_ = GatedRun{};
 }
 
-void OrientationFilter::predict(const Eigen::Vector3d& I_omega_measured, double dt) noexcept {
+void OrientationFilter::predict(const Eigen::Vector3d& I_omega_measured, double dt,
+                                double held_rate_stddev) noexcept {
   // nominal state: W_R_I ← W_R_I exp((ω_m − b) dt)
   q_ = q_ * quaternionFromRotationVector((I_omega_measured - bias_) * dt);
   q_.normalize();
@@ -49,7 +50,9 @@ void OrientationFilter::predict(const Eigen::Vector3d& I_omega_measured, double 
   Kf::StateMatrix F;
   F << 1.0, -dt, 0.0, 1.0;
   Kf::StateMatrix Q;
-  Q << qg * dt + qb * dt * dt * dt * (1.0 / 3.0), -qb * dt * dt / 2.0, -qb * dt * dt / 2.0, qb * dt;
+  const double held = held_rate_stddev * dt;
+  Q << qg * dt + qb * dt * dt * dt * (1.0 / 3.0) + held * held, -qb * dt * dt / 2.0,
+      -qb * dt * dt / 2.0, qb * dt;
   kf_.predict(F, Kf::InputMatrix::Zero(), Kf::Input::Zero(), Q);
   if (run_.count > 0) run_.t += dt;
 }

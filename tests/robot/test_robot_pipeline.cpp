@@ -269,6 +269,24 @@ TEST(RobotPipeline, FirstSampleWithoutJointsHasEstimatesFlaggedNotInitialized) {
   EXPECT_LT((b.pipeline.output().real->pose.head<3>() - standingCom()).norm(), 1e-3);
 }
 
+// fault_stamp_jump (seed 5): the clock jumped 50 ms ahead while the robot stood, and the fused
+// attitude integrated one gyro sample (here 0.18 rad/s) over the 51 ms with that sample's own
+// noise: 9 mrad off with 0.1 mrad of standard deviation, the flat foot gated for good. Over a
+// gap the rate between is unknown (kGapRateStddev): the foot pulls the attitude back.
+TEST(RobotPipeline, ClockJumpDoesNotLockTheFusedAttitudeOut) {
+  Standing b;
+  b.run(300);
+  b.ticks += 50;  // the next stamp 51 ms after the last
+  b.in.imu.angular_velocity = Eigen::Vector3d(0.0, 0.18, 0.0);
+  b.tick();
+  b.in.imu.angular_velocity.setZero();
+  b.run(200);
+  // without the gap's rate uncertainty: 9.2 mrad off after 0.2 s, every foot measurement gated
+  const double after = Eigen::AngleAxisd(b.pipeline.attitude().baseOrientation()).angle();
+  EXPECT_LT(after, 1e-3) << "still " << after << " rad off after 0.2 s";
+  EXPECT_FALSE(b.pipeline.output().status.has(RobotFlag::kAttitudeRestarted));
+}
+
 // A stalled clock (the same stamp 300 times) is never taken for a restarted one.
 TEST(RobotPipeline, StalledClockIsRejectedWithoutARestart) {
   Standing b;

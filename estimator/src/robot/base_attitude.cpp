@@ -21,9 +21,10 @@ void BaseAttitudeFilter::reset(const Eigen::Matrix3d& W_R_B) noexcept {
   drift_reference_ = false;
 }
 
-void BaseAttitudeFilter::predict(const Eigen::Vector3d& I_omega, double dt) noexcept {
+void BaseAttitudeFilter::predict(const Eigen::Vector3d& I_omega, double dt,
+                                 double held_rate_stddev) noexcept {
   if (I_omega.allFinite()) last_gyro_ = I_omega;
-  filter_.predict(last_gyro_, dt);
+  filter_.predict(last_gyro_, dt, held_rate_stddev);
 }
 
 OrientationCorrection BaseAttitudeFilter::correct(const Eigen::Quaterniond* imu_W_q_I,

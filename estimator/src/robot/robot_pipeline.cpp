@@ -388,7 +388,9 @@ void RobotPipeline::propagateAttitude(const RobotInput& in, const ImuChannels& i
       imu.gyro ? in.imu.angular_velocity
                : Eigen::Vector3d(model_->I_R_B() * real_.output().B_omega_B_stance +
                                  attitude_.gyroBias());
-  attitude_.predict(I_omega, dt_);
+  // a gap beyond max_period (a late sample, a clock jump): the rate between is unknown
+  const bool gap = dt_ > model_->config().comm.estimator.max_period;
+  attitude_.predict(I_omega, dt_, gap ? kGapRateStddev : 0.0);
 }
 
 void RobotPipeline::realOdometryStep(const RobotInput& in, const ImuChannels& imu) noexcept {

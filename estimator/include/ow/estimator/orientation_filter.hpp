@@ -9,6 +9,12 @@
 namespace ow {
 
 /// Noise settings of the OrientationFilter, in datasheet units.
+/// The standard deviation of a robot base's angular rate over a gap in the samples (rad/s): what
+/// a humanoid's base may turn at under a push or in a step, unknown when one gyro sample is held
+/// over the gap. A 51 ms clock jump integrated with the held sample's own noise put the fused
+/// attitude 9 mrad off with 0.1 mrad of standard deviation: every flat-foot measurement gated.
+inline constexpr double kGapRateStddev = 1.0;
+
 struct OrientationNoise {
   double gyro_noise_density = 0.0;            ///< rad/s/√Hz
   double gyro_bias_random_walk = 0.0;         ///< rad/s²/√Hz
@@ -67,7 +73,10 @@ class OrientationFilter {
   void reset(const Eigen::Quaterniond& W_q_I, double sigma_theta) noexcept;
 
   /// Propagates the orientation by the bias-corrected gyro rate I_ω_m (rad/s, in I) over dt (s).
-  void predict(const Eigen::Vector3d& I_omega_measured, double dt) noexcept;
+  /// held_rate_stddev (rad/s): over a gap, one sample is no measurement of the rate between, so
+  /// the angle's variance grows by (held_rate_stddev·dt)² too (kGapRateStddev; 0 for a step).
+  void predict(const Eigen::Vector3d& I_omega_measured, double dt,
+               double held_rate_stddev = 0.0) noexcept;
 
   /// Corrects with the orientation measurements given (null = absent), each of W_R_I. Each
   /// measurement is gated on its own 3-D normalized innovation squared; the accepted ones are

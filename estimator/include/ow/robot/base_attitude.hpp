@@ -65,8 +65,9 @@ class BaseAttitudeFilter {
   void reset(const Eigen::Matrix3d& W_R_B) noexcept;
   bool initialized() const noexcept { return initialized_; }
 
-  /// Propagates with the gyro I_ω (rad/s, in I) over dt (s).
-  void predict(const Eigen::Vector3d& I_omega, double dt) noexcept;
+  /// Propagates with the gyro I_ω (rad/s, in I) over dt (s); held_rate_stddev as
+  /// OrientationFilter::predict's (a gap: kGapRateStddev).
+  void predict(const Eigen::Vector3d& I_omega, double dt, double held_rate_stddev = 0.0) noexcept;
 
   /// Corrects with the IMU attitude W_q_I (null: none this tick) and the stance foot's kinematic
   /// base orientation W_R_B (null: no foot flat). Returns what was used; restarts from W_R_B
