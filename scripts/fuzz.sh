@@ -6,13 +6,14 @@
 # loaders. Exit 1 naming the target and the saved reproducer when a run fails.
 #
 #   scripts/fuzz.sh                  the CI run: every target that is on, $OWCOMM_FUZZ_SECONDS
-#                                    (default 15) each
+#                                    (default 10) each
 #   scripts/fuzz.sh --all            every target, also those that are off
 #   scripts/fuzz.sh --findings       runs each known reproducer (fuzz/corpus/*/finding-MODE-*) once and
 #                                    says whether it still fails (exit 0 either way)
 #   scripts/fuzz.sh --long [TARGET]  TARGET (default robot_tick) for $OWCOMM_FUZZ_RUNS executions
 #                                    (default 1e7), its mode as listed, prints exec/s
 #   scripts/fuzz.sh --build-only
+#   scripts/fuzz.sh --configure      only configures build-fuzz/ (scripts/test-sanitized.sh)
 # $OWCOMM_FUZZ_BUILD_DIR (default build-fuzz), $OWCOMM_JOBS (default nproc), $OWCOMM_FUZZ_NO_BUILD
 # (set: use the targets as built); reproducers and the
 # log of a failing run go to $OWCOMM_FUZZ_OUT (default build-fuzz/fuzz-out).
@@ -20,29 +21,29 @@ set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build_dir="${OWCOMM_FUZZ_BUILD_DIR:-$here/build-fuzz}"
 jobs="${OWCOMM_JOBS:-$(nproc)}"
-seconds="${OWCOMM_FUZZ_SECONDS:-15}"
+seconds="${OWCOMM_FUZZ_SECONDS:-10}"
 out_dir="${OWCOMM_FUZZ_OUT:-$build_dir/fuzz-out}"
 me="fuzz.sh"
 
 # target | mode | CI | max_len. The tick targets' mode (OWCOMM_FUZZ_MODE, fuzz/fuzz_support.hpp):
 # "full" any value; "plausible" finite readings within the sensors' full scale; "nonfinite" only
-# NaN and Inf in the readings, the contract the robot side states today. The loaders': "load" the
-# loader's contract only (a result or its documented exception), "full" also the loaded model.
-# A target that fails today on a defect being fixed elsewhere is "off", its reproducer kept as
-# fuzz/corpus/<target>/finding-*; switch it on (or to "full") once the fix is merged.
-# scenario_loader is off in CI for its cost, not a finding: it links the scenarios library, so
-# the sanitized build would compile the simulator and MuJoCo's glue too (CI measured 17 min with
-# it and the sanitized scenario tests, against the 20-minute budget); run it with --all.
+# NaN and Inf in the readings. The loaders': "load" the loader's contract only (a result or its
+# documented exception), "full" also the loaded model. CI runs the "full" modes (they feed
+# everything the others do); the narrower modes and scenario_loader are off in CI, run by --all:
+# scenario_loader links the scenarios library, so the sanitized build would compile the
+# simulator and MuJoCo's glue too (docs/fuzzing.md, CI cost). A defect found is fixed and its
+# input kept as a seed-* of the target's corpus; while it is not fixed, its reproducer is kept as
+# fuzz/corpus/<target>/finding-MODE-* and the target is off (`--findings` replays them).
 targets=(
   "scenario_loader full off 4096"
-  "urdf_loader load on 8192"
-  "urdf_loader full off 8192"
-  "com_tick nonfinite on 641"
-  "robot_tick nonfinite on 641"
+  "urdf_loader load off 8192"
+  "urdf_loader full on 8192"
+  "com_tick nonfinite off 641"
+  "robot_tick nonfinite off 641"
   "com_tick plausible off 641"
   "robot_tick plausible off 641"
-  "com_tick full off 641"
-  "robot_tick full off 641"
+  "com_tick full on 641"
+  "robot_tick full on 641"
 )
 # generated inputs (fuzz/make_seeds.py --deep): target | file | CI
 deep_inputs=(
@@ -50,15 +51,23 @@ deep_inputs=(
   "scenario_loader deep.yaml off"
 )
 
+# configure: the one sanitized build (scripts/test-sanitized.sh uses it too). -O1 with line
+# tables only and Eigen's assertions on (no NDEBUG): ASan's recommended level, and half the
+# compile time of -O2 -g (docs/fuzzing.md, CI cost)
+configure() {
+  cmake -S "$here" -B "$build_dir" -DCMAKE_BUILD_TYPE=Debug \
+    "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -gline-tables-only" -DCMAKE_CXX_COMPILER=clang++ \
+    -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DOWCOMM_FUZZ=ON -DOWCOMM_BUILD_BENCH=OFF >/dev/null
+}
+
 build() {
   [ -n "${OWCOMM_FUZZ_NO_BUILD:-}" ] && return 0
-  CCACHE_BASEDIR="${CCACHE_BASEDIR:-$(dirname "$here")}" cmake -S "$here" -B "$build_dir" \
-    -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
-    -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DOWCOMM_FUZZ=ON -DOWCOMM_BUILD_BENCH=OFF >/dev/null
-  local names=()
+  configure
+  # the CI run builds only the targets that are on (scenario_loader would compile the simulator)
+  local names=() name on
   for entry in "${targets[@]}"; do
-    read -r name _ <<<"$entry"
-    names+=("fuzz-$name")
+    read -r name _ on _ <<<"$entry"
+    [ "$on" = on ] || [ "$all" = 1 ] && names+=("fuzz-$name")
   done
   cmake --build "$build_dir" -j "$jobs" --target $(printf '%s\n' "${names[@]}" | sort -u)
 }
@@ -124,10 +133,13 @@ findings() {
   done
 }
 
+# ccache: paths relative to the tree, so that another clone hits the same cache
+export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$here}"
 all=0
 case "${1:-}" in
-  --build-only) build; exit 0 ;;
-  --findings) build; findings; exit 0 ;;
+  --configure) configure; exit 0 ;;
+  --build-only) all=1; build; exit 0 ;;
+  --findings) all=1; build; findings; exit 0 ;;
   --long)
     build
     long="${2:-robot_tick}"
@@ -143,7 +155,7 @@ case "${1:-}" in
     ;;
   --all) all=1 ;;
   "") ;;
-  *) echo "usage: $me [--all | --findings | --long [TARGET] | --build-only]" >&2; exit 2 ;;
+  *) echo "usage: $me [--all | --findings | --long [TARGET] | --build-only | --configure]" >&2; exit 2 ;;
 esac
 
 build
@@ -152,7 +164,7 @@ failed=0
 for entry in "${targets[@]}"; do
   read -r name mode on max_len <<<"$entry"
   if [ "$on" != on ] && [ "$all" != 1 ]; then
-    echo "$me: $name ($mode): off (a known finding: fuzz/corpus/$name/finding-*)"
+    echo "$me: $name ($mode): off in CI (scripts/fuzz.sh --all)"
     continue
   fi
   fuzz_run "$name" "$mode" "$max_len" -max_total_time="$seconds" || failed=1

@@ -1,11 +1,10 @@
 #!/usr/bin/env bash
-# The fast unit-test executables under AddressSanitizer + UndefinedBehaviorSanitizer
+# The robot side's unit tests under AddressSanitizer + UndefinedBehaviorSanitizer
 # (-fno-sanitize-recover=all: the first report fails the run), built in the fuzz build
-# (scripts/fuzz.sh: clang, OWCOMM_FUZZ=ON, build-fuzz/, ccache): the estimator, the URDF
-# kinematics, the robot-side pipeline and the scenario loader / metrics. The harness-driven tests
-# (the scenario runner, the MuJoCo cross-checks, sim/, renders/) and the allocation-counting
-# executable (its malloc interposer does not start under clang's ASan) are left to the Release ctest:
-# under the sanitizers they would take most of the CI's budget (docs/fuzzing.md, measured).
+# (scripts/fuzz.sh --configure: clang, OWCOMM_FUZZ=ON, build-fuzz/, ccache): the estimator, the
+# robot-side pipeline and the URDF kinematics. The harness-driven tests (scenarios, sim/,
+# renders/) and the allocation-counting executables (their malloc interposer does not start
+# under ASan) are left to the Release ctest (docs/fuzzing.md, CI cost).
 #
 #   scripts/test-sanitized.sh        builds and runs them; exit 1 naming the failing executable
 # $OWCOMM_FUZZ_BUILD_DIR (default build-fuzz), $OWCOMM_JOBS (default nproc).
@@ -16,17 +15,19 @@ jobs="${OWCOMM_JOBS:-$(nproc)}"
 me="test-sanitized.sh"
 
 # executable (under build_dir/tests) | gtest filter
-# The robot side only, within the CI budget: the kinematics executable carries the
-# malloc-counting allocation test (which does not start under clang's ASan, as the noalloc one),
-# and the scenarios one needs the simulator built sanitized (CI measured 17 min with both).
+# The robot side's estimator and pipeline, within the CI budget. Left to the Release ctest: the
+# Monte-Carlo consistency, accuracy and recovery tests (seeds × thousands of ticks of code the
+# other tests run too: 3 of the 4 minutes of the estimator's under ASan with the tests at -O0);
+# the URDF kinematics, whose loaders the urdf_loader fuzz target runs under ASan + UBSan (its
+# tests and the MuJoCo cross-checks' build would add a minute); the allocation counters (their
+# malloc interposer does not start under ASan); the scenarios (the simulator built sanitized).
 suites=(
-  "estimator/owcomm-test-estimator *"
+  "estimator/owcomm-test-estimator -Consistency.*:ComEstimatorAccuracy.*:ComEstimatorRecovery.*"
   "robot/owcomm-test-robot *"
 )
 
-CCACHE_BASEDIR="${CCACHE_BASEDIR:-$(dirname "$here")}" cmake -S "$here" -B "$build_dir" \
-  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
-  -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DOWCOMM_FUZZ=ON -DOWCOMM_BUILD_BENCH=OFF >/dev/null
+export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$here}"
+OWCOMM_FUZZ_BUILD_DIR="$build_dir" "$here/scripts/fuzz.sh" --configure
 names=()
 for entry in "${suites[@]}"; do
   read -r exe _ <<<"$entry"

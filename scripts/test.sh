@@ -3,7 +3,9 @@
 # scenario regression gate (`owcomm check`: every scenarios/*.yaml with an expect: block, the
 # fault scenarios on 8 seeds, those of scripts/fault-scenarios-pending.txt reported only; exit 1
 # naming the scenario and metric of any regression), then the function-size gate
-# (scripts/check-function-size.sh: exit 1 naming every function over 80 lines).
+# (scripts/check-function-size.sh: exit 1 naming every function over 80 lines), then the robot
+# side's unit tests under AddressSanitizer + UndefinedBehaviorSanitizer and the fuzz targets
+# (scripts/test-sanitized.sh, scripts/fuzz.sh: clang, build-fuzz/).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$here/scripts/install-deps.sh"
@@ -14,8 +16,7 @@ ctest --test-dir "$build_dir" --output-on-failure -j "$jobs"
 "$build_dir/apps/owcomm/owcomm" check --jobs "$jobs" --pending "$here/scripts/fault-scenarios-pending.txt"
 # no function over 80 lines (clang-tidy, which install-deps.sh above installs where missing)
 OWCOMM_JOBS="$jobs" "$here/scripts/check-function-size.sh" "$build_dir"
-# Not here (yet): the unit tests under ASan + UBSan and the fuzz targets (scripts/test-sanitized.sh,
-# scripts/fuzz.sh; docs/fuzzing.md). On a fresh clone they took the CI to 20 min 45 s, and
-# com_tick (nonfinite) found a non-finite input with a clean status (fixed: the kinematic angular rate, now
-# screened, fuzz/corpus/com_tick/seed-nan-kinematic-angular-rate): back in once
-# the sanitized build fits the budget.
+# the robot side's unit tests under ASan + UBSan; each fuzz target that is on for
+# $OWCOMM_FUZZ_SECONDS (10 s) on its corpus (docs/fuzzing.md)
+"$here/scripts/test-sanitized.sh"
+"$here/scripts/fuzz.sh"

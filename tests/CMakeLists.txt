@@ -1,4 +1,9 @@
 # Tests mirror the source folders. Each folder adds one test executable (link time is CI time).
+# Sanitized (scripts/test-sanitized.sh), the tests' own code at -O0: half the compile time of
+# -O1 under ASan + UBSan, the code under test stays at the build's level (docs/fuzzing.md)
+if(OWCOMM_SANITIZE)
+  add_compile_options(-O0)
+endif()
 add_subdirectory(estimator)
 if(OWCOMM_WITH_URDF AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/kinematics/CMakeLists.txt)
   add_subdirectory(kinematics)

@@ -4,15 +4,11 @@ set(OWCOMM_KIN_TEST_SOURCES
   test_urdf_limits.cpp
   test_center_of_mass.cpp
   test_stance_anchor.cpp
-  test_allocation.cpp
 )
 if(OWCOMM_WITH_MUJOCO)
   list(APPEND OWCOMM_KIN_TEST_SOURCES mujoco_urdf.cpp test_mujoco_agreement.cpp)
 endif()
-# test_allocation counts every allocation of the executable (tests/support)
-add_executable(owcomm-test-kinematics ${OWCOMM_KIN_TEST_SOURCES}
-  ${PROJECT_SOURCE_DIR}/tests/support/counting_allocator.cpp)
-target_include_directories(owcomm-test-kinematics PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+add_executable(owcomm-test-kinematics ${OWCOMM_KIN_TEST_SOURCES})
 target_link_libraries(owcomm-test-kinematics PRIVATE ow::kinematics GTest::gtest_main ow::warnings)
 target_compile_definitions(owcomm-test-kinematics PRIVATE
   OWCOMM_SHARED_DIR="${OWCOMM_SHARED_DIR}")
@@ -30,6 +26,15 @@ if(OWCOMM_WITH_MUJOCO)
   endif()
 endif()
 gtest_discover_tests(owcomm-test-kinematics DISCOVERY_TIMEOUT 30)
+
+# test_allocation counts every allocation of its executable (tests/support): an executable of its
+# own, so that the others run under AddressSanitizer, whose malloc the counter cannot interpose
+add_executable(owcomm-test-kinematics-noalloc test_allocation.cpp
+  ${PROJECT_SOURCE_DIR}/tests/support/counting_allocator.cpp)
+target_include_directories(owcomm-test-kinematics-noalloc PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_link_libraries(owcomm-test-kinematics-noalloc PRIVATE ow::kinematics GTest::gtest_main
+  ow::warnings)
+gtest_discover_tests(owcomm-test-kinematics-noalloc)
 
 # owcomm CLI smoke tests: inspect prints the total mass of G1 from its URDF and from its MJCF
 if(TARGET owcomm)
