@@ -287,6 +287,34 @@ TEST(RobotPipeline, ClockJumpDoesNotLockTheFusedAttitudeOut) {
   EXPECT_FALSE(b.pipeline.output().status.has(RobotFlag::kAttitudeRestarted));
 }
 
+// A knee reading beyond its URDF range [-0.1, 2.5] rad by more than joint_limit_margin (0.1 rad)
+// is no measurement: the tick's kinematics are rejected and flagged, the outputs hold; a reading
+// within the margin (MuJoCo's soft limits overshoot a little) is used.
+TEST(RobotPipeline, JointAngleFarBeyondItsLimitsIsRejected) {
+  Standing b;
+  b.run(100);
+  const Eigen::Matrix4d held = b.pipeline.output().W_T_M;
+  b.in.q[1] = 2.7;  // r_knee
+  const RobotOutput& o = b.tick();
+  EXPECT_TRUE(o.status.has(RobotFlag::kJointPositionImplausible));
+  EXPECT_FALSE(o.status.has(RobotFlag::kJointPositionRejected));
+  EXPECT_EQ(o.W_T_M, held);
+  // back to clean: the kinematic velocity after the skipped tick is downweighted for a while
+  // (69 ticks measured, as after a NaN joint)
+  b.in.q[1] = 0.0;
+  int k = 0;
+  while (k < 1000 && !b.tick().real_status.clean()) ++k;
+  EXPECT_LT(k, 200);
+  EXPECT_LT((b.pipeline.output().real->pose.head<3>() - standingCom()).norm(), 1e-3);
+  b.in.q[1] = -0.15;  // within the margin below -0.1
+  EXPECT_FALSE(b.tick().status.has(RobotFlag::kJointPositionImplausible));
+  RobotPipelineConfig bad = bipedConfig();
+  bad.joint_limit_margin = -1.0;
+  EXPECT_THROW(
+      RobotPipelineModel(test::bipedModel(), test::bipedDescription(), test::bipedJoints(), bad),
+      std::invalid_argument);
+}
+
 // A stalled clock (the same stamp 300 times) is never taken for a restarted one.
 TEST(RobotPipeline, StalledClockIsRejectedWithoutARestart) {
   Standing b;
@@ -394,8 +422,8 @@ TEST(RobotPipelineModel, BadDescriptionOrSettingIsNamed) {
 
 TEST(RobotStatusNames, EveryFlagHasAName) {
   char buf[512];
-  for (std::uint32_t bit = 1; bit <= static_cast<std::uint32_t>(RobotFlag::kClockRestarted);
-       bit <<= 1) {
+  for (std::uint32_t bit = 1;
+       bit <= static_cast<std::uint32_t>(RobotFlag::kJointPositionImplausible); bit <<= 1) {
     EXPECT_STRNE(toString(static_cast<RobotFlag>(bit)), "unknown") << bit;
   }
   RobotStatus s;

@@ -248,12 +248,15 @@ TEST(RunOutputs, PeakMemoryDoesNotGrowWithDuration) {
     EXPECT_EQ(r.code, 0) << r.err;
     return r.max_rss_kb;
   };
-  // held in memory, 25 s more of trajectory and series would be 25 000 · (688 + 104) B = 20 MB
-  // (measured before the streaming: 20.3 MB at 5 s, 36.8 MB at 30 s; after: 14.3 and 14.2 MB)
-  const long short_kb = peak("5");
-  const long long_kb = peak("30");
+  // held in memory, 30 s more of trajectory and series would be 30 000 · (688 + 104) B = 24 MB
+  // (measured before the streaming: 20.3 MB at 5 s, 36.8 MB at 30 s; after: 14.3 and 14.2 MB).
+  // The short run is 10 s: a fresh-clone build peaked at 13.8 MB for 5 s and 16.8-17.1 MB for
+  // every duration from 10 s to 300 s (bounded buffers not yet at their size after 5 s; the
+  // 5 s / 30 s comparison failed there, 16.4 MB against 13.8)
+  const long short_kb = peak("10");
+  const long long_kb = peak("40");
   EXPECT_LT(long_kb, short_kb + short_kb / 10)
-      << "5 s: " << short_kb << " kB, 30 s: " << long_kb << " kB";
+      << "10 s: " << short_kb << " kB, 40 s: " << long_kb << " kB";
 }
 
 }  // namespace

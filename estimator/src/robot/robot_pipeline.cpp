@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace ow {
@@ -24,6 +25,8 @@ constexpr FlagName kRobotFlagNames[] = {
     {static_cast<std::uint32_t>(RobotFlag::kFeetPlaced), "feet_placed"},
     {static_cast<std::uint32_t>(RobotFlag::kTimestampGap), "timestamp_gap"},
     {static_cast<std::uint32_t>(RobotFlag::kClockRestarted), "clock_restarted"},
+    {static_cast<std::uint32_t>(RobotFlag::kJointPositionImplausible),
+     "joint_position_implausible"},
 };
 
 std::string invalid(const std::string& what) {
@@ -84,6 +87,7 @@ std::string checkConfig(const RobotPipelineConfig& c) {
       !std::isfinite(c.joint_angle_variance + c.joint_velocity_variance)) {
     return "joint_angle_variance, joint_velocity_variance: expected finite numbers >= 0";
   }
+  if (!(c.joint_limit_margin >= 0.0)) return "joint_limit_margin: expected a number >= 0";
   return c.comm.estimator.validate();
 }
 
@@ -147,7 +151,8 @@ RobotPipelineModel::RobotPipelineModel(std::shared_ptr<const RobotModel> robot,
   for (const std::string& error : {checkDescription(*robot_, description_), checkConfig(config_)}) {
     if (!error.empty()) throw std::invalid_argument(invalid(error));
   }
-  JointIndexMap check(*robot_, joint_names_);  // throws naming an unknown or missing joint
+  const JointIndexMap map(*robot_, joint_names_);  // throws naming an unknown or missing joint
+  plausibleAngles(map);
   for (std::size_t i = 0; i < 2; ++i) soles_[i] = description_.feet[i].soleGeometry();
   // the fused attitude takes the gyro's datasheet figures the CoMM uses
   const ComEstimatorConfig& e = config_.comm.estimator;
@@ -157,6 +162,20 @@ RobotPipelineModel::RobotPipelineModel(std::shared_ptr<const RobotModel> robot,
   attitude_.initial_gyro_bias_stddev = e.initial_gyro_bias_stddev;
   B_R_I_ = e.M_q_I.toEigen().normalized().toRotationMatrix();
   I_R_B_ = B_R_I_.transpose();
+}
+
+void RobotPipelineModel::plausibleAngles(const JointIndexMap& map) {
+  const auto n = static_cast<Eigen::Index>(joint_names_.size());
+  q_lower_ = Eigen::VectorXd::Constant(n, -std::numeric_limits<double>::infinity());
+  q_upper_ = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::infinity());
+  for (int i = 0; i < map.size(); ++i) {
+    const int qi = map.modelIndex(i);
+    if (qi < 0) continue;  // a fixed joint the source lists
+    const JointLimits& l = robot_->links[robot_->movable_links[qi]].limits;
+    if (!l.has_position_limits || !(l.lower <= l.upper)) continue;
+    q_lower_[i] = l.lower - config_.joint_limit_margin;
+    q_upper_[i] = l.upper + config_.joint_limit_margin;
+  }
 }
 
 RobotInput RobotPipelineModel::makeInput() const {
@@ -261,8 +280,9 @@ RobotPipeline::ImuChannels RobotPipeline::screen(const RobotInput& in) noexcept 
   if (imu.attitude) imu.W_q_I = in.imu.orientation.toEigen().normalized();
   if (!imu.gyro) out_.status.set(RobotFlag::kGyroMissing);
   if (!imu.attitude) out_.status.set(RobotFlag::kImuAttitudeMissing);
-  joints_ok_ = in.q.allFinite();
-  if (!joints_ok_) out_.status.set(RobotFlag::kJointPositionRejected);
+  joints_ok_ = in.q.allFinite() && model_->jointsPlausible(in.q);
+  if (!in.q.allFinite()) out_.status.set(RobotFlag::kJointPositionRejected);
+  if (in.q.allFinite() && !joints_ok_) out_.status.set(RobotFlag::kJointPositionImplausible);
   if (!in.dq.allFinite()) out_.status.set(RobotFlag::kJointVelocityRejected);
   if (!in.q_cmd.allFinite() || !in.dq_cmd.allFinite()) {
     out_.status.set(RobotFlag::kCommandedRejected);

@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "ow/estimator/com_module.hpp"
+#include "ow/estimator/kinematics/joint_index_map.hpp"
 #include "ow/estimator/kinematics/robot_model.hpp"
 #include "ow/robot/base_attitude.hpp"
 #include "ow/robot/contacts.hpp"
@@ -108,6 +109,10 @@ struct RobotPipelineConfig {
   /// deviations are used
   double joint_angle_variance = 0.0;
   double joint_velocity_variance = 0.0;
+  /// a measured angle further than this beyond its URDF position limits (rad or m) is no
+  /// measurement (a corrupt encoder word, a wrong offset): the tick's kinematics are rejected.
+  /// MuJoCo's soft limits and a real joint's compliance stay well within it
+  double joint_limit_margin = 0.1;
 };
 
 /// One tick's input. Vectors in the joint order given to the model
@@ -145,6 +150,8 @@ enum class RobotFlag : std::uint32_t {
   kTimestampGap = 1u << 13,        ///< gap beyond the CoMM's reset_timeout: not propagated over it
   kClockRestarted = 1u << 14,  ///< the CoMM's max_consecutive_rejections increasing stamps behind
                                ///< the last accepted one: a new clock, the CoM estimators restarted
+  kJointPositionImplausible = 1u << 15,  ///< a measured angle beyond its URDF limits by more than
+                                         ///< joint_limit_margin: no kinematics this tick
 };
 
 /// Set of RobotFlag returned by RobotPipeline::update().
@@ -232,8 +239,16 @@ class RobotPipelineModel {
   const Eigen::Matrix3d& I_R_B() const noexcept { return I_R_B_; }
   /// An input sized for this model (joints zero, IMU at rest, feet unloaded).
   RobotInput makeInput() const;
+  /// true if every measured angle (in the joint order given) is within its URDF position limits
+  /// widened by joint_limit_margin (joints without limits: any finite value)
+  bool jointsPlausible(const Eigen::VectorXd& q) const noexcept {
+    return (q.array() >= q_lower_.array()).all() && (q.array() <= q_upper_.array()).all();
+  }
 
  private:
+  // the plausible range of each measured angle (joint_limit_margin beyond the URDF's limits)
+  void plausibleAngles(const JointIndexMap& map);
+
   std::shared_ptr<const RobotModel> robot_;
   RobotDescription description_;
   std::vector<std::string> joint_names_;
@@ -242,6 +257,7 @@ class RobotPipelineModel {
   BaseAttitudeConfig attitude_;
   Eigen::Matrix3d B_R_I_ = Eigen::Matrix3d::Identity();
   Eigen::Matrix3d I_R_B_ = Eigen::Matrix3d::Identity();
+  Eigen::VectorXd q_lower_, q_upper_;  // the plausible angles, in the joint order given
 };
 
 /// The per-robot workspace: both leg odometries, the fused attitude, the contacts, both CoMMs.
