@@ -250,13 +250,12 @@ TEST(RunOutputs, PeakMemoryDoesNotGrowWithDuration) {
   };
   // held in memory, 30 s more of trajectory and series would be 30 000 · (688 + 104) B = 24 MB
   // (measured before the streaming: 20.3 MB at 5 s, 36.8 MB at 30 s; after: 14.3 and 14.2 MB).
-  // The short run is 10 s: a fresh-clone build peaked at 13.8 MB for 5 s and 16.8-17.1 MB for
-  // every duration from 10 s to 300 s (bounded buffers not yet at their size after 5 s; the
-  // 5 s / 30 s comparison failed there, 16.4 MB against 13.8)
+  // The margin is absolute, 4 MB: in a fresh-clone build the peak of a run of any length from
+  // 5 s to 300 s is either about 13.8-14.1 MB or 16.4-17.1 MB from run to run (not with the
+  // duration; a 10 % margin failed on it), far below what holding the 30 s would add
   const long short_kb = peak("10");
   const long long_kb = peak("40");
-  EXPECT_LT(long_kb, short_kb + short_kb / 10)
-      << "10 s: " << short_kb << " kB, 40 s: " << long_kb << " kB";
+  EXPECT_LT(long_kb, short_kb + 4096) << "10 s: " << short_kb << " kB, 40 s: " << long_kb << " kB";
 }
 
 }  // namespace
