@@ -55,13 +55,18 @@ bool allNaN(const Eigen::Matrix<double, 6, 6>& m) noexcept {
 
 // true if the per-axis 2×2 blocks of [c; ċ] that the filter uses are finite, symmetric and
 // positive definite, and the whole matrix finite and symmetric
-bool usableKinematicCovariance(const Eigen::Matrix<double, 6, 6>& m) noexcept {
+bool usableKinematicCovariance(const Eigen::Matrix<double, 6, 6>& m,
+                               const ComEstimatorConfig& c) noexcept {
   if (!m.allFinite()) return false;
   const double scale = std::max(m.cwiseAbs().maxCoeff(), 1e-300);
   if ((m - m.transpose()).cwiseAbs().maxCoeff() > 1e-9 * scale) return false;
+  // a variance beyond the plausible range squared is no measurement's (1.8e308 overflowed the
+  // DCM covariance to Inf, fuzz/com_tick)
+  const double max_a = c.max_com_distance * c.max_com_distance;
+  const double max_d = c.max_com_speed * c.max_com_speed;
   for (int i = 0; i < 3; ++i) {
     const double a = m(i, i), d = m(3 + i, 3 + i), b = m(i, 3 + i);
-    if (!(a > 0.0 && d > 0.0 && a * d - b * b > 0.0)) return false;
+    if (!(a > 0.0 && d > 0.0 && a * d - b * b > 0.0 && a <= max_a && d <= max_d)) return false;
   }
   return true;
 }
@@ -481,7 +486,7 @@ void ComEstimator::screenKinematics(const ComInput& in, Screened& sc,
     if (finite(v) && !sc.mask[i][1]) st.set(UpdateFlag::kVelocityImplausible);
   }
   // the optional inputs: absent (all NaN), usable, or rejected and flagged
-  sc.covariance_ok = usableKinematicCovariance(in.kinematic_covariance);
+  sc.covariance_ok = usableKinematicCovariance(in.kinematic_covariance, c);
   if (!sc.covariance_ok && !allNaN(in.kinematic_covariance)) {
     st.set(UpdateFlag::kCovarianceRejected);
   }

@@ -187,8 +187,12 @@ TEST_F(Standing, CallerCovarianceMustBeSymmetricPositiveDefinite) {
   indefinite(1, 4) = indefinite(4, 1) = 2e-6;
   Cov partly_nan = 1e-6 * Cov::Identity();
   partly_nan(5, 5) = std::numeric_limits<double>::quiet_NaN();
+  // found by fuzz/com_tick (full): 1.8e308 · I passed (symmetric, PD) and the DCM covariance
+  // of the state initialized from it overflowed to Inf; a variance beyond max_com_distance² or
+  // max_com_speed² is no measurement's
+  const Cov huge = std::numeric_limits<double>::max() * Cov::Identity();
   for (const Cov& bad :
-       {Cov(-1e-6 * Cov::Identity()), Cov(Cov::Zero()), asymmetric, indefinite, partly_nan}) {
+       {Cov(-1e-6 * Cov::Identity()), Cov(Cov::Zero()), asymmetric, indefinite, partly_nan, huge}) {
     for (int k = 0; k < 200; ++k) {
       ComInput in = standing(t());
       in.kinematic_covariance = bad;
@@ -206,6 +210,19 @@ TEST_F(Standing, CallerCovarianceMustBeSymmetricPositiveDefinite) {
   in.kinematic_covariance(0, 3) = in.kinematic_covariance(3, 0) = 5e-9;
   EXPECT_TRUE(step(in).clean());
   EXPECT_LT(dcmError(), 1e-4);
+}
+
+// The fuzz input itself: a first sample (the state initialized from it) with that covariance.
+TEST(ComEstimatorPlausibility, HugeCallerCovarianceIsNoInitialCovariance) {
+  const ComEstimatorModel model{ComEstimatorConfig{}};
+  ComEstimator est(model);
+  ComInput in = standing(1e-3);
+  in.kinematic_covariance =
+      std::numeric_limits<double>::max() * Eigen::Matrix<double, 6, 6>::Identity();
+  const UpdateStatus st = est.update(in);
+  EXPECT_TRUE(st.has(UpdateFlag::kCovarianceRejected));
+  EXPECT_TRUE(est.initialized());
+  EXPECT_TRUE(outputsFinite(est));
 }
 
 // Before: at ±90° pitch the pose covariance was Inf.
