@@ -125,22 +125,22 @@ double stampOf(const Tick& t, double& clock) {
   return next;
 }
 
-/// The module, its clock, the last accepted stamp and the tick count: one fuzz input's run.
+/// The module, its clock and the tick count: one fuzz input's run.
 struct Run {
   explicit Run(const ComModuleConfig& c) : comm(c) {}
   ComModule comm;
   double clock = 0.0;
-  double accepted_stamp = 0.0;
   int tick = 0;
   UpdateStatus last_real, last_commanded;
 
   ComModuleOutput step(const Tick& t) {
     ++tick;
-    const double previous = accepted_stamp;
+    // the estimate's stamp before the tick (not the last stamp without a timestamp flag: a tick
+    // after a gap whose measurements cannot re-initialize changes nothing either)
+    const double previous = comm.real().estimate().stamp;
     ComInput in = t.in;
     in.stamp = stampOf(t, clock);
     const ComModuleOutput out = comm.update(in, in);
-    if (out.real_status.accepted()) accepted_stamp = in.stamp;
     checkTick(out, t.screened_non_finite || !std::isfinite(in.stamp), previous);
     return out;
   }
