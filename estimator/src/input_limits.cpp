@@ -162,18 +162,19 @@ std::string readInputFile(const fs::path& path, std::string_view kind, std::uint
 }
 
 void checkUtf8Text(std::string_view text, const std::string& file) {
+  // the first byte that is a NUL or not valid UTF-8
   const auto invalid = utf8::find_invalid(text.begin(), text.end());
-  const auto nul = std::find(text.begin(), invalid, '\0');
-  if (nul == text.end()) return;
-  const auto line_start = std::find(std::make_reverse_iterator(nul), text.rend(), '\n').base();
-  const int line = 1 + static_cast<int>(std::count(text.begin(), nul, '\n'));
+  const auto bad = std::find(text.begin(), invalid, '\0');
+  if (bad == text.end()) return;
+  const auto line_start = std::find(std::make_reverse_iterator(bad), text.rend(), '\n').base();
+  const int line = 1 + static_cast<int>(std::count(text.begin(), bad, '\n'));
   char what[160];
   std::snprintf(what, sizeof what,
                 "byte 0x%02X at column %d is %s (an XML file without an encoding "
                 "declaration must be UTF-8)",
-                static_cast<unsigned>(static_cast<unsigned char>(*nul)),
-                static_cast<int>(nul - line_start) + 1,
-                *nul == '\0' ? "a NUL byte" : "not valid UTF-8");
+                static_cast<unsigned>(static_cast<unsigned char>(*bad)),
+                static_cast<int>(bad - line_start) + 1,
+                *bad == '\0' ? "a NUL byte" : "not valid UTF-8");
   throw InputFileError(file, line, what);
 }
 

@@ -280,9 +280,10 @@ RobotPipeline::ImuChannels RobotPipeline::screen(const RobotInput& in) noexcept 
   if (imu.attitude) imu.W_q_I = in.imu.orientation.toEigen().normalized();
   if (!imu.gyro) out_.status.set(RobotFlag::kGyroMissing);
   if (!imu.attitude) out_.status.set(RobotFlag::kImuAttitudeMissing);
-  joints_ok_ = in.q.allFinite() && model_->jointsPlausible(in.q);
-  if (!in.q.allFinite()) out_.status.set(RobotFlag::kJointPositionRejected);
-  if (in.q.allFinite() && !joints_ok_) out_.status.set(RobotFlag::kJointPositionImplausible);
+  const bool q_finite = in.q.allFinite();
+  joints_ok_ = q_finite && model_->jointsPlausible(in.q);
+  if (!q_finite) out_.status.set(RobotFlag::kJointPositionRejected);
+  if (q_finite && !joints_ok_) out_.status.set(RobotFlag::kJointPositionImplausible);
   if (!in.dq.allFinite()) out_.status.set(RobotFlag::kJointVelocityRejected);
   if (!in.q_cmd.allFinite() || !in.dq_cmd.allFinite()) {
     out_.status.set(RobotFlag::kCommandedRejected);
