@@ -18,6 +18,7 @@ option(OWCOMM_WITH_URDF "Build the URDF kinematics (needs urdfdom)" ON)
 option(OWCOMM_BUILD_TESTS "Build the tests" ON)
 option(OWCOMM_BUILD_BENCH "Build owcomm-bench (needs Google Benchmark)" ON)
 option(OWCOMM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(OWCOMM_WITH_PYTHON "Build the Python package owcomm (pybind11; needs MuJoCo and urdfdom)" ON)
 option(OWCOMM_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; implies OWCOMM_SANITIZE)" OFF)
 
 # warnings live on an interface target, not in global flags (ruckig style)
@@ -47,6 +48,16 @@ if(OWCOMM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+if(OWCOMM_WITH_PYTHON AND (NOT OWCOMM_WITH_MUJOCO OR NOT OWCOMM_WITH_URDF))
+  message(STATUS "owcomm: no Python package (OWCOMM_WITH_PYTHON needs OWCOMM_WITH_MUJOCO and "
+                 "OWCOMM_WITH_URDF)")
+  set(OWCOMM_WITH_PYTHON OFF)
+endif()
+if(OWCOMM_WITH_PYTHON)
+  # the static libraries go into the Python extension module, a shared object
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 # where the tests find ../shared (third-party robots); absent in a plain clone
@@ -69,6 +80,9 @@ if(OWCOMM_WITH_MUJOCO)
   add_subdirectory(renders)
 endif()
 add_subdirectory(apps)
+if(OWCOMM_WITH_PYTHON)
+  add_subdirectory(python)  # after apps/: it reads the build tree's data folder from there
+endif()
 
 if(OWCOMM_BUILD_TESTS)
   add_subdirectory(tests)

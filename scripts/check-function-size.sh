@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Fails on any function over 80 lines: clang-tidy's readability-function-size (threshold in
 # .clang-tidy, readability-function-size.LineThreshold) over the non-test sources of estimator/,
-# sim/, scenarios/, renders/ and apps/ and the project headers they include, in parallel.
+# sim/, scenarios/, renders/, apps/ and python/ and the project headers they include, in parallel.
 # clang-tidy counts the lines from the body's `{` to its `}` (the line of `}` minus the line of
 # `{`): the signature does not count. Prints each function over the threshold as
 #   FILE:LINE: FUNCTION (N lines)
@@ -32,7 +32,7 @@ done
 # the project's folders, as a regular expression on absolute paths (the root's special characters
 # escaped): the translation units are their sources, the headers reported are theirs
 root_re="$(printf '%s' "$here" | sed 's/[][\.*^$+?(){}|/]/\\&/g')"
-folders_re="^$root_re/(estimator|sim|scenarios|renders|apps)/"
+folders_re="^$root_re/(estimator|sim|scenarios|renders|apps|python)/"
 sources_re="${CHECK_FUNCTION_SIZE_SOURCES:-$folders_re.*\.cpp$}"
 
 out="$(mktemp)"

@@ -57,7 +57,7 @@ deep_inputs=(
 configure() {
   cmake -S "$here" -B "$build_dir" -DCMAKE_BUILD_TYPE=Debug \
     "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -gline-tables-only" -DCMAKE_CXX_COMPILER=clang++ \
-    -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DOWCOMM_FUZZ=ON -DOWCOMM_BUILD_BENCH=OFF >/dev/null
+    -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DOWCOMM_FUZZ=ON -DOWCOMM_BUILD_BENCH=OFF -DOWCOMM_WITH_PYTHON=OFF >/dev/null
 }
 
 build() {

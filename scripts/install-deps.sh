@@ -12,6 +12,7 @@ packages=(
   ffmpeg gnuplot-nox
   clang-tidy
   clang libclang-rt-14-dev ccache python3
+  pybind11-dev python3-dev python3-numpy python3-pandas python3-pytest python3-matplotlib
 )
 
 missing=()

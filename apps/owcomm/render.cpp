@@ -88,10 +88,10 @@ ow::renders::RenderStats renderRunVideo(const fs::path& dir, const RunTrajectory
   return stats;
 }
 
-bool writeReportOrWarn(const char* command, const fs::path& dir) {
+bool writeReportOrWarn(const char* command, const fs::path& dir, std::ostream& log) {
   try {
     const ow::renders::RunReport r = ow::renders::writeRunReport(dir);
-    std::cout << "wrote " << r.html.string() << (r.has_video ? " (with the video)" : "") << "\n";
+    log << "wrote " << r.html.string() << (r.has_video ? " (with the video)" : "") << "\n";
     return true;
   } catch (const std::exception& e) {  // RenderError (gnuplot missing …) or a file error
     std::cerr << "owcomm " << command << ": warning: no report.html: " << e.what() << "\n";

@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <filesystem>
+#include <iostream>
 
 #include "ow/renders/video.hpp"
 #include "run_trajectory.hpp"
@@ -32,10 +33,11 @@ ow::renders::RenderStats renderRunVideo(const std::filesystem::path& dir,
                                         const RunTrajectory& trajectory,
                                         const VideoOptions& options);
 
-/// (Re)writes dir/report.html; prints "wrote …" on stdout, or one warning line
-/// "owcomm COMMAND: warning: no report.html: …" on stderr when the report cannot be made (e.g.
-/// gnuplot missing). Returns whether the report was written.
-bool writeReportOrWarn(const char* command, const std::filesystem::path& dir);
+/// (Re)writes dir/report.html; prints "wrote …" on `log` (stdout; stderr where stdout is JSON), or
+/// one warning line "owcomm COMMAND: warning: no report.html: …" on stderr when the report cannot
+/// be made (e.g. gnuplot missing). Returns whether the report was written.
+bool writeReportOrWarn(const char* command, const std::filesystem::path& dir,
+                       std::ostream& log = std::cout);
 
 void addRenderCommand(CLI::App& app);
 

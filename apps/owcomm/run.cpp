@@ -62,7 +62,7 @@ void writeRunFiles(const RunArgs& a, const fs::path& dir, TrajectoryRecorder* re
     }
   }
   log << "}\n";
-  if (!a.no_timeseries) writeReportOrWarn("run", dir);  // the report plots timeseries.csv
+  if (!a.no_timeseries) writeReportOrWarn("run", dir, log);  // the report plots timeseries.csv
 }
 
 /// Prints the metrics (table or JSON) and the failed expectations; returns the exit code.
@@ -129,7 +129,9 @@ int runMain(const RunArgs& a) {
     std::cerr << "owcomm run: --render: no video: " << e.what() << "\n";
     return kRenderFailed;
   }
-  if (!a.no_timeseries) writeReportOrWarn("run", dir);  // again, now linking video.mp4
+  if (!a.no_timeseries) {  // again, now linking video.mp4
+    writeReportOrWarn("run", dir, a.json ? std::cerr : std::cout);
+  }
   return code;
 }
 

@@ -133,23 +133,27 @@ void TimeseriesWriter::writeRow(std::span<const double> values) {
   ++rows_;
 }
 
-void TimeseriesWriter::write(const TimeseriesRow& row) {
-  if (!standard_) throw std::logic_error("TimeseriesWriter: write(row) needs the standard columns");
-  // flatten in exactly the order of makeColumns()
-  scratch_.clear();
+void appendTimeseriesValues(const TimeseriesRow& row, std::vector<double>& out) {
+  // in exactly the order of makeColumns()
   const auto push3 = [&](const Eigen::Vector3d& v) {
-    scratch_.insert(scratch_.end(), v.data(), v.data() + 3);
+    out.insert(out.end(), v.data(), v.data() + 3);
   };
-  scratch_.push_back(row.t);
+  out.push_back(row.t);
   for (std::size_t s = 0; s < kComSources.size(); ++s) {
     push3(row.com[s]);
     push3(row.comvel[s]);
   }
   for (const Eigen::Vector3d& v : row.dcm) push3(v);
-  scratch_.push_back(row.cop_true.x());
-  scratch_.push_back(row.cop_true.y());
+  out.push_back(row.cop_true.x());
+  out.push_back(row.cop_true.y());
   push3(row.push_force);
   push3(row.dcm_est_var);
+}
+
+void TimeseriesWriter::write(const TimeseriesRow& row) {
+  if (!standard_) throw std::logic_error("TimeseriesWriter: write(row) needs the standard columns");
+  scratch_.clear();
+  appendTimeseriesValues(row, scratch_);
   writeRow(scratch_);
 }
 

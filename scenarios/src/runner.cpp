@@ -9,6 +9,7 @@
 #include <map>
 #include <mutex>
 #include <sstream>
+#include <utility>
 
 #include "ow/estimator/input_limits.hpp"
 #include "ow/estimator/kinematics/urdf_loader.hpp"
@@ -176,9 +177,10 @@ class TickRecorder {
  public:
   /// For a run of `spec` with `pushes`, physics step `dt` (s), DCM time constant `b` (s) and
   /// robot mass `mass` (kg); writes the jumps and the pre-push state into `result`, the rows
-  /// into `csv` when it is not null.
+  /// into `csv` when it is not null and to `on_row` when it is not empty.
   TickRecorder(const ScenarioSpec& spec, const std::vector<ow::sim::Push>& pushes, double dt,
-               double b, double mass, RunResult& result, TimeseriesWriter* csv)
+               double b, double mass, RunResult& result, TimeseriesWriter* csv,
+               std::function<void(const TimeseriesRow&)> on_row)
       : pushes_(pushes),
         dt_(dt),
         b_(b),
@@ -186,6 +188,7 @@ class TickRecorder {
         omega_(1.0 / b),
         result_(result),
         csv_(csv),
+        on_row_(std::move(on_row)),
         lpf_{Butterworth2(spec.lpf_cutoff_hz, 1.0 / dt), Butterworth2(spec.lpf_cutoff_hz, 1.0 / dt),
              Butterworth2(spec.lpf_cutoff_hz, 1.0 / dt)},
         jumps_(pushes.size()),
@@ -198,7 +201,7 @@ class TickRecorder {
     errors_.add(r.t, r.truth.dcm, r.est_dcm, r.raw_dcm, xi_lpf);
     recordPrePush(r);
     const Eigen::Vector3d xi_lipm = trackJumps(r);
-    if (csv_ != nullptr) writeRow(r, v_lpf, xi_lpf, xi_lipm);
+    if (csv_ != nullptr || on_row_) writeRow(r, v_lpf, xi_lpf, xi_lipm);
   }
 
   const DcmErrors& errors() const { return errors_; }
@@ -286,13 +289,15 @@ class TickRecorder {
     row_.cop_true = r.truth.cop.head<2>();
     row_.push_force = r.push_force;
     row_.dcm_est_var = r.est_dcm_covariance.diagonal();
-    csv_->write(row_);
+    if (csv_ != nullptr) csv_->write(row_);
+    if (on_row_) on_row_(row_);
   }
 
   const std::vector<ow::sim::Push>& pushes_;
   double dt_, b_, mass_, omega_;
   RunResult& result_;
   TimeseriesWriter* csv_;
+  std::function<void(const TimeseriesRow&)> on_row_;
   std::array<Butterworth2, 3> lpf_;
   bool first_ = true;
   std::vector<PushJump> jumps_;
@@ -476,7 +481,7 @@ RunResult runScenario(const ScenarioSpec& spec, const RunOptions& options) {
 
   // per-tick recording: the baselines, LIPM jump tracking, the CSV row, the caller's hooks
   TickRecorder recorder(spec, config.pushes, harness->world().timestep(), b, result.mass, result,
-                        csv.get());
+                        csv.get(), options.on_row);
   std::int64_t tick = 0;
   const auto on_step = [&](const ow::sim::StepRecord& r) {
     recorder.record(r);

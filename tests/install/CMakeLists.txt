@@ -35,6 +35,13 @@ if(TARGET owcomm_scenarios)
     ${CMAKE_INSTALL_INCLUDEDIR}/ow/renders/video.hpp
     ${CMAKE_INSTALL_INCLUDEDIR}/ow/models/mjcf_to_urdf.hpp)
 endif()
+set(_python "")
+set(_pythondir "")
+if(OWCOMM_WITH_PYTHON)
+  set(_python ${Python3_EXECUTABLE})
+  set(_pythondir ${OWCOMM_PYTHON_INSTALL_DIR})
+  list(APPEND _expected ${_pythondir}/owcomm/__init__.py ${_pythondir}/owcomm/_paths.py)
+endif()
 list(JOIN _expected ":" _expected)
 set(_with_harness 0)
 if(TARGET owcomm_scenarios AND TARGET owcomm_renders)
@@ -55,7 +62,9 @@ set(_env
   OWCOMM_STRICT_STRINGS=${_strict}
   OWCOMM_EXPECTED_FILES=${_expected}
   OWCOMM_WITH_HARNESS=${_with_harness}
-  "OWCOMM_SANITIZE_FLAGS=${_sanitize_flags}")
+  "OWCOMM_SANITIZE_FLAGS=${_sanitize_flags}"
+  OWCOMM_PYTHON=${_python}
+  OWCOMM_PYTHONDIR=${_pythondir})
 
 set(_tests prefix cleanup)
 if(TARGET owcomm_kinematics AND TARGET owcomm_humanoid_urdf)

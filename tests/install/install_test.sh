@@ -13,7 +13,9 @@
 # OWCOMM_EXPECTED_FILES (':'-separated, relative to the prefix), OWCOMM_WITH_HARNESS (1: the
 # package has ow::scenarios and ow::renders),
 # OWCOMM_STRICT_STRINGS (1: the binaries must not contain the folders' paths, see check_strings),
-# OWCOMM_SANITIZE_FLAGS (the sanitizer flags the libraries were built with, for the consumers).
+# OWCOMM_SANITIZE_FLAGS (the sanitizer flags the libraries were built with, for the consumers),
+# OWCOMM_PYTHON, OWCOMM_PYTHONDIR (the interpreter and the package's folder below the prefix;
+# empty without the Python package).
 set -euo pipefail
 
 fail() {
@@ -211,6 +213,17 @@ grep -qF "not a folder: $2/nowhere/scenarios" env.txt
 "$3/$OWCOMM_BINDIR/owcomm" run "$3/$OWCOMM_DATADIR/owcomm/scenarios/push_forward_small.yaml" \\
   --out "$2/run" > run.txt
 EOF
+  [[ -n "$OWCOMM_PYTHON" ]] || return 0
+  # the installed Python package: its data beside it in the moved prefix, a short run
+  cat >>"$1" <<EOF
+PYTHONPATH="$3/$OWCOMM_PYTHONDIR" "$OWCOMM_PYTHON" -c '
+import sys, owcomm
+assert owcomm.__file__.startswith(sys.argv[1]), owcomm.__file__
+assert owcomm.data_dir() == sys.argv[2], owcomm.data_dir()
+r = owcomm.run(sys.argv[2] + "/scenarios/push_forward_small.yaml", overrides={"duration_s": 1.5})
+print("python: dcm_est_rmse_m", r.metrics["dcm_est_rmse_m"], len(r.timeseries), "ticks")
+' "$3/$OWCOMM_PYTHONDIR/owcomm" "$3/$OWCOMM_DATADIR/owcomm" > python.txt
+EOF
 }
 
 mode_relocated() {
@@ -247,6 +260,11 @@ mode_relocated() {
       { rc=$?; cat "$cwd"/*.txt 2>/dev/null; fail "the relocated owcomm failed (exit $rc)"; }
   fi
   cat "$cwd/run.txt"
+  if [[ -n "$OWCOMM_PYTHON" ]]; then
+    cat "$cwd/python.txt"
+    grep -qE '^python: dcm_est_rmse_m [0-9.eE+-]+ 1500 ticks$' "$cwd/python.txt" ||
+      fail "the installed Python package did not run"
+  fi
   grep -qE '"dcm_est_rmse_m": *[0-9.eE+-]+' "$cwd/run/summary.json" ||
     fail "summary.json has no finite dcm_est_rmse_m"
   echo "relocated ($mode): owcomm list and run ok," \

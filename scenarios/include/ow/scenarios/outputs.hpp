@@ -61,6 +61,10 @@ struct TimeseriesRow {
   Eigen::Vector3d& dcmOf(Source s) { return dcm.at(static_cast<std::size_t>(s)); }
 };
 
+/// Appends the values of `row` to `out` in the order of timeseriesColumns() (what one CSV line
+/// holds; the Python binding's data frame takes them from here too).
+void appendTimeseriesValues(const TimeseriesRow& row, std::vector<double>& out);
+
 /// Streams a CSV file row by row (header first), numbers in %.{precision}g; the file appears
 /// under its name only on commit().
 class TimeseriesWriter {

@@ -45,6 +45,9 @@ struct RunOptions {
   /// the derived fields (xpos, xmat, subtree_com …) still describe r.t, qpos and qvel are already
   /// integrated to r.t + dt; may be empty
   std::function<void(const ow::sim::StepRecord&, const mjModel*, const mjData*)> on_step;
+  /// called after every tick with its timeseries.csv row (full precision), whether or not a file
+  /// is written, e.g. to keep the time series in memory; may be empty
+  std::function<void(const TimeseriesRow&)> on_row;
 };
 
 /// What one run measured.

@@ -1,0 +1,93 @@
+"""The harness through Python: the same metrics as `owcomm run`, the time series, the sweep,
+errors, and the GIL released while simulating."""
+
+import csv
+import json
+import math
+import os
+import subprocess
+import threading
+
+import numpy as np
+import pytest
+
+import owcomm
+
+SHORT = {"duration_s": 1.5}  # the push of push_forward_small at 1.0-1.1 s is inside
+
+
+def scenario(source_dir, name):
+    return os.path.join(source_dir, "scenarios", name + ".yaml")
+
+
+def same_metric(a, b):
+    if a is None or b is None:
+        return a is None and b is None
+    return a == b  # the same computation: equal bit for bit, not approximately
+
+
+def test_run_equals_the_cli_and_its_timeseries_csv(source_dir, cli, tmp_path):
+    path = scenario(source_dir, "push_forward_small")
+    r = owcomm.run(path, seed=2, overrides=SHORT)
+    out = tmp_path / "run"
+    done = subprocess.run([cli, "run", path, "--seed", "2", "--set", "duration_s=1.5", "--json",
+                           "--no-trajectory", "--out", str(out)],
+                          capture_output=True, text=True, check=True)
+    expected = json.loads(done.stdout)
+    assert r.summary["seed"] == 2 and r.summary["scenario"] == "push_forward_small"
+    assert set(r.metrics) == set(expected["metrics"])
+    for k, v in expected["metrics"].items():
+        assert same_metric(r.metrics[k], v), k
+    assert r.summary["all_passed"] == expected["all_passed"]
+    assert math.isfinite(r.metrics["dcm_est_rmse_m"])
+    # the data frame is timeseries.csv at full precision (the file has 9 significant digits)
+    with open(out / "timeseries.csv") as f:
+        rows = list(csv.reader(f))
+    assert list(r.timeseries.columns) == rows[0] == owcomm.timeseries_columns()
+    table = np.array([[float(x) for x in row] for row in rows[1:]])
+    assert table.shape == r.timeseries.shape
+    assert np.allclose(table, r.timeseries.to_numpy(), rtol=1e-8, atol=1e-12, equal_nan=True)
+
+
+def test_sweep_points_are_the_runs(source_dir):
+    path = scenario(source_dir, "push_forward_small")
+    frame = owcomm.sweep(path, grid={"seed": [1, 3]}, overrides=SHORT, jobs=2)
+    assert list(frame["point"]) == [0, 1] and list(frame["seed"]) == [1, 3]
+    assert frame["error"].isna().all()
+    single = owcomm.run(path, seed=3, overrides=SHORT, timeseries=False)
+    assert single.timeseries is None
+    assert frame.loc[1, "dcm_est_rmse_m"] == single.metrics["dcm_est_rmse_m"]
+    assert frame.loc[0, "dcm_est_rmse_m"] != frame.loc[1, "dcm_est_rmse_m"]
+
+
+def test_errors_name_what_is_wrong(source_dir, tmp_path):
+    path = scenario(source_dir, "push_forward_small")
+    with pytest.raises(owcomm.ScenarioError, match=r"<--set duration_s=-1>.*duration_s"):
+        owcomm.run(path, overrides=["duration_s=-1"])
+    with pytest.raises(ValueError, match="owcomm sweep"):
+        owcomm.run(scenario(source_dir, "capturability"))
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("duration_s: 1.0\npushes: 3\n")
+    with pytest.raises(owcomm.ScenarioError, match=r"bad\.yaml:2:"):
+        owcomm.run(str(bad))
+    with pytest.raises(TypeError, match="seed"):
+        owcomm.run(path, seed=1.5)
+
+
+def test_the_gil_is_released_while_simulating(source_dir):
+    """A Python loop in this thread keeps running while another thread simulates: with the GIL
+    held for the whole run it could not advance until the run returned."""
+    path = scenario(source_dir, "standing")
+    done = threading.Event()
+    during = [0]
+
+    def simulate():
+        owcomm.run(path, overrides={"duration_s": 2.0}, timeseries=False)
+        done.set()
+
+    worker = threading.Thread(target=simulate)
+    worker.start()
+    while not done.is_set():
+        during[0] += 1
+    worker.join()
+    assert during[0] > 10000
