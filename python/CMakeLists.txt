@@ -54,11 +54,20 @@ if(Python3_VERSION_MAJOR AND CMAKE_INSTALL_PREFIX STREQUAL "/usr/local" AND
 else()
   set(_site lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages)
 endif()
-set(OWCOMM_PYTHON_INSTALL_DIR ${_site} CACHE STRING
-    "Folder below the prefix the Python package owcomm is installed into")
+# empty: derived from the prefix at each configure (so a later -DCMAKE_INSTALL_PREFIX moves it too)
+set(OWCOMM_PYTHON_INSTALL_DIR "" CACHE STRING
+    "Folder below the prefix the Python package owcomm is installed into (empty: ${_site})")
+if(OWCOMM_PYTHON_INSTALL_DIR STREQUAL "")
+  set(OWCOMM_PYTHON_INSTALL_DIR ${_site})
+endif()
 file(RELATIVE_PATH _build_data ${_package_dir} ${OWCOMM_BUILD_DATA_DIR})
 file(RELATIVE_PATH _install_data ${CMAKE_INSTALL_PREFIX}/${OWCOMM_PYTHON_INSTALL_DIR}/owcomm
      ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATADIR}/owcomm)
+# the site folders of the interpreter built for, where numpy and pandas are (__init__.py lends
+# them to another interpreter of the same version that lacks them: pyenv's python3 before Debian's)
+execute_process(COMMAND ${Python3_EXECUTABLE} -c
+  "import sys; print(repr([p for p in sys.path if p.endswith(('dist-packages', 'site-packages'))]))"
+  OUTPUT_VARIABLE OWCOMM_PYTHON_SITE OUTPUT_STRIP_TRAILING_WHITESPACE)
 set(OWCOMM_PACKAGE_DATA_RELPATH ${_build_data})
 configure_file(owcomm/_paths.py.in ${_package_dir}/_paths.py @ONLY)
 set(OWCOMM_PACKAGE_DATA_RELPATH ${_install_data})
@@ -68,3 +77,4 @@ install(TARGETS owcomm_python LIBRARY DESTINATION ${OWCOMM_PYTHON_INSTALL_DIR}/o
 install(FILES owcomm/__init__.py ${CMAKE_CURRENT_BINARY_DIR}/install/_paths.py
         DESTINATION ${OWCOMM_PYTHON_INSTALL_DIR}/owcomm)
 set(OWCOMM_PYTHON_BUILD_DIR ${PROJECT_BINARY_DIR}/python CACHE INTERNAL "PYTHONPATH of the build")
+set(OWCOMM_PYTHON_INSTALL_DIR ${OWCOMM_PYTHON_INSTALL_DIR} PARENT_SCOPE)  # for tests/install

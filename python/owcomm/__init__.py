@@ -14,8 +14,25 @@ import os
 import sys
 
 from . import _paths
-from ._owcomm import *  # noqa: F401,F403 (the bound classes and functions)
-from ._owcomm import _run, _sweep, _sweep_points, lipm  # noqa: F401
+
+
+def _lend_build_site():
+    """numpy and pandas from the interpreter the package was built for (Debian's python3-numpy,
+    python3-pandas) when this one is another of the same version without them, e.g. a pyenv
+    python3 ahead of /usr/bin/python3 on PATH. The site folders go last on sys.path: nothing this
+    interpreter has is replaced."""
+    try:
+        import numpy  # noqa: F401
+        import pandas  # noqa: F401
+    except ImportError:
+        if sys.version_info[:2] == _paths.PYTHON_VERSION:
+            sys.path.extend(d for d in _paths.PYTHON_SITE if d not in sys.path and os.path.isdir(d))
+
+
+_lend_build_site()
+
+from ._owcomm import *  # noqa: E402,F401,F403 (the bound classes and functions)
+from ._owcomm import _run, _sweep, _sweep_points, lipm  # noqa: E402,F401
 
 __all__ = [name for name in dir() if not name.startswith("_")] + ["run", "sweep", "data_dir"]
 
