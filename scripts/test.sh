@@ -8,15 +8,23 @@
 # (scripts/test-sanitized.sh, scripts/fuzz.sh: clang, build-fuzz/).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-"$here/scripts/install-deps.sh"
-"$here/scripts/build.sh"
+# each stage's wall time on stderr at its end ("test.sh: STAGE: N s"), for the CI's budget
+stage() {
+  local name="$1" start=$SECONDS
+  shift
+  "$@"
+  echo "test.sh: $name: $((SECONDS - start)) s" >&2
+}
 build_dir="${OWCOMM_BUILD_DIR:-$here/build}"
 jobs="${OWCOMM_JOBS:-$(nproc)}"
-ctest --test-dir "$build_dir" --output-on-failure -j "$jobs"
-"$build_dir/apps/owcomm/owcomm" check --jobs "$jobs" --pending "$here/scripts/fault-scenarios-pending.txt"
+stage install-deps "$here/scripts/install-deps.sh"
+stage build "$here/scripts/build.sh"
+stage ctest ctest --test-dir "$build_dir" --output-on-failure -j "$jobs"
+stage check "$build_dir/apps/owcomm/owcomm" check --jobs "$jobs" \
+  --pending "$here/scripts/fault-scenarios-pending.txt"
 # no function over 80 lines (clang-tidy, which install-deps.sh above installs where missing)
-OWCOMM_JOBS="$jobs" "$here/scripts/check-function-size.sh" "$build_dir"
+OWCOMM_JOBS="$jobs" stage function-size "$here/scripts/check-function-size.sh" "$build_dir"
 # the robot side's unit tests under ASan + UBSan; each fuzz target that is on for
 # $OWCOMM_FUZZ_SECONDS (10 s) on its corpus (docs/fuzzing.md)
-"$here/scripts/test-sanitized.sh"
-"$here/scripts/fuzz.sh"
+stage sanitized "$here/scripts/test-sanitized.sh"
+stage fuzz "$here/scripts/fuzz.sh"
