@@ -2,6 +2,7 @@
 // module. Inputs are numpy arrays (4×4 pose, 6-D twist, the IMU as the 10-vector
 // [f (3); w, x, y, z (4); ω (3)]); outputs are copies (a ComEstimate is a snapshot of one tick).
 #include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
 #include "bindings.hpp"
@@ -14,23 +15,23 @@ using ImuVector = Eigen::Matrix<double, 10, 1>;
 
 // the plain fields of ComEstimatorConfig, named as in C++ (com_estimator_config.hpp documents
 // each): one list for the properties
-#define OW_ESTIMATOR_FIELDS(X)                                                                   \
-  X(nominal_period)                                                                              \
-  X(max_period) X(reset_timeout) X(accel_noise_density) X(accel_bias_random_walk)                \
-      X(gyro_noise_density) X(gyro_bias_random_walk) X(unmodeled_accel_density)                  \
-          X(initial_accel_bias_stddev) X(initial_gyro_bias_stddev) X(kinematic_position_stddev)  \
-              X(kinematic_velocity_stddev) X(kinematic_orientation_stddev)                       \
-                  X(imu_orientation_stddev) X(M_p_I) X(lever_arm_terms)                          \
-                      X(relative_motion_cutoff_hz) X(accel_input_cutoff_hz)                      \
-                          X(angular_accel_cutoff_hz) X(use_imu) X(kinematics_only_accel_density) \
-                              X(imu_hold_time) X(imu_dropout_accel_density) X(dcm_height_mode)   \
-                                  X(nominal_com_height) X(support_height) X(gravity)             \
-                                      X(accel_full_scale) X(gyro_full_scale) X(min_period)       \
-                                          X(max_com_distance) X(max_com_speed) X(max_lever_arm)  \
-                                              X(gate_probability) X(gate_downweight_factor)      \
-                                                  X(max_consecutive_rejections)                  \
-                                                      X(quaternion_norm_tolerance)               \
-                                                          X(rotation_orthonormality_tolerance)
+#define OW_ESTIMATOR_FIELDS(X)                                                                  \
+  X(nominal_period)                                                                             \
+  X(max_period)                                                                                 \
+  X(reset_timeout) X(accel_noise_density) X(accel_bias_random_walk) X(gyro_noise_density)       \
+      X(gyro_bias_random_walk) X(unmodeled_accel_density) X(initial_accel_bias_stddev)          \
+          X(initial_gyro_bias_stddev) X(kinematic_position_stddev) X(kinematic_velocity_stddev) \
+              X(kinematic_orientation_stddev) X(imu_orientation_stddev) X(M_p_I)                \
+                  X(lever_arm_terms) X(relative_motion_cutoff_hz) X(accel_input_cutoff_hz)      \
+                      X(angular_accel_cutoff_hz) X(use_imu) X(kinematics_only_accel_density)    \
+                          X(imu_hold_time) X(imu_dropout_accel_density) X(dcm_height_mode)      \
+                              X(nominal_com_height) X(support_height) X(gravity)                \
+                                  X(accel_full_scale) X(gyro_full_scale) X(min_period)          \
+                                      X(max_com_distance) X(max_com_speed) X(max_lever_arm)     \
+                                          X(gate_probability) X(gate_downweight_factor)         \
+                                              X(max_consecutive_rejections)                     \
+                                                  X(quaternion_norm_tolerance)                  \
+                                                      X(rotation_orthonormality_tolerance)
 
 Eigen::Vector4d wxyz(const Quaternion& q) {
   return q.wxyz();
@@ -80,13 +81,73 @@ void bindEstimate(py::module_& m) {
       .def_readonly("gyro_bias", &ComEstimate::gyro_bias);
 }
 
+// the model (validated settings) lives with the estimator: one Python object owns both
+struct PyComEstimator {
+  explicit PyComEstimator(const ComEstimatorConfig& c) : model(c), estimator(model) {}
+  ComEstimatorModel model;
+  ComEstimator estimator;
+};
+
+using Rows = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+/// The leading size of `a` after checking its trailing shape is `shape` (a ValueError naming
+/// `name` otherwise).
+py::ssize_t rowsOf(const Rows& a, std::initializer_list<py::ssize_t> shape, const char* name) {
+  bool ok = a.ndim() == static_cast<py::ssize_t>(shape.size()) + 1;
+  for (std::size_t i = 0; ok && i < shape.size(); ++i) {
+    ok = a.shape(static_cast<py::ssize_t>(i) + 1) == shape.begin()[i];
+  }
+  if (!ok) {
+    std::string want = "(N";
+    for (const py::ssize_t s : shape) want += ", " + std::to_string(s);
+    throw py::value_error(std::string(name) + ": expected an array of shape " + want + ")");
+  }
+  return a.shape(0);
+}
+
+/// A whole recording through the estimator, tick by tick, the GIL released: numpy arrays in
+/// (stamps (N), W_T_M (N, 4, 4), W_v_M (N, 6), imu (N, 10)), a dict of arrays out, row k the
+/// estimate after tick k (exactly what update() then .estimate give).
+py::dict filterRecording(PyComEstimator& e, const Rows& stamps, const Rows& W_T_M,
+                         const Rows& W_v_M, const Rows& imu) {
+  const py::ssize_t n = rowsOf(stamps, {}, "stamps");
+  if (rowsOf(W_T_M, {4, 4}, "W_T_M") != n || rowsOf(W_v_M, {6}, "W_v_M") != n ||
+      rowsOf(imu, {10}, "imu") != n) {
+    throw py::value_error("stamps, W_T_M, W_v_M, imu: expected the same number of rows");
+  }
+  py::array_t<double> pose({n, py::ssize_t{6}}), twist({n, py::ssize_t{6}}),
+      dcm({n, py::ssize_t{3}}), dcm_velocity({n, py::ssize_t{3}}),
+      dcm_covariance({n, py::ssize_t{3}, py::ssize_t{3}});
+  py::array_t<std::uint32_t> status(n);
+  {
+    py::gil_scoped_release release;
+    for (py::ssize_t k = 0; k < n; ++k) {
+      const HomogeneousTransformation T =
+          Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(W_T_M.data(k));
+      const UpdateStatus st = e.estimator.update(
+          stamps.data()[k], T, Eigen::Map<const CartesianVelocity>(W_v_M.data(k)),
+          ImuSensor::fromVector(Eigen::Map<const ImuVector>(imu.data(k))));
+      const ComEstimate& o = e.estimator.estimate();
+      status.mutable_data()[k] = st.bits();
+      std::copy_n(o.pose.data(), 6, pose.mutable_data(k));
+      std::copy_n(o.twist.data(), 6, twist.mutable_data(k));
+      std::copy_n(o.dcm.data(), 3, dcm.mutable_data(k));
+      std::copy_n(o.dcm_velocity.data(), 3, dcm_velocity.mutable_data(k));
+      Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(dcm_covariance.mutable_data(k)) =
+          o.dcm_covariance;
+    }
+  }
+  py::dict out;
+  out["pose"] = pose;
+  out["twist"] = twist;
+  out["dcm"] = dcm;
+  out["dcm_velocity"] = dcm_velocity;
+  out["dcm_covariance"] = dcm_covariance;
+  out["status"] = status;
+  return out;
+}
+
 void bindComEstimator(py::module_& m) {
-  // the model (validated settings) lives with the estimator: one Python object owns both
-  struct PyComEstimator {
-    explicit PyComEstimator(const ComEstimatorConfig& c) : model(c), estimator(model) {}
-    ComEstimatorModel model;
-    ComEstimator estimator;
-  };
   py::class_<PyComEstimator>(m, "ComEstimator", "One CoM estimator (com_estimator.hpp)")
       .def(py::init<const ComEstimatorConfig&>(), py::arg("config") = ComEstimatorConfig{})
       .def(
@@ -101,6 +162,10 @@ void bindComEstimator(py::module_& m) {
                              [](const PyComEstimator& e) { return e.estimator.estimate(); })
       .def_property_readonly("initialized",
                              [](const PyComEstimator& e) { return e.estimator.initialized(); })
+      .def("filter", &filterRecording, py::arg("stamps"), py::arg("W_T_M"), py::arg("W_v_M"),
+           py::arg("imu"),
+           "a recording, tick by tick (GIL released): stamps (N), W_T_M (N, 4, 4), W_v_M (N, 6), "
+           "imu (N, 10) → dict of pose, twist, dcm, dcm_velocity, dcm_covariance, status (bits)")
       .def("clear", [](PyComEstimator& e) { e.estimator.clear(); });
 }
 

@@ -93,3 +93,31 @@ def test_module_outputs_both_robots():
     assert np.allclose(out.commanded.dcm[:2], cc[:2], atol=1e-3)
     with pytest.raises(TypeError):
         module.update(0.3, np.eye(3), np.zeros(6), com_pose(cc), np.zeros(6), standing_imu())
+
+
+def test_filter_of_a_recording_is_the_tick_by_tick_update():
+    """The batch path (numpy arrays, GIL released) gives exactly the per-tick estimates."""
+    n = 500
+    t = np.arange(n) * 1e-3
+    rng = np.random.default_rng(7)
+    T = np.tile(np.eye(4), (n, 1, 1))
+    T[:, :3, 3] = [0.0, 0.0, 0.85] + 1e-3 * rng.standard_normal((n, 3))
+    v = np.zeros((n, 6))
+    v[:, :3] = 0.01 * rng.standard_normal((n, 3))
+    imu = np.tile(standing_imu(), (n, 1))
+    imu[250, 0] = math.inf  # one corrupt sample: its status, the same in both paths
+    batch = owcomm.ComEstimator().filter(t, T, v, imu)
+    one = owcomm.ComEstimator()
+    for k in range(n):
+        status = one.update(t[k], T[k], v[k], imu[k])
+        e = one.estimate
+        assert batch["status"][k] == status.bits
+        assert np.array_equal(batch["dcm"][k], e.dcm)
+        assert np.array_equal(batch["pose"][k], e.pose)
+        assert np.array_equal(batch["twist"][k], e.twist)
+        assert np.array_equal(batch["dcm_covariance"][k], e.dcm_covariance)
+    assert owcomm.UpdateStatus(int(batch["status"][250])).has(owcomm.UpdateFlag.imu_accel_rejected)
+    with pytest.raises(ValueError, match=r"W_v_M: expected an array of shape \(N, 6\)"):
+        owcomm.ComEstimator().filter(t, T, v[:, :3], imu)
+    with pytest.raises(ValueError, match="same number of rows"):
+        owcomm.ComEstimator().filter(t[:-1], T, v, imu)
