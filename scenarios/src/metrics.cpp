@@ -41,6 +41,9 @@ const std::vector<MetricInfo>& metricCatalog() {
        "dcm_lpf_lag_s - dcm_est_lag_s (> 0: the estimate is less late than the baseline)"},
       {"lipm_dcm_jump_error_rel", "1", false,
        "mean relative error of the analytic LIPM DCM jump vs the simulated one"},
+      {"lipm_pushes_skipped", "1", false,
+       "pushes left out of lipm_dcm_jump_error_rel: no CoP for over 10 % of their ticks, or not "
+       "over before the run ended"},
       {"fell", "bool", true, "the robot fell (pelvis below the fall height)"},
       {"max_recovered_impulse_ns", "N s", false, "largest impulse recovered in a sweep"},
       {"recovery_time_s", "s", false,

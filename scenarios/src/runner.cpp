@@ -117,8 +117,8 @@ nlohmann::ordered_json vec(const Eigen::Vector3d& v) {
 struct PushJump {
   bool started = false;
   bool done = false;
-  bool valid = true;  // false if the CoP was undefined (no contact) during the push
-  int ticks = 0;      // force steps applied so far
+  int ticks = 0;        // force steps applied so far
+  int cop_missing = 0;  // of them, ticks without a CoP (no contact force): the last one held
   Eigen::Vector2d xi_unpushed = Eigen::Vector2d::Zero();  // LIPM DCM without the push (W, m)
 };
 
@@ -250,19 +250,31 @@ class TickRecorder {
       xi_lipm.head<2>() = j.xi_unpushed + lipm_jump;
       if (!active) {  // first state after the push
         j.done = true;
-        if (j.valid) {
+        if (jumpDefined(j)) {
           const Eigen::Vector2d sim_jump = r.truth.dcm.head<2>() - j.xi_unpushed;
           result_.simulated_jumps.emplace_back(sim_jump.x(), sim_jump.y(), 0.0);
           result_.lipm_jumps.emplace_back(lipm_jump.x(), lipm_jump.y(), 0.0);
         }
         continue;
       }
-      const Eigen::Vector2d p = r.truth.cop.head<2>();
-      if (!p.allFinite()) j.valid = false;
+      if (r.truth.cop.head<2>().allFinite()) {
+        last_cop_ = r.truth.cop.head<2>();
+      } else {
+        ++j.cop_missing;
+      }
+      const Eigen::Vector2d& p = last_cop_;
       j.xi_unpushed = p + (j.xi_unpushed - p) * std::exp(omega_ * dt_);
       ++j.ticks;
     }
     return xi_lipm;
+  }
+
+  /// The unpushed LIPM DCM of push `j` is defined: it evolved under a measured CoP, a tick without
+  /// one (a foot lifting for a tick, a bounce) under the last measured CoP, for at most
+  /// kMaxCopMissingFraction of the push's ticks.
+  bool jumpDefined(const PushJump& j) const {
+    return last_cop_.allFinite() &&
+           j.cop_missing <= static_cast<int>(kMaxCopMissingFraction * j.ticks);
   }
 
   /// One timeseries.csv row.
@@ -301,6 +313,8 @@ class TickRecorder {
   std::array<Butterworth2, 3> lpf_;
   bool first_ = true;
   std::vector<PushJump> jumps_;
+  static constexpr double kMaxCopMissingFraction = 0.1;
+  Eigen::Vector2d last_cop_ = Eigen::Vector2d::Constant(kNaN);  // last measured true CoP (W, m)
   bool have_pre_push_ = false;
   double first_push_;
   DcmErrors errors_;
@@ -381,6 +395,8 @@ void computeMetrics(const ScenarioSpec& spec, const DcmErrors& d, RunResult& res
       result.simulated_jumps.empty()
           ? kNaN
           : lipmDcmJumpErrorRel(result.simulated_jumps, result.lipm_jumps);
+  m["lipm_pushes_skipped"] =
+      static_cast<double>(spec.pushes.size() - result.simulated_jumps.size());
   m["fell"] = result.sim.fell ? 1.0 : 0.0;
   m["max_recovered_impulse_ns"] = kNaN;
   computeRecovery(spec, d, result);

@@ -4,6 +4,7 @@
 // points / shards / bisection behave.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -261,4 +262,33 @@ sweep: {min_ns: 20, max_ns: 60, resolution_ns: 2}
   EXPECT_LT(r.recovered_ns / r.lipm_limit_ns, 1.3);
   const nlohmann::json j = nlohmann::json::parse(capturabilityJsonLine(spec, r));
   EXPECT_EQ(j["direction_label"], "forward");
+}
+
+// A tick without a true CoP during a push (no contact force for one tick) used to void the push's
+// LIPM jump reference: balancer_raw_dcm seed 2 reported lipm_dcm_jump_error_rel null. The last CoP
+// is held over such ticks; the push is left out only beyond 10 % of its ticks, and counted.
+TEST(Runner, LipmJumpHoldsTheCopOverATickWithoutContact) {
+  const ScenarioSpec spec =
+      loadScenarioFile(kRepo / "scenarios" / "balancer_raw_dcm.yaml", {"seed=2"});
+  const RunResult r = runScenario(spec, options());
+  ASSERT_EQ(r.simulated_jumps.size(), 1u);
+  EXPECT_EQ(r.summary.metrics.at("lipm_pushes_skipped"), 0.0);
+  // the same size of error as seeds 1 and 3 (0.144, 0.144): the held CoP changes little
+  EXPECT_GT(r.summary.metrics.at("lipm_dcm_jump_error_rel"), 0.08);
+  EXPECT_LT(r.summary.metrics.at("lipm_dcm_jump_error_rel"), 0.2);
+}
+
+TEST(Runner, APushStillActingAtTheEndIsCountedAsSkipped) {
+  const ScenarioSpec spec = loadScenarioString(R"(
+name: late_push
+duration_s: 1.5
+pushes:
+  - {start_s: 0.5, duration_s: 0.1, impulse_ns: [10, 0, 0]}
+  - {start_s: 1.45, duration_s: 0.2, impulse_ns: [10, 0, 0]}
+)",
+                                               "late_push.yaml");
+  const RunResult r = runScenario(spec, options());
+  EXPECT_EQ(r.simulated_jumps.size(), 1u);
+  EXPECT_EQ(r.summary.metrics.at("lipm_pushes_skipped"), 1.0);
+  EXPECT_TRUE(std::isfinite(r.summary.metrics.at("lipm_dcm_jump_error_rel")));
 }
