@@ -39,6 +39,17 @@ const std::vector<MetricInfo>& metricCatalog() {
       {"dcm_est_to_raw_rmse_ratio", "1", false, "dcm_est_rmse_m / dcm_raw_rmse_m (< 1: better)"},
       {"dcm_lag_advantage_s", "s", false,
        "dcm_lpf_lag_s - dcm_est_lag_s (> 0: the estimate is less late than the baseline)"},
+      {"dcm_est_1sigma_fraction_x", "1", false,
+       "fraction of the samples whose estimated DCM x error is within 1 sigma of its reported "
+       "variance (about 0.68 for a right covariance)"},
+      {"dcm_est_1sigma_fraction_y", "1", false, "the same for y"},
+      {"dcm_est_2sigma_fraction_x", "1", false,
+       "fraction within 2 sigma in x (about 0.95 for a right covariance)"},
+      {"dcm_est_2sigma_fraction_y", "1", false, "the same for y"},
+      {"dcm_est_nees_x", "1", false,
+       "mean normalized estimation error squared of the estimated DCM in x, error^2 / variance "
+       "(about 1 for a right covariance; > 1 overconfident)"},
+      {"dcm_est_nees_y", "1", false, "the same for y"},
       {"lipm_dcm_jump_error_rel", "1", false,
        "mean relative error of the analytic LIPM DCM jump vs the simulated one"},
       {"lipm_pushes_skipped", "1", false,

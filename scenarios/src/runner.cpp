@@ -122,6 +122,33 @@ struct PushJump {
   Eigen::Vector2d xi_unpushed = Eigen::Vector2d::Zero();  // LIPM DCM without the push (W, m)
 };
 
+/// How well the estimate's reported DCM variance describes its error, per horizontal axis, over
+/// the samples after settle_s: the fractions inside 1σ and 2σ (≈ 68 % and 95 % if the covariance
+/// is right) and the mean NEES e²/σ² (≈ 1).
+struct DcmConsistency {
+  void add(const Eigen::Vector3d& error, const Eigen::Vector3d& variance) {
+    if (!error.head<2>().allFinite() || !(variance.head<2>().array() > 0.0).all()) return;
+    ++count;
+    for (int a = 0; a < 2; ++a) {
+      const double nees = error[a] * error[a] / variance[a];
+      nees_sum[a] += nees;
+      inside_1sigma[a] += nees <= 1.0 ? 1 : 0;
+      inside_2sigma[a] += nees <= 4.0 ? 1 : 0;
+    }
+  }
+  void write(MetricValues& m) const {
+    const char* axis[2] = {"x", "y"};
+    for (int a = 0; a < 2; ++a) {
+      const double n = count == 0 ? kNaN : static_cast<double>(count);
+      m[std::string("dcm_est_1sigma_fraction_") + axis[a]] = inside_1sigma[a] / n;
+      m[std::string("dcm_est_2sigma_fraction_") + axis[a]] = inside_2sigma[a] / n;
+      m[std::string("dcm_est_nees_") + axis[a]] = nees_sum[a] / n;
+    }
+  }
+  std::size_t count = 0;
+  std::array<double, 2> nees_sum{}, inside_1sigma{}, inside_2sigma{};
+};
+
 /// The metrics of the three DCMs against the truth, accumulated tick by tick in memory bounded by
 /// the configuration (online_metrics.hpp), and the estimate's RMS error per minute.
 struct DcmErrors {
@@ -136,8 +163,10 @@ struct DcmErrors {
     minute_count.assign(minutes, 0);
   }
   void add(double t, const Eigen::Vector3d& truth, const Eigen::Vector3d& xi_est,
-           const Eigen::Vector3d& xi_raw, const Eigen::Vector3d& xi_lpf) {
+           const Eigen::Vector3d& xi_raw, const Eigen::Vector3d& xi_lpf,
+           const Eigen::Vector3d& est_variance) {
     est.add(t, xi_est, truth);
+    if (t >= settle_s) consistency.add(xi_est - truth, est_variance);
     raw.add(t, xi_raw, truth);
     lpf.add(t, xi_lpf, truth);
     if (keep_error_series) {
@@ -162,6 +191,7 @@ struct DcmErrors {
     return out;
   }
   OnlineHorizontalError est, raw, lpf;
+  DcmConsistency consistency;
   double settle_s;
   /// the estimate's horizontal error per tick, for recovery_time_s: kept only in a run with
   /// sensor faults (16 bytes per tick: 58 MB for an hour)
@@ -198,7 +228,7 @@ class TickRecorder {
   void record(const ow::sim::StepRecord& r) {
     const Eigen::Vector3d v_lpf = lowPassVelocity(r);
     const Eigen::Vector3d xi_lpf = r.raw_com + b_ * v_lpf;
-    errors_.add(r.t, r.truth.dcm, r.est_dcm, r.raw_dcm, xi_lpf);
+    errors_.add(r.t, r.truth.dcm, r.est_dcm, r.raw_dcm, xi_lpf, r.est_dcm_covariance.diagonal());
     recordPrePush(r);
     const Eigen::Vector3d xi_lipm = trackJumps(r);
     if (csv_ != nullptr || on_row_) writeRow(r, v_lpf, xi_lpf, xi_lipm);
@@ -391,6 +421,7 @@ void computeMetrics(const ScenarioSpec& spec, const DcmErrors& d, RunResult& res
   m["dcm_est_to_lpf_rmse_ratio"] = m["dcm_est_rmse_m"] / m["dcm_lpf_rmse_m"];
   m["dcm_est_to_raw_rmse_ratio"] = m["dcm_est_rmse_m"] / m["dcm_raw_rmse_m"];
   m["dcm_lag_advantage_s"] = m["dcm_lpf_lag_s"] - m["dcm_est_lag_s"];
+  d.consistency.write(m);
   m["lipm_dcm_jump_error_rel"] =
       result.simulated_jumps.empty()
           ? kNaN

@@ -91,3 +91,15 @@ def test_the_gil_is_released_while_simulating(source_dir):
         during[0] += 1
     worker.join()
     assert during[0] > 10000
+
+
+def test_covariance_consistency_metrics_match_the_time_series(source_dir):
+    """dcm_est_{1,2}sigma_fraction and dcm_est_nees, computed here again from the data frame
+    (error and reported variance per tick after settle_s = 0.5 s): an independent computation."""
+    r = owcomm.run(scenario(source_dir, "push_forward_small"), overrides=SHORT)
+    ts = r.timeseries[r.timeseries["t"] >= 0.5]
+    for axis in "xy":
+        nees = (ts["dcm_est_" + axis] - ts["dcm_true_" + axis]) ** 2 / ts["dcm_est_var_" + axis]
+        assert r.metrics["dcm_est_nees_" + axis] == pytest.approx(nees.mean(), rel=1e-9)
+        assert r.metrics["dcm_est_1sigma_fraction_" + axis] == pytest.approx((nees <= 1).mean())
+        assert r.metrics["dcm_est_2sigma_fraction_" + axis] == pytest.approx((nees <= 4).mean())
