@@ -27,3 +27,12 @@ endif()
 # header, a target, an identifier); grep's exit status 1 means "no match", 2 an error
 add_test(NAME layout.estimator_names_no_mujoco
   COMMAND sh -c "grep -rn mujoco \"$1\"; test $? -eq 1" sh ${PROJECT_SOURCE_DIR}/estimator)
+# the function-size gate's counter (scripts/check-function-size.sh) on a fixture whose sizes
+# clang-tidy's readability-function-size gives as 80, 81 and 80: only the 81-line one is reported
+find_program(OWCOMM_PYTHON3 python3)
+if(OWCOMM_PYTHON3)
+  add_test(NAME layout.function_sizes_count_like_clang_tidy
+    COMMAND sh -c "out=$(\"$1\" scripts/function_sizes.py 80 tests/support/function_size_fixture.cpp); test $? -eq 1 && test \"$out\" = 'tests/support/function_size_fixture.cpp:90: fixture::tooLong (81 lines)'"
+            sh ${OWCOMM_PYTHON3}
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endif()
