@@ -5,7 +5,7 @@
 # it, the line of the body's closing brace minus the line of its opening brace (the signature does
 # not count), by scripts/function_sizes.py from universal-ctags' function table: a second for the
 # tree instead of clang-tidy's 5 CPU minutes of parsing (Eigen's headers), and the same sizes
-# (compared on every function over 20 lines: docs/fuzzing.md, CI cost). Prints each function over
+# (compared on every function over 20 lines: README, *Building*). Prints each function over
 # the threshold as
 #   FILE:LINE: FUNCTION (N lines)
 # and exits 1 if there is any, 0 if there is none, 2 if it could not check.

@@ -22,7 +22,7 @@ stage build "$here/scripts/build.sh"
 stage ctest ctest --test-dir "$build_dir" --output-on-failure -j "$jobs"
 stage check "$build_dir/apps/owcomm/owcomm" check --jobs "$jobs" \
   --pending "$here/scripts/fault-scenarios-pending.txt"
-# no function over 80 lines (clang-tidy, which install-deps.sh above installs where missing)
+# no function over 80 lines (universal-ctags, which install-deps.sh above installs where missing)
 OWCOMM_JOBS="$jobs" stage function-size "$here/scripts/check-function-size.sh" "$build_dir"
 # the robot side's unit tests under ASan + UBSan; each fuzz target that is on for
 # $OWCOMM_FUZZ_SECONDS (10 s) on its corpus (docs/fuzzing.md)
