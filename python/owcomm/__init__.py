@@ -110,6 +110,10 @@ def run(scenario, seed=None, overrides=None, timeseries=True):
         os.fspath(scenario), _with_seed(seed, overrides), data_dir(), timeseries
     )
     frame = pandas.DataFrame(table, columns=columns) if timeseries else None
+    if frame is not None:
+        # the CoMMs' status flags (docs/scenarios.md, "Status flags") as the integers they are
+        for column in ("status_est", "status_cmd"):
+            frame[column] = frame[column].astype("uint32")
     return RunResult(json.loads(summary), frame)
 
 

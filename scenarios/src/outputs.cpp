@@ -12,6 +12,8 @@ constexpr std::array<Source, 5> kComSources{Source::kTrue, Source::kEst, Source:
 constexpr std::array<Source, 6> kDcmSources{Source::kTrue, Source::kEst, Source::kRaw,
                                             Source::kLpf,  Source::kCmd, Source::kLipm};
 constexpr std::array<const char*, 3> kAxes{"x", "y", "z"};
+/// the integer columns at the end of the standard ones: status_est, status_cmd
+constexpr std::size_t kStatusColumns = 2;
 
 std::vector<std::string> makeColumns() {
   std::vector<std::string> c{"t"};
@@ -26,6 +28,8 @@ std::vector<std::string> makeColumns() {
   for (const char* a : {"x", "y"}) c.push_back(std::string("cop_true_") + a);
   for (const char* a : {"fx", "fy", "fz"}) c.push_back(std::string("push_") + a);
   for (const char* a : kAxes) c.push_back(std::string("dcm_est_var_") + a);
+  // integers last: write(TimeseriesRow) formats the numbers above, then these
+  for (Source s : {Source::kEst, Source::kCmd}) c.push_back(std::string("status_") + name(s));
   return c;
 }
 
@@ -123,11 +127,19 @@ void TimeseriesWriter::writeRow(std::span<const double> values) {
     throw std::invalid_argument("TimeseriesWriter: expected " + std::to_string(columns_.size()) +
                                 " values, got " + std::to_string(values.size()));
   }
+  formatValues(values);
+  finishRow();
+}
+
+void TimeseriesWriter::formatValues(std::span<const double> values) {
   line_.clear();
   for (std::size_t i = 0; i < values.size(); ++i) {
     if (i != 0) line_ += ',';
     appendNumber(line_, values[i], precision_);
   }
+}
+
+void TimeseriesWriter::finishRow() {
   line_ += '\n';
   file_.write(line_);
   ++rows_;
@@ -148,13 +160,25 @@ void appendTimeseriesValues(const TimeseriesRow& row, std::vector<double>& out) 
   out.push_back(row.cop_true.y());
   push3(row.push_force);
   push3(row.dcm_est_var);
+  // the status bits last (a uint32 is exact in a double)
+  out.push_back(static_cast<double>(row.status_est));
+  out.push_back(static_cast<double>(row.status_cmd));
 }
 
 void TimeseriesWriter::write(const TimeseriesRow& row) {
   if (!standard_) throw std::logic_error("TimeseriesWriter: write(row) needs the standard columns");
   scratch_.clear();
   appendTimeseriesValues(row, scratch_);
-  writeRow(scratch_);
+  // the numbers, then the status bits exactly, as decimal integers (a double in %.9g would
+  // round 2^30 and above)
+  formatValues(std::span<const double>(scratch_).first(scratch_.size() - kStatusColumns));
+  for (const std::uint32_t bits : {row.status_est, row.status_cmd}) {
+    char buf[16];
+    const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, bits);
+    line_ += ',';
+    line_.append(buf, ec == std::errc() ? end : buf);
+  }
+  finishRow();
 }
 
 void TimeseriesWriter::commit() {

@@ -289,6 +289,8 @@ class TickRecorder {
     row_.cop_true = r.truth.cop.head<2>();
     row_.push_force = r.push_force;
     row_.dcm_est_var = r.est_dcm_covariance.diagonal();
+    row_.status_est = r.real_status;
+    row_.status_cmd = r.commanded_status;
     if (csv_ != nullptr) csv_->write(row_);
     if (on_row_) on_row_(row_);
   }

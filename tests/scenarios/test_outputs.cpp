@@ -5,13 +5,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <regex>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <vector>
 
+#include "ow/estimator/status.hpp"
 #include "ow/scenarios/atomic_file.hpp"
 #include "ow/scenarios/outputs.hpp"
 
@@ -88,7 +93,8 @@ TEST_F(OutputsTest, AtomicFileMoveKeepsOneOwner) {
 TEST(Outputs, ColumnsAreTheDocumentedNames) {
   const std::vector<std::string>& c = ow::scenarios::timeseriesColumns();
   // 1 time + 5 sources × (com, comvel) × 3 + 6 DCM sources × 3 + 2 CoP + 3 push + 3 variance
-  ASSERT_EQ(c.size(), 1u + 30u + 18u + 2u + 3u + 3u);
+  // + 2 status
+  ASSERT_EQ(c.size(), 1u + 30u + 18u + 2u + 3u + 3u + 2u);
   std::string header;
   for (const std::string& s : c) header += (header.empty() ? "" : ",") + s;
   EXPECT_EQ(header,
@@ -102,7 +108,8 @@ TEST(Outputs, ColumnsAreTheDocumentedNames) {
             "dcm_raw_x,dcm_raw_y,dcm_raw_z,dcm_lpf_x,dcm_lpf_y,dcm_lpf_z,"
             "dcm_cmd_x,dcm_cmd_y,dcm_cmd_z,dcm_lipm_x,dcm_lipm_y,dcm_lipm_z,"
             "cop_true_x,cop_true_y,push_fx,push_fy,push_fz,"
-            "dcm_est_var_x,dcm_est_var_y,dcm_est_var_z");
+            "dcm_est_var_x,dcm_est_var_y,dcm_est_var_z,"
+            "status_est,status_cmd");
 }
 
 TEST_F(OutputsTest, TimeseriesWritesHeaderAndRowsInColumnOrder) {
@@ -117,6 +124,9 @@ TEST_F(OutputsTest, TimeseriesWritesHeaderAndRowsInColumnOrder) {
     row.cop_true = {0.02, -0.01};
     row.push_force = {400.0, 0.0, 0.0};
     row.dcm_est_var = {1e-8, 2e-8, 3e-8};
+    // bits 31 and 0: as a double in %.9g it would print 2.14748365e+09
+    row.status_est = (1u << 31) | 1u;
+    row.status_cmd = static_cast<std::uint32_t>(ow::UpdateFlag::kPositionGated);
     w.write(row);
     EXPECT_EQ(w.rows(), 1u);
     EXPECT_FALSE(fs::exists(path));  // only the partial exists until commit
@@ -145,6 +155,8 @@ TEST_F(OutputsTest, TimeseriesWritesHeaderAndRowsInColumnOrder) {
   EXPECT_EQ(at("push_fx"), "400");
   EXPECT_EQ(at("dcm_est_var_z"), "3e-08");
   EXPECT_EQ(at("dcm_est_x"), "nan");  // not set = not available
+  EXPECT_EQ(at("status_est"), "2147483649");
+  EXPECT_EQ(at("status_cmd"), "4096");
 }
 
 TEST_F(OutputsTest, InterruptedTimeseriesLeavesOnlyAPartialThenNothing) {
@@ -200,6 +212,36 @@ TEST_F(OutputsTest, SummaryJsonHasEveryKey) {
   s.extra["metrics"] = 1;  // reserved
   EXPECT_THROW(ow::scenarios::writeSummaryJson(dir_ / "bad.json", s), std::invalid_argument);
   EXPECT_FALSE(fs::exists(dir_ / "bad.json"));
+}
+
+/// The rows "| BIT | VALUE | `NAME` | meaning |" of docs/scenarios.md's "Status flags" table.
+std::vector<std::tuple<int, std::uint64_t, std::string>> documentedStatusFlags() {
+  std::ifstream in(fs::path(OWCOMM_SOURCE_DIR) / "docs" / "scenarios.md");
+  const std::regex row(R"(^\| (\d+) \| (\d+) \| `([a-z_]+)` \| .+ \|$)");
+  std::vector<std::tuple<int, std::uint64_t, std::string>> flags;
+  bool in_section = false;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("#", 0) == 0) in_section = line == "#### Status flags";
+    std::smatch m;
+    if (in_section && std::regex_match(line, m, row)) {
+      flags.emplace_back(std::stoi(m[1]), std::stoull(m[2]), m[3]);
+    }
+  }
+  return flags;
+}
+
+// the table of timeseries.csv's status bits is the library's: every flag it names, in bit order,
+// with its value and name, and nothing else (a flag added to status.hpp fails here until the
+// docs say what it is)
+TEST(Outputs, StatusFlagTableIsTheLibrarys) {
+  std::vector<std::tuple<int, std::uint64_t, std::string>> library;
+  for (int bit = 0; bit < 32; ++bit) {
+    const auto flag = static_cast<ow::UpdateFlag>(std::uint32_t{1} << bit);
+    const std::string name = ow::toString(flag);
+    if (name != "unknown") library.emplace_back(bit, std::uint64_t{1} << bit, name);
+  }
+  ASSERT_GE(library.size(), 30u);
+  EXPECT_EQ(documentedStatusFlags(), library);
 }
 
 }  // namespace

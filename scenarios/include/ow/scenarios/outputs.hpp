@@ -34,7 +34,8 @@ const char* name(Source source);
 
 /// The standard timeseries.csv columns, in file order: t; com_S_A, comvel_S_A for S in true, est,
 /// raw, lpf, cmd (A in x, y, z); dcm_S_A for S in true, est, raw, lpf, cmd, lipm; cop_true_x/y;
-/// push_fx/fy/fz; dcm_est_var_x/y/z.
+/// push_fx/fy/fz; dcm_est_var_x/y/z; status_est, status_cmd (integers: the CoMMs' UpdateStatus
+/// bits).
 const std::vector<std::string>& timeseriesColumns();
 
 /// One row of the standard columns; every value starts as NaN ("nan" in the file = not available).
@@ -54,6 +55,10 @@ struct TimeseriesRow {
   Eigen::Vector3d push_force = Eigen::Vector3d::Constant(kNaN);
   /// diagonal of the estimated DCM covariance in W (m²)
   Eigen::Vector3d dcm_est_var = Eigen::Vector3d::Constant(kNaN);
+  /// the tick's ow::UpdateStatus bits of the real robot's CoMM (est) and of the commanded
+  /// robot's (cmd), written as decimal integers (docs/scenarios.md, "Status flags")
+  std::uint32_t status_est = 0;
+  std::uint32_t status_cmd = 0;
 
   TimeseriesRow();
   Eigen::Vector3d& comOf(Source s) { return com.at(static_cast<std::size_t>(s)); }
@@ -62,11 +67,12 @@ struct TimeseriesRow {
 };
 
 /// Appends the values of `row` to `out` in the order of timeseriesColumns() (what one CSV line
-/// holds; the Python binding's data frame takes them from here too).
+/// holds, the status bits as doubles, exact; the Python binding's data frame takes them from
+/// here too).
 void appendTimeseriesValues(const TimeseriesRow& row, std::vector<double>& out);
 
-/// Streams a CSV file row by row (header first), numbers in %.{precision}g; the file appears
-/// under its name only on commit().
+/// Streams a CSV file row by row (header first), numbers in %.{precision}g (the status columns of
+/// write(TimeseriesRow) as integers); the file appears under its name only on commit().
 class TimeseriesWriter {
  public:
   /// Writer of the standard columns at `path`.
@@ -91,6 +97,10 @@ class TimeseriesWriter {
   int precision_;
   bool standard_;
   std::size_t rows_ = 0;
+  /// line_ = the values, comma-separated (no newline)
+  void formatValues(std::span<const double> values);
+  /// line_ + newline to the file; one more row
+  void finishRow();
   std::string line_;             ///< reused line buffer
   std::vector<double> scratch_;  ///< reused row buffer for write(TimeseriesRow)
 };
