@@ -15,6 +15,7 @@ set(OWCOMM_SCENARIOS_SOURCES
   src/scenario_spec.cpp
   src/runner.cpp
   src/sweep.cpp
+  src/sweep_merge.cpp
   src/capturability.cpp
 )
 

@@ -23,7 +23,7 @@ endif()
 # the executable (OWCOMM_DATA_RELPATH, ../share/owcomm) or in $OWCOMM_DATA_DIR: no absolute path
 # is compiled in, so an installed owcomm runs from any prefix, copied or moved.
 if(TARGET owcomm_scenarios)
-  target_sources(owcomm PRIVATE scenario_cli.cpp run.cpp sweep.cpp check.cpp list.cpp)
+  target_sources(owcomm PRIVATE scenario_cli.cpp run.cpp sweep.cpp merge.cpp check.cpp list.cpp)
   target_link_libraries(owcomm PRIVATE ow::scenarios)
   file(RELATIVE_PATH _owcomm_data_relpath ${CMAKE_INSTALL_FULL_BINDIR}
        ${CMAKE_INSTALL_FULL_DATADIR}/owcomm)

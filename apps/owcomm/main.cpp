@@ -1,4 +1,5 @@
-// owcomm: command-line front end of the OpenWalker CoMM. Exit codes: 0 ok, 1 expectation failed,
+// owcomm: command-line front end of the OpenWalker CoMM. Exit codes: 0 ok, 1 expectation failed
+// (merge: merge refused),
 // 2 usage error (an --out that cannot be written included), 3 input file error, 4 simulation
 // error, 5 no video (run --render, render; each subcommand's --help says which).
 #include <CLI/CLI.hpp>
@@ -45,13 +46,14 @@ int main(int argc, char** argv) {
       "Exit codes: 0 ok, 1 expectation failed (run, check), 2 usage error (an --out that\n"
       "cannot be written included, found before simulating), 3 input file error,\n"
       "4 simulation error (run, sweep, check), 5 no video (run --render, render: OSMesa or\n"
-      "ffmpeg missing; everything else is still written)."};
+      "ffmpeg missing; everything else is still written). merge: 1 = merge refused."};
   app.require_subcommand(1);
   app.set_version_flag("--version", versionText);
   ow::cli::addInspectCommand(app);
 #ifdef OWCOMM_WITH_SCENARIOS
   ow::cli::addRunCommand(app);
   ow::cli::addSweepCommand(app);
+  ow::cli::addMergeCommand(app);
   ow::cli::addCheckCommand(app);
   ow::cli::addListCommand(app);
   ow::cli::addRenderCommand(app);

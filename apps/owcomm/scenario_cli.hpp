@@ -59,6 +59,7 @@ void runCommand(const char* name, const std::function<int()>& body);
 
 void addRunCommand(CLI::App& app);
 void addSweepCommand(CLI::App& app);
+void addMergeCommand(CLI::App& app);
 void addCheckCommand(CLI::App& app);
 void addListCommand(CLI::App& app);
 

@@ -110,12 +110,13 @@ CapturabilityResult bisectRecoverableImpulse(const ScenarioSpec& spec,
   return r;
 }
 
-std::string capturabilityJsonLine(const ScenarioSpec& spec, const CapturabilityResult& r) {
+std::string capturabilityJsonLine(const ScenarioSpec& spec, const CapturabilityResult& r,
+                                  const nlohmann::ordered_json& head) {
   nlohmann::ordered_json trials = nlohmann::ordered_json::array();
   for (const auto& [j, ok] : r.trials) trials.push_back({{"impulse_ns", j}, {"recovered", ok}});
   nlohmann::ordered_json polygon = nlohmann::ordered_json::array();
   for (const Eigen::Vector2d& v : r.support_polygon) polygon.push_back({v.x(), v.y()});
-  const nlohmann::ordered_json line = {
+  const nlohmann::ordered_json result = {
       {"scenario", spec.name},
       {"seed", spec.seed},
       {"direction_label", r.label},
@@ -130,6 +131,8 @@ std::string capturabilityJsonLine(const ScenarioSpec& spec, const CapturabilityR
       {"omega_per_s", r.omega},
       {"trials", trials},
   };
+  nlohmann::ordered_json line = head;
+  for (const auto& [key, value] : result.items()) line[key] = value;
   return jsonText(line);
 }
 

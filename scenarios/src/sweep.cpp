@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cinttypes>
 #include <cmath>
 #include <cstdio>
 #include <exception>
@@ -141,6 +142,59 @@ Shard parseShard(const std::string& text) {
     throw std::invalid_argument("--shard: expected i/N with 0 <= i < N, got '" + text + "'");
   }
   return Shard{static_cast<int>(i), static_cast<int>(n)};
+}
+
+std::string sweepId(const SweepIdentity& identity) {
+  nlohmann::ordered_json grid = nlohmann::ordered_json::array();
+  for (const GridAxis& a : identity.plan.grid) grid.push_back({a.path, a.values});
+  nlohmann::ordered_json uniform = nlohmann::ordered_json::array();
+  for (const UniformAxis& a : identity.plan.uniform) uniform.push_back({a.path, a.low, a.high});
+  const bool monte_carlo = !identity.plan.uniform.empty();
+  // the canonical text: fixed key order, no whitespace; samples and seed only where they count
+  const nlohmann::ordered_json canonical = {
+      {"schema", "owcomm.sweep/1"},
+      {"mode", identity.mode},
+      {"scenario_name", identity.scenario_name},
+      {"scenario_text", identity.scenario_text},
+      {"sets", identity.sets},
+      {"grid", grid},
+      {"uniform", uniform},
+      {"samples", monte_carlo ? std::max(identity.plan.samples, 1) : 0},
+      {"sweep_seed", monte_carlo ? identity.plan.seed : 0},
+      {"labels", identity.labels},
+  };
+  const std::string text =
+      canonical.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016" PRIx64, ow::sim::fnv1a64(text));
+  return hex;
+}
+
+nlohmann::ordered_json sweepLineHead(const std::string& sweep_id, std::size_t index,
+                                     const Shard& shard, std::size_t n_points) {
+  return {{"sweep_id", sweep_id},
+          {"index", index},
+          {"shard", std::to_string(shard.index) + "/" + std::to_string(shard.count)},
+          {"n_points", n_points}};
+}
+
+nlohmann::ordered_json flattenMetrics(const nlohmann::ordered_json& line) {
+  const auto metrics = line.find("metrics");
+  if (!line.is_object() || metrics == line.end() || !metrics->is_object()) return line;
+  nlohmann::ordered_json flat = nlohmann::ordered_json::object();
+  for (const auto& [key, value] : line.items()) {
+    if (key != "metrics") {
+      flat[key] = value;
+      continue;
+    }
+    for (const auto& [name, v] : value.items()) {
+      if (line.contains(name)) {
+        throw std::invalid_argument("--flat: metric '" + name + "' is also a key of the line");
+      }
+      flat[name] = v;
+    }
+  }
+  return flat;
 }
 
 void parallelFor(std::size_t n, int jobs, const std::function<void(std::size_t)>& work) {

@@ -8,3 +8,16 @@ if(TARGET owcomm AND TARGET owcomm_scenarios)
   add_dependencies(owcomm-test-cli-inputs owcomm)
   gtest_discover_tests(owcomm-test-cli-inputs DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
 endif()
+
+# owcomm sweep's line format and owcomm merge end to end (docs/sweeps.md)
+if(TARGET owcomm AND TARGET owcomm_scenarios)
+  find_package(nlohmann_json 3 REQUIRED)
+  add_executable(owcomm-test-merge test_owcomm_merge.cpp)
+  target_link_libraries(owcomm-test-merge PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json
+                        ow::warnings)
+  target_compile_definitions(owcomm-test-merge PRIVATE
+    OWCOMM_BINARY="$<TARGET_FILE:owcomm>" OWCOMM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(owcomm-test-merge owcomm)
+  gtest_discover_tests(owcomm-test-merge DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300)
+
+endif()

@@ -9,6 +9,7 @@ set(OWCOMM_SCENARIOS_TEST_SOURCES
   test_recovery.cpp
   test_outputs.cpp
   test_runner.cpp
+  test_sweep.cpp
 )
 
 add_executable(owcomm-test-scenarios ${OWCOMM_SCENARIOS_TEST_SOURCES})

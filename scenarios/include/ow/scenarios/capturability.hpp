@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <nlohmann/json.hpp>
 
 #include <functional>
 #include <string>
@@ -67,8 +68,11 @@ CapturabilityResult bisectRecoverableImpulse(const ScenarioSpec& spec,
                                              const Eigen::Vector3d& direction,
                                              const std::string& label, const RunOptions& options);
 
-/// The JSON line of a result (one object, no newline).
-std::string capturabilityJsonLine(const ScenarioSpec& spec, const CapturabilityResult& r);
+/// The JSON line of a result (one object, no newline): the keys of `head` (a JSON object: the
+/// sweep's sweepLineHead()), then the result's.
+std::string capturabilityJsonLine(
+    const ScenarioSpec& spec, const CapturabilityResult& r,
+    const nlohmann::ordered_json& head = nlohmann::ordered_json::object());
 
 /// The table: direction, simulated limit, LIPM limits, ratio, trials.
 std::string formatCapturabilityTable(const std::vector<CapturabilityResult>& results);

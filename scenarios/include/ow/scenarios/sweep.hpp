@@ -2,7 +2,11 @@
 // (uniform draws), each point a list of --set overrides; sharding (`i/N` keeps every N-th point,
 // so any batch system can split a sweep across machines) and a small thread pool (`--jobs`).
 // Point i's overrides depend only on the plan and i, never on the shard or the thread count.
+// Every result line starts with the sweep's id, the point's index, the shard and the point count
+// (docs/sweeps.md), so shard files can be merged and checked (sweep_merge.hpp).
 #pragma once
+
+#include <nlohmann/json.hpp>
 
 #include <cstddef>
 #include <cstdint>
@@ -57,6 +61,37 @@ struct Shard {
 
 /// Parses "i/N" with 0 ≤ i < N; throws std::invalid_argument with a usage message.
 Shard parseShard(const std::string& text);
+
+/// What makes two runs of `owcomm sweep` shards of one sweep: the same scenario (its name and
+/// file text), the same --set overrides and the same points; never the shard or the thread count.
+struct SweepIdentity {
+  /// "grid" (grid / Monte Carlo points) or "capturability" (one bisection per direction)
+  std::string mode;
+  /// the scenario's name and the text of its file
+  std::string scenario_name;
+  std::string scenario_text;
+  /// the --set overrides applied to every point, in command-line order
+  std::vector<std::string> sets;
+  /// the points: grid axes, uniform axes, samples and sweep seed ("grid" mode)
+  SweepPlan plan;
+  /// the points' labels ("capturability" mode: the directions)
+  std::vector<std::string> labels;
+};
+
+/// The sweep id: 16 lowercase hex digits, the 64-bit FNV-1a hash (ow::sim::fnv1a64, the hash of
+/// the seed streams) of the identity written as one canonical JSON text. Deterministic across
+/// machines and builds; not a cryptographic hash.
+std::string sweepId(const SweepIdentity& identity);
+
+/// The keys every sweep line starts with: sweep_id, index (the point's index in the whole
+/// sweep), shard ("i/N"), n_points (points in the whole sweep).
+nlohmann::ordered_json sweepLineHead(const std::string& sweep_id, std::size_t index,
+                                     const Shard& shard, std::size_t n_points);
+
+/// `line` with its "metrics" object replaced, at its place, by the metrics themselves
+/// ("metrics": {"fell": false} → "fell": false); a line without a metrics object unchanged.
+/// Throws std::invalid_argument naming the key if a metric's name is a key of the line already.
+nlohmann::ordered_json flattenMetrics(const nlohmann::ordered_json& line);
 
 /// Calls `work(i)` for every i in [0, n) on `jobs` threads (≥ 1; 1 = this thread, in order). If
 /// a call throws, no new call starts and the first exception is rethrown once all threads stopped.
