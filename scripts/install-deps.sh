@@ -10,6 +10,7 @@ packages=(
   libmujoco-dev libqhull-dev libosmesa6-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev libutfcpp-dev
   ffmpeg gnuplot-nox
+  parallel  # GNU parallel: the recipe of docs/sweeps.md, run by ctest SweepRecipeGnuParallel
   clang-tidy
   clang libclang-rt-14-dev ccache python3
   pybind11-dev python3-dev python3-numpy python3-pandas python3-pytest python3-matplotlib

@@ -9,7 +9,9 @@ if(TARGET owcomm AND TARGET owcomm_scenarios)
   gtest_discover_tests(owcomm-test-cli-inputs DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
 endif()
 
-# owcomm sweep's line format and owcomm merge end to end (docs/sweeps.md)
+# owcomm sweep's line format and owcomm merge end to end (docs/sweeps.md), the GNU parallel
+# recipe of docs/sweeps.md run as written (skipped when parallel is not installed), and the
+# Slurm / Kubernetes manifests in deploy/ validated by parsing
 if(TARGET owcomm AND TARGET owcomm_scenarios)
   find_package(nlohmann_json 3 REQUIRED)
   add_executable(owcomm-test-merge test_owcomm_merge.cpp)
@@ -20,4 +22,13 @@ if(TARGET owcomm AND TARGET owcomm_scenarios)
   add_dependencies(owcomm-test-merge owcomm)
   gtest_discover_tests(owcomm-test-merge DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300)
 
+  add_test(NAME SweepRecipeGnuParallel
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_recipe_parallel.sh
+                   $<TARGET_FILE:owcomm> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(SweepRecipeGnuParallel PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 endif()
+find_package(yaml-cpp REQUIRED)
+add_executable(owcomm-test-deploy test_deploy_manifests.cpp)
+target_link_libraries(owcomm-test-deploy PRIVATE GTest::gtest_main yaml-cpp ow::warnings)
+target_compile_definitions(owcomm-test-deploy PRIVATE OWCOMM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(owcomm-test-deploy DISCOVERY_TIMEOUT 30)
