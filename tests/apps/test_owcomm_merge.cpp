@@ -58,8 +58,13 @@ Result owcomm(const std::string& args) {
   return r;
 }
 
+/// `p` in single quotes for the shell (appended piece by piece: GCC 12 warns, -Wrestrict, on
+/// "'" + std::string here).
 std::string q(const fs::path& p) {
-  return "'" + p.string() + "'";
+  std::string quoted = "'";
+  quoted += p.string();
+  quoted += '\'';
+  return quoted;
 }
 
 std::vector<Json> parseLines(const std::string& text) {
@@ -87,14 +92,19 @@ class OwcommMerge : public ::testing::Test {
     const std::string sweep = "sweep " + q(scenario()) + " " + kGrid + " --jobs 2";
     ASSERT_EQ(owcomm(sweep + " --out " + q(scratch() / "all.jsonl")).code, 0);
     for (int i = 0; i < 2; ++i) {
-      const fs::path shard = scratch() / ("s" + std::to_string(i) + ".jsonl");
-      const Result r = owcomm(sweep + " --shard " + std::to_string(i) + "/2 --out " + q(shard));
+      const Result r =
+          owcomm(sweep + " --shard " + std::to_string(i) + "/2 --out " + q(OwcommMerge::shard(i)));
       ASSERT_EQ(r.code, 0) << r.err;
     }
   }
   static void TearDownTestSuite() { fs::remove_all(scratch()); }
   static fs::path scenario() { return fs::path(OWCOMM_SOURCE_DIR) / "scenarios/standing.yaml"; }
-  static fs::path shard(int i) { return scratch() / ("s" + std::to_string(i) + ".jsonl"); }
+  static fs::path shard(int i) {
+    fs::path name = scratch() / "s";
+    name += std::to_string(i);  // not "s" + std::to_string(i): GCC 12's -Wrestrict false positive
+    name += ".jsonl";
+    return name;
+  }
 };
 
 TEST_F(OwcommMerge, LinesCarryTheSweepIdPointShardAndSize) {

@@ -47,6 +47,11 @@ def test_run_equals_the_cli_and_its_timeseries_csv(source_dir, cli, tmp_path):
     table = np.array([[float(x) for x in row] for row in rows[1:]])
     assert table.shape == r.timeseries.shape
     assert np.allclose(table, r.timeseries.to_numpy(), rtol=1e-8, atol=1e-12, equal_nan=True)
+    # the status flags: integers, exactly the file's; the first tick initializes both CoMMs
+    for column in ("status_est", "status_cmd"):
+        assert r.timeseries[column].dtype == np.uint32
+        assert [int(row[rows[0].index(column)]) for row in rows[1:]] == list(r.timeseries[column])
+        assert r.timeseries[column].iloc[0] & int(owcomm.UpdateFlag.initialized) != 0
 
 
 def test_sweep_points_are_the_runs(source_dir):
