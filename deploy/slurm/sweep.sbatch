@@ -6,7 +6,7 @@
 #   sbatch --dependency=afterok:${jid%%;*} --wrap 'owcomm merge runs/sweep/shard-*.jsonl --out runs/sweep/sweep.jsonl'
 #
 # Validated by parsing (ctest -R DeployManifests: the array covers exactly the shards the command
-# uses) and by running this file with bash for every task index; not run on a Slurm cluster.
+# uses) only; not run on a Slurm cluster, nor locally with bash.
 #SBATCH --job-name=owcomm-sweep
 #SBATCH --array=0-7
 #SBATCH --cpus-per-task=2
