@@ -5,8 +5,10 @@ add_library(owcomm_renders
   src/osmesa_context.cpp
   src/overlay.cpp
   src/offscreen_renderer.cpp
+  src/inset_and_plot.cpp
   src/video_encoder.cpp
   src/video.cpp
+  src/frame_pipeline.cpp
   src/plots.cpp
   src/report.cpp
 )
@@ -16,7 +18,8 @@ target_include_directories(owcomm_renders PUBLIC
   $<INSTALL_INTERFACE:include>)
 # report.html (docs/report.md): summary.json is read with nlohmann_json, plots are drawn by gnuplot
 find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(owcomm_renders PUBLIC mujoco::mujoco PRIVATE ${CMAKE_DL_LIBS} ow::warnings
+find_package(Threads REQUIRED)  # renderTrajectory's worker threads
+target_link_libraries(owcomm_renders PUBLIC mujoco::mujoco PRIVATE ${CMAKE_DL_LIBS} Threads::Threads ow::warnings
                       nlohmann_json::nlohmann_json)
 target_compile_features(owcomm_renders PUBLIC cxx_std_20)
 set_target_properties(owcomm_renders PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -43,6 +43,15 @@ void addVideoOptions(CLI::App* cmd, VideoOptions& options) {
   cmd->add_option("--width", options.width, "video width (px, even)")->capture_default_str();
   cmd->add_option("--height", options.height, "video height (px, even)")->capture_default_str();
   cmd->add_option("--fps", options.fps, "video frames per second")->capture_default_str();
+  cmd->add_option("--quality", options.quality,
+                  "render quality: draft (no shadows or reflections) or report "
+                  "(docs/rendering.md)")
+      ->capture_default_str();
+  cmd->add_option("--render-jobs", options.render_jobs,
+                  "frames rendered at once, each on its own thread and OpenGL context "
+                  "(0: " +
+                      std::to_string(ow::renders::kDefaultRenderWorkers) + ")")
+      ->capture_default_str();
 }
 
 void checkVideoOptions(const VideoOptions& o) {
@@ -52,6 +61,14 @@ void checkVideoOptions(const VideoOptions& o) {
   }
   if (!(o.fps > 0.0) || o.fps > 1000.0) {
     throw UsageError("--fps: expected 0 < fps <= 1000, got " + std::to_string(o.fps));
+  }
+  ow::renders::RenderQuality quality{};
+  if (!ow::renders::parseRenderQuality(o.quality, quality)) {
+    throw UsageError("--quality: expected draft or report, got '" + o.quality + "'");
+  }
+  if (o.render_jobs < 0 || o.render_jobs > 64) {
+    throw UsageError("--render-jobs: expected 0 (the default) to 64, got " +
+                     std::to_string(o.render_jobs));
   }
 }
 
@@ -79,12 +96,16 @@ ow::renders::RenderStats renderRunVideo(const fs::path& dir, const RunTrajectory
   settings.width = options.width;
   settings.height = options.height;
   settings.fps = options.fps;
+  ow::renders::RenderQuality quality = ow::renders::RenderQuality::kReport;
+  ow::renders::parseRenderQuality(options.quality, quality);  // checked by checkVideoOptions
+  ow::renders::applyRenderQuality(quality, settings);
+  settings.workers = options.render_jobs;
   const fs::path video = dir / "video.mp4";
   const ow::renders::RenderStats stats =
       ow::renders::renderTrajectory(model.get(), toRenderTrajectory(trajectory), settings, video);
   std::cout << "wrote " << video.string() << " (" << stats.frames << " frames, " << options.width
-            << "x" << options.height << " at " << options.fps << " fps, in "
-            << static_cast<int>(stats.total_seconds + 0.5) << " s)\n";
+            << "x" << options.height << " at " << options.fps << " fps, " << options.quality
+            << " quality, in " << static_cast<int>(stats.total_seconds + 0.5) << " s)\n";
   return stats;
 }
 

@@ -13,17 +13,21 @@ namespace ow::cli {
 /// every other output of the run is written anyway
 inline constexpr int kRenderFailed = 5;
 
-/// Resolution and frame rate of the video (RenderSettings defaults: 1280x720 at 30 fps).
+/// Resolution, frame rate and quality of the video (RenderSettings defaults: 1280x720 at 30 fps,
+/// report quality, kDefaultRenderWorkers renderers).
 struct VideoOptions {
   int width = 1280;
   int height = 720;
   double fps = 30.0;
+  std::string quality = "report";  ///< a renderQualityName: draft or report
+  int render_jobs = 0;             ///< renderers at once (threads); 0: the default
 };
 
-/// Adds --width, --height, --fps to cmd.
+/// Adds --width, --height, --fps, --quality, --render-jobs to cmd.
 void addVideoOptions(CLI::App* cmd, VideoOptions& options);
 
-/// Throws UsageError unless width and height are positive and even (H.264 yuv420p) and fps > 0.
+/// Throws UsageError unless width and height are positive and even (H.264 yuv420p), fps > 0,
+/// quality names a level (draft, report) and render_jobs is 0 … 64.
 void checkVideoOptions(const VideoOptions& options);
 
 /// Renders dir/video.mp4 from trajectory with the MJCF it names (loaded anew); throws InputError

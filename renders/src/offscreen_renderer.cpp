@@ -15,6 +15,50 @@ constexpr int kMaxGeom = 4000;  // robot geoms (tens) + overlay (tens); generous
 
 }  // namespace
 
+void applyRenderQuality(RenderQuality quality, RenderSettings& settings) {
+  // measured on llvmpipe at 1280x720 (docs/rendering.md, "Quality levels")
+  switch (quality) {
+    case RenderQuality::kDraft:
+      settings.msaa_samples = 0;
+      settings.shadow_size = 1024;
+      settings.shadows = false;
+      settings.reflections = false;
+      settings.skybox = false;
+      return;
+    case RenderQuality::kReport:
+      // shadows show contact and height; the 0.1 floor reflection costs ~20 % and barely shows
+      settings.msaa_samples = 0;
+      settings.shadow_size = 2048;
+      settings.shadows = true;
+      settings.reflections = false;
+      settings.skybox = true;
+      return;
+  }
+}
+
+const char* renderQualityName(RenderQuality quality) {
+  return quality == RenderQuality::kDraft ? "draft" : "report";
+}
+
+bool parseRenderQuality(std::string_view name, RenderQuality& quality) {
+  for (RenderQuality q : {RenderQuality::kDraft, RenderQuality::kReport}) {
+    if (name == renderQualityName(q)) {
+      quality = q;
+      return true;
+    }
+  }
+  return false;
+}
+
+Vec2 followLookat(const CameraSettings& c, double fps, const Vec2* previous, const Vec2& target) {
+  if (c.mode == CameraSettings::Mode::kFixed) return {c.lookat[0], c.lookat[1]};
+  if (previous == nullptr || c.follow_time_constant <= 0.0) return target;
+  // first-order filter, time constant follow_time_constant, one step per frame
+  const double alpha = 1.0 - std::exp(-1.0 / (fps * c.follow_time_constant));
+  return {(*previous)[0] + alpha * (target[0] - (*previous)[0]),
+          (*previous)[1] + alpha * (target[1] - (*previous)[1])};
+}
+
 OffscreenRenderer::OffscreenRenderer(const mjModel* model, const RenderSettings& settings)
     : settings_(settings) {
   if (model == nullptr) throw RenderError("OffscreenRenderer: model is null");
@@ -37,6 +81,9 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, const RenderSettings&
   mjv_defaultOption(&option_);
   mjr_defaultContext(&gl_);
   mjv_makeScene(model_, &scene_, kMaxGeom);
+  scene_.flags[mjRND_SHADOW] = settings.shadows ? 1 : 0;
+  scene_.flags[mjRND_REFLECTION] = settings.reflections ? 1 : 0;
+  scene_.flags[mjRND_SKYBOX] = settings.skybox ? 1 : 0;
   mjr_makeContext(model_, &gl_, settings.height >= 600 ? mjFONTSCALE_150 : mjFONTSCALE_100);
   mjr_setBuffer(mjFB_OFFSCREEN, &gl_);
   if (gl_.currentBuffer != mjFB_OFFSCREEN) {
@@ -60,25 +107,23 @@ OffscreenRenderer::~OffscreenRenderer() {
 }
 
 void OffscreenRenderer::updateCamera(const mjData* data) {
+  // follow the true CoM ground projection (subtree of the world body = whole model)
+  const Vec2 target = {data->subtree_com[0], data->subtree_com[1]};
+  const Vec2 previous = {camera_.lookat[0], camera_.lookat[1]};
+  setCamera(followLookat(settings_.camera, settings_.fps, camera_initialized_ ? &previous : nullptr,
+                         target));
+}
+
+void OffscreenRenderer::setCamera(const Vec2& lookat_xy) {
   const CameraSettings& c = settings_.camera;
   camera_.distance = c.distance;
   camera_.azimuth = c.azimuth_deg;
   camera_.elevation = c.elevation_deg;
-  if (c.mode == CameraSettings::Mode::kFixed) {
-    for (int i = 0; i < 3; ++i) camera_.lookat[i] = c.lookat[i];
-    camera_initialized_ = true;
-    return;
-  }
-
-  // follow the true CoM ground projection (subtree of the world body = whole model)
-  const double target_x = data->subtree_com[0];
-  const double target_y = data->subtree_com[1];
-  const double alpha = (!camera_initialized_ || c.follow_time_constant <= 0.0)
-                           ? 1.0
-                           : 1.0 - std::exp(-1.0 / (settings_.fps * c.follow_time_constant));
-  camera_.lookat[0] += alpha * (target_x - camera_.lookat[0]);
-  camera_.lookat[1] += alpha * (target_y - camera_.lookat[1]);
-  camera_.lookat[2] = settings_.style.ground_height + c.lookat[2];
+  camera_.lookat[0] = lookat_xy[0];
+  camera_.lookat[1] = lookat_xy[1];
+  camera_.lookat[2] = c.mode == CameraSettings::Mode::kFixed
+                          ? c.lookat[2]
+                          : settings_.style.ground_height + c.lookat[2];
   camera_initialized_ = true;
 }
 
@@ -114,66 +159,20 @@ void OffscreenRenderer::drawText(const FrameOverlay& overlay) {
   }
 }
 
-mjrRect OffscreenRenderer::insetViewport() const {
-  if (!settings_.inset) return {0, 0, 0, 0};
-  const int side = static_cast<int>(settings_.inset_fraction * settings_.height);
-  const int margin = settings_.height / 60;
-  return {margin, margin, side, side};
-}
-
-void OffscreenRenderer::drawInset(mjData* data) {
-  const mjrRect viewport = insetViewport();
-  if (viewport.width <= 0) return;
-
-  // keep the ground, the overlay and the feet; the rest of the robot would hide the ground
-  saved_geoms_.assign(scene_.geoms, scene_.geoms + scene_.ngeom);
-  const double z_max = settings_.style.ground_height + settings_.translucent_height;
-  int kept = 0;
-  for (int i = 0; i < scene_.ngeom; ++i) {
-    const mjvGeom& g = scene_.geoms[i];
-    const bool robot = g.objtype == mjOBJ_GEOM && model_->geom_bodyid[g.objid] != 0;
-    if (robot && g.pos[2] > z_max) continue;
-    scene_.geoms[kept++] = g;
-  }
-  const int ngeom = scene_.ngeom;
-  scene_.ngeom = kept;
-
-  // camera straight down onto the followed point, same heading as the main view
-  mjvCamera top = camera_;
-  top.lookat[2] = settings_.style.ground_height;
-  top.elevation = -89.9;  // -90 exactly leaves the heading undefined
-  const double half_fovy = 0.5 * model_->vis.global.fovy * 3.14159265358979323846 / 180.0;
-  top.distance = 0.5 * settings_.inset_span / std::tan(half_fovy);
-  mjv_updateCamera(model_, data, &top, &scene_);
-  inset_camera_ = mjv_averageCamera(&scene_.camera[0], &scene_.camera[1]);
-
-  // no shadows or reflections: a flat map, cheap
-  const mjtByte shadow = scene_.flags[mjRND_SHADOW];
-  const mjtByte reflection = scene_.flags[mjRND_REFLECTION];
-  scene_.flags[mjRND_SHADOW] = 0;
-  scene_.flags[mjRND_REFLECTION] = 0;
-  mjr_render(viewport, &scene_, &gl_);
-  scene_.flags[mjRND_SHADOW] = shadow;
-  scene_.flags[mjRND_REFLECTION] = reflection;
-  mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, "top view", nullptr, &gl_);
-
-  // thin white frame around it
-  const int w = std::max(1, settings_.height / 360);
-  mjr_rectangle({viewport.left - w, viewport.bottom - w, viewport.width + 2 * w, w}, 1, 1, 1, 1);
-  mjr_rectangle({viewport.left - w, viewport.bottom + viewport.height, viewport.width + 2 * w, w},
-                1, 1, 1, 1);
-  mjr_rectangle({viewport.left - w, viewport.bottom, w, viewport.height}, 1, 1, 1, 1);
-  mjr_rectangle({viewport.left + viewport.width, viewport.bottom, w, viewport.height}, 1, 1, 1, 1);
-
-  // put the full scene back
-  std::copy(saved_geoms_.begin(), saved_geoms_.end(), scene_.geoms);
-  scene_.ngeom = ngeom;
-}
-
 void OffscreenRenderer::render(mjData* data, const FrameOverlay& overlay, std::uint8_t* rgb) {
   context_.makeCurrent();
   updateCamera(data);
+  renderFrame(data, overlay, rgb);
+}
 
+void OffscreenRenderer::renderAt(mjData* data, const FrameOverlay& overlay, const Vec2& lookat_xy,
+                                 std::uint8_t* rgb) {
+  context_.makeCurrent();
+  setCamera(lookat_xy);
+  renderFrame(data, overlay, rgb);
+}
+
+void OffscreenRenderer::renderFrame(mjData* data, const FrameOverlay& overlay, std::uint8_t* rgb) {
   // robot scene, then the feet translucent so markers under the soles show
   mjv_updateScene(model_, data, &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
   if (settings_.translucent_height > 0.0) {
@@ -193,7 +192,8 @@ void OffscreenRenderer::render(mjData* data, const FrameOverlay& overlay, std::u
   const mjrRect viewport = {0, 0, settings_.width, settings_.height};
   mjr_render(viewport, &scene_, &gl_);
   main_camera_ = mjv_averageCamera(&scene_.camera[0], &scene_.camera[1]);
-  drawInset(data);
+  drawInset(overlay);
+  drawPlot(overlay);
   drawText(overlay);
   mjr_readPixels(bottom_up_.get(), nullptr, viewport, &gl_);
 

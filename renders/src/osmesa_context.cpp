@@ -68,6 +68,12 @@ OsMesaContext::~OsMesaContext() {
   if (context_ != nullptr) reinterpret_cast<DestroyContext>(destroy_)(context_);
 }
 
+void OsMesaContext::release() noexcept {
+  // OSMesaMakeCurrent(NULL, NULL, …) unbinds the calling thread's context
+  auto make = reinterpret_cast<MakeCurrent>(make_current_);
+  make(nullptr, nullptr, 0, 0, 0);
+}
+
 void OsMesaContext::makeCurrent() {
   auto make = reinterpret_cast<MakeCurrent>(make_current_);
   if (make(context_, buffer_.data(), kGlUnsignedByte, kBufferSide, kBufferSide) == 0) {

@@ -29,6 +29,10 @@ class OsMesaContext {
   /// Makes this context current on the calling thread; throws RenderError on failure.
   void makeCurrent();
 
+  /// Leaves the calling thread without a current context, so another thread may make this one
+  /// current (a context is current on at most one thread).
+  void release() noexcept;
+
   /// GL_RENDERER string of the context (e.g. "llvmpipe (LLVM 15.0.6, 256 bits)").
   std::string renderer() const { return renderer_; }
 

@@ -35,6 +35,16 @@ struct FrameOverlay {
   std::vector<Vec2> support_polygon_W;  ///< support polygon vertices (x, y) in order (m)
   PushArrow push;                       ///< push force, drawn while active
   std::optional<double> dcm_error;      ///< |estimated − true DCM| (m), printed in mm
+  /// estimated − true DCM (x, y in W, m) at recent times, oldest first: the DCM inset draws it
+  /// around the true DCM as the recent error trail
+  std::vector<Vec2> dcm_error_trail_W;
+};
+
+/// A time series for the plot under the video (e.g. the DCM error over the whole clip).
+struct TimePlot {
+  std::vector<double> time;   ///< ascending (s)
+  std::vector<double> value;  ///< one per time, in the plot's unit; NaN: no value
+  std::string title;          ///< e.g. "DCM error (mm)"
 };
 
 /// Colours and sizes of the markers. Colours are pure channel mixes (0 or 1) and markers are
