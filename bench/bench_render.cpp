@@ -1,22 +1,25 @@
 // Rendering speed at 1280x720 on OSMesa (llvmpipe), ours against MuJoCo's `record` sample, same
-// model, same resolution, same run.
-//   BM_RecordSampleFrame: what sample/record.cc does per frame: mjv_updateScene, mjr_render into
+// model, same resolution, same settings, same run. The argument is the quality:
+//   0: the model's (MSAA 4, 4096 shadow map, shadows and floor reflection): what the sample
+//      renders unchanged; 1: `--quality report`; 2: `--quality draft` (applyRenderQuality).
+//   BM_RecordSampleFrame/q: what sample/record.cc does per frame: mjv_updateScene, mjr_render into
 //     the off-screen buffer, a "Time = …" overlay, mjr_readPixels of RGB and depth, the depth
 //     image sub-sampled into the lower-left corner, fwrite of the raw RGB (here to /dev/null).
 //     Its settings: free camera at the model's centre, distance 1.5·extent, font scale 200, the
-//     model's off-screen size and quality (offsamples, shadowsize).
-//   BM_RenderFrame/0: OffscreenRenderer::render with the default RenderSettings (CoM-following
-//     camera, all overlay markers, push arrow, text, legend, top-view inset; no MSAA, 2048 shadow
-//     map) + the row flip, then the same fwrite to /dev/null (videos pipe it to ffmpeg instead).
-//   BM_RenderFrame/1: the same at the sample's quality (the model's MSAA and shadow map size),
-//     to show what the overlays and the inset cost at equal settings.
+//     model's off-screen size; the quality q set on its model copy and scene flags.
+//   BM_RenderFrame/q: OffscreenRenderer::render with RenderSettings at quality q (CoM-following
+//     camera, all overlay markers, push arrow, text, legend, the DCM inset with a 1 s error trail,
+//     the time plot of 10 s) + the row flip, then the same fwrite to /dev/null (videos pipe it to
+//     ffmpeg instead).
 // Physics is not stepped in either (the "stand" keyframe is drawn); both are wall-clock timed,
-// because llvmpipe renders on worker threads. BM_RenderFrame reports ratio_vs_record = its fps
-// over the sample's (target ≥ 1).
+// because llvmpipe renders on worker threads. One renderer, one thread: the parallel renderers of
+// renderTrajectory are measured end to end (docs/rendering.md). BM_RenderFrame reports
+// ratio_vs_record = its fps over the sample's at the same quality, measured just before it.
 #include <benchmark/benchmark.h>
 #include <mujoco/mujoco.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <vector>
@@ -27,7 +30,21 @@
 
 namespace {
 
-double g_record_fps = 0.0;
+double g_record_fps[3] = {0.0, 0.0, 0.0};  // BM_RecordSampleFrame/q, q = 0, 1, 2
+
+/// Quality q of the benchmarks: 0 the model's, 1 report, 2 draft.
+ow::renders::RenderSettings qualitySettings(int q) {
+  ow::renders::RenderSettings s;  // 1280x720
+  if (q == 0) {
+    s.msaa_samples = -1;
+    s.shadow_size = -1;
+    s.shadows = s.reflections = s.skybox = true;
+  } else {
+    applyRenderQuality(
+        q == 1 ? ow::renders::RenderQuality::kReport : ow::renders::RenderQuality::kDraft, s);
+  }
+  return s;
+}
 
 /// Runs frame() for every benchmark iteration; returns frames per wall-clock second.
 template <class Frame>
@@ -79,7 +96,15 @@ void BM_RecordSampleFrame(benchmark::State& state) {
   mjv_defaultOption(&opt);
   mjv_defaultScene(&scn);
   mjr_defaultContext(&con);
+  // the quality under test, on the model the sample renders and on its scene
+  const int q = static_cast<int>(state.range(0));
+  const ow::renders::RenderSettings quality = qualitySettings(q);
+  if (quality.msaa_samples >= 0) h.m->vis.quality.offsamples = quality.msaa_samples;
+  if (quality.shadow_size > 0) h.m->vis.quality.shadowsize = quality.shadow_size;
   mjv_makeScene(h.m, &scn, 2000);
+  scn.flags[mjRND_SHADOW] = quality.shadows ? 1 : 0;
+  scn.flags[mjRND_REFLECTION] = quality.reflections ? 1 : 0;
+  scn.flags[mjRND_SKYBOX] = quality.skybox ? 1 : 0;
   mjr_makeContext(h.m, &con, mjFONTSCALE_200);
   for (int i = 0; i < 3; ++i) cam.lookat[i] = h.m->stat.center[i];
   cam.distance = 1.5 * h.m->stat.extent;
@@ -109,14 +134,14 @@ void BM_RecordSampleFrame(benchmark::State& state) {
     std::fwrite(rgb.data(), 3, static_cast<std::size_t>(W) * H, sink);
   };
   frame();  // warm-up: shader compilation, shadow map allocation
-  g_record_fps = timedLoop(state, frame);
+  g_record_fps[q] = timedLoop(state, frame);
 
   std::fclose(sink);
   mjr_freeContext(&con);
   mjv_freeScene(&scn);
   state.counters["width"] = W;
   state.counters["height"] = H;
-  state.counters["fps"] = g_record_fps;
+  state.counters["fps"] = g_record_fps[q];
 }
 
 void BM_RenderFrame(benchmark::State& state) {
@@ -125,12 +150,8 @@ void BM_RenderFrame(benchmark::State& state) {
     state.SkipWithError(h.error);
     return;
   }
-  ow::renders::RenderSettings settings;  // 1280x720, defaults
-  if (state.range(0) == 1) {
-    // the sample's quality: the model's MSAA (4) and shadow map (4096)
-    settings.msaa_samples = -1;
-    settings.shadow_size = -1;
-  }
+  const int q = static_cast<int>(state.range(0));
+  const ow::renders::RenderSettings settings = qualitySettings(q);
   std::unique_ptr<ow::renders::OffscreenRenderer> renderer;
   try {
     renderer = std::make_unique<ow::renders::OffscreenRenderer>(h.m, settings);
@@ -152,6 +173,17 @@ void BM_RenderFrame(benchmark::State& state) {
   overlay.support_polygon_W = {{-0.08, -0.17}, {0.16, -0.17}, {0.16, 0.17}, {-0.08, 0.17}};
   overlay.push = {true, {x - 0.15, y, 1.1}, {150.0, 0.0, 0.0}};
   overlay.dcm_error = 0.005;
+  for (int i = 0; i < 100; ++i) {  // 1 s of trail every 10 ms
+    overlay.dcm_error_trail_W.push_back({0.005 * std::cos(0.1 * i), 0.004 * std::sin(0.1 * i)});
+  }
+  ow::renders::TimePlot plot;  // 10 s at 1 kHz
+  for (int i = 0; i <= 10000; ++i) {
+    plot.time.push_back(1e-3 * i);
+    plot.value.push_back(5.0 + 3.0 * std::sin(1e-3 * i));
+  }
+  plot.title = "DCM error (mm)";
+  renderer->setTimePlot(plot);
+  overlay.time = 4.0;
 
   std::vector<std::uint8_t> rgb(3 * static_cast<std::size_t>(settings.width) * settings.height);
   std::FILE* sink = std::fopen("/dev/null", "wb");
@@ -166,16 +198,16 @@ void BM_RenderFrame(benchmark::State& state) {
   state.counters["width"] = settings.width;
   state.counters["height"] = settings.height;
   state.counters["fps"] = fps;
-  state.counters["model_quality"] = static_cast<double>(state.range(0));
-  if (g_record_fps > 0.0) state.counters["ratio_vs_record"] = fps / g_record_fps;
+  state.counters["quality"] = q;
+  if (g_record_fps[q] > 0.0) state.counters["ratio_vs_record"] = fps / g_record_fps[q];
 }
 
 }  // namespace
 
-BENCHMARK(BM_RecordSampleFrame)->UseRealTime()->Unit(benchmark::kMillisecond)->MinTime(3.0);
-BENCHMARK(BM_RenderFrame)
-    ->Arg(0)  // our defaults: no MSAA, 2048 shadow map
-    ->Arg(1)  // the model's quality, as the sample renders it
-    ->UseRealTime()
-    ->Unit(benchmark::kMillisecond)
-    ->MinTime(3.0);
+// sample then ours at each quality, so each ratio compares neighbouring measurements
+BENCHMARK(BM_RecordSampleFrame)->Arg(0)->UseRealTime()->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK(BM_RenderFrame)->Arg(0)->UseRealTime()->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK(BM_RecordSampleFrame)->Arg(1)->UseRealTime()->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK(BM_RenderFrame)->Arg(1)->UseRealTime()->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK(BM_RecordSampleFrame)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK(BM_RenderFrame)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond)->MinTime(3.0);

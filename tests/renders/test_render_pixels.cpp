@@ -171,22 +171,6 @@ TEST(RenderPixels, MarkerColourAtProjectedPixel) {
     EXPECT_GT(colourDistance(img, beside, probe.rgba), 60);
   }
 
-  // the top-view inset shows the same markers where its own camera projects them
-  const mjrRect inset = renderer.insetViewport();
-  ASSERT_GT(inset.width, 0);
-  const mjvGLCamera top = renderer.insetGlCamera();
-  int in_inset = 0;
-  for (const Probe& probe : probes) {
-    const Pixel p = project(top, probe.point, inset, kHeight);
-    if (p.x < inset.left + 3 || p.x > inset.left + inset.width - 3 ||
-        p.y < kHeight - inset.bottom - inset.height + 3 || p.y > kHeight - inset.bottom - 3) {
-      continue;  // outside the inset's 0.7 m
-    }
-    ++in_inset;
-    EXPECT_LE(colourDistance(img, p, probe.rgba), kTolerance) << probe.name << " in the inset";
-  }
-  EXPECT_GE(in_inset, 1) << "no probe inside the inset: move the probes";
-
   // negative control: the same view without markers has none of their colours there
   Image empty{kWidth, kHeight, std::vector<std::uint8_t>(3 * kWidth * kHeight)};
   renderer.render(data.get(), FrameOverlay{}, empty.rgb.data());
@@ -194,6 +178,49 @@ TEST(RenderPixels, MarkerColourAtProjectedPixel) {
     EXPECT_GT(colourDistance(empty, project(cam, probe.point, kWidth, kHeight), probe.rgba), 60)
         << probe.name;
   }
+}
+
+// The DCM inset draws the true DCM (red cross) at its centre, the estimate (blue square) and the
+// LIPM point (magenta ring) at their offsets at inset_span metres across its height, each in its
+// exact colour, whatever the 3-D view shows; none of them where the others are.
+TEST(RenderPixels, DcmInsetMarkersAtTheirOffsets) {
+  auto model = test::loadXmlString(test::kFloorXml);
+  ASSERT_TRUE(model);
+  test::DataPtr data(mj_makeData(model.get()));
+  mj_forward(model.get(), data.get());
+  OffscreenRenderer renderer(model.get(), fixedCameraSettings());
+  const OverlayStyle& style = renderer.settings().style;
+
+  // true DCM, an estimate 2 cm / 1 cm off, the LIPM point 2.5 cm behind: apart in a 12 cm inset
+  const Vec2 truth{0.2, 0.1};
+  const Vec2 estimate{0.22, 0.11};
+  const Vec2 lipm{0.175, 0.1};
+  FrameOverlay overlay;
+  overlay.dcm_true_W = Vec3{truth[0], truth[1], 0.0};
+  overlay.dcm_est_W = Vec3{estimate[0], estimate[1], 0.0};
+  overlay.capture_point_W = Vec3{lipm[0], lipm[1], 0.0};
+  Image img{kWidth, kHeight, std::vector<std::uint8_t>(3 * kWidth * kHeight)};
+  renderer.render(data.get(), overlay, img.rgb.data());
+  test::dumpImage("dcm-inset", img.rgb.data(), kWidth, kHeight);
+
+  // insetPixel gives OpenGL pixels (y from the bottom); the image's rows run from the top
+  auto pixel = [&](const Vec2& p, double dy_gl) {
+    const Vec2 gl = renderer.insetPixel(truth, p);
+    return Pixel{gl[0], kHeight - (gl[1] + dy_gl)};
+  };
+  const mjrRect inset = renderer.insetViewport();
+  const double px_per_m = inset.height / renderer.settings().inset_span;
+  EXPECT_NEAR(renderer.insetPixel(truth, estimate)[0] - renderer.insetPixel(truth, truth)[0],
+              0.02 * px_per_m, 1e-9);
+  constexpr int kExact = 1;  // 2-D rectangles: no lighting, no blending
+  EXPECT_LE(colourDistance(img, pixel(truth, 0.0), style.dcm_true), kExact);
+  EXPECT_LE(colourDistance(img, pixel(estimate, 0.0), style.dcm_est), kExact);
+  // the ring's top edge: 20 px side, 3 px line at 480 px height (k = 1)
+  EXPECT_LE(colourDistance(img, pixel(lipm, 8.5), style.capture_point), kExact);
+  EXPECT_GT(colourDistance(img, pixel(lipm, 0.0), style.capture_point), 60) << "a ring, not a disc";
+  // negative controls: no marker colour where another marker is
+  EXPECT_GT(colourDistance(img, pixel(estimate, 0.0), style.dcm_true), 60);
+  EXPECT_GT(colourDistance(img, pixel(truth, 0.0), style.dcm_est), 60);
 }
 
 double luminanceStdDev(const Image& img) {

@@ -3,6 +3,7 @@
 // not blank and show the push arrow while the push acts, report.html linking the video, and a
 // machine without OSMesa getting a clear error, exit code 5 and every other file.
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -193,6 +194,65 @@ TEST(RunRender, RenderDirRendersAFinishedRunAndRefreshesItsReport) {
   r = owcomm(s.path(), "render '" + dir.string() + "' --width 161");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("even"), std::string::npos) << r.err;
+}
+
+// --quality takes draft or report; anything else is usage error 2 naming both, before a run or
+// a render starts (nothing written); both levels render.
+TEST(RunRender, QualityFlagValidatedAndBothLevelsRender) {
+  if (!haveFfmpeg()) GTEST_SKIP() << "ffmpeg/ffprobe not on PATH (Debian package ffmpeg)";
+  ScratchDir s("quality");
+  const fs::path dir = s.path() / "run";
+  Result r = owcomm(s.path(), "run " + kScenario + " --out '" + dir.string() + "'" + kShort +
+                                  " --render --quality best");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("--quality: expected draft or report, got 'best'"), std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(dir)) << "a usage error writes nothing";
+
+  r = owcomm(s.path(), "run " + kScenario + " --out '" + dir.string() + "'" + kShort);
+  ASSERT_TRUE(ranToEnd(r.code)) << r.code << ": " << r.err;
+  r = owcomm(s.path(), "render '" + dir.string() + "' --quality Report");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("expected draft or report, got 'Report'"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "video.mp4"));
+  for (const char* quality : {"draft", "report"}) {
+    r = owcomm(s.path(), "render '" + dir.string() + "' --width 160 --height 120 --fps 8 " +
+                             "--quality " + quality);
+    EXPECT_EQ(r.code, 0) << quality << ": " << r.err;
+    EXPECT_NE(r.out.find(std::string(quality) + " quality"), std::string::npos) << r.out;
+    EXPECT_EQ(countFrames(dir / "video.mp4"), 8) << quality;
+  }
+}
+
+// A render killed half-way (SIGKILL: no handler, no clean-up) leaves no video.mp4, neither a new
+// one nor the one an earlier render made: at most video.mp4.partial, which nothing takes for a
+// video of the run.
+TEST(RunRender, KilledRenderLeavesNoCompleteLookingVideo) {
+  if (!haveFfmpeg()) GTEST_SKIP() << "ffmpeg/ffprobe not on PATH (Debian package ffmpeg)";
+  ScratchDir s("killed");
+  const fs::path dir = s.path() / "run";
+  Result r = owcomm(s.path(), "run " + kScenario + " --out '" + dir.string() + "'" + kShort +
+                                  " --render --width 160 --height 120 --fps 8");
+  ASSERT_TRUE(ranToEnd(r.code)) << r.code << ": " << r.err;
+  ASSERT_TRUE(fs::is_regular_file(dir / "video.mp4"));  // the earlier render's video
+
+  // a long render (1 s at 240 fps, 1280x720: tens of seconds), killed once it has started
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    ::execl(OWCOMM_BINARY, OWCOMM_BINARY, "render", dir.c_str(), "--fps", "240",
+            static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  for (int i = 0; i < 200 && !fs::exists(dir / "video.mp4.partial"); ++i) ::usleep(50'000);
+  ::usleep(500'000);  // some frames into the encoder
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  EXPECT_TRUE(WIFSIGNALED(status)) << "the render ended before it was killed: make it longer";
+  // the orphaned ffmpeg sees the end of its input and exits; give it time to write
+  ::usleep(2'000'000);
+  EXPECT_FALSE(fs::exists(dir / "video.mp4")) << "a killed render left a complete-looking video";
 }
 
 TEST(RunRender, SweepOutGetsReport) {

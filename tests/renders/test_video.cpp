@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -92,6 +93,91 @@ TEST(Video, FrameCountEqualsDurationTimesFps) {
   const double mean = sum / raw.size();
   // a blank frame has std dev ~0; the floor, sky and robot give tens
   EXPECT_GT(std::sqrt(sum2 / raw.size() - mean * mean), 20.0);
+}
+
+/// The swaying humanoid with DCM markers (true, estimated 3 mm off, LIPM point) and a DCM error,
+/// so the inset, its error trail and the time plot have something to draw.
+Trajectory swayingHumanoidWithDcm(const mjModel* m, double duration) {
+  Trajectory traj = swayingHumanoid(m, duration);
+  for (std::size_t i = 0; i < traj.time.size(); ++i) {
+    FrameOverlay& o = traj.overlay[i];
+    const double t = traj.time[i];
+    o.dcm_true_W = Vec3{(*o.com_W)[0] + 0.03, (*o.com_W)[1], 0.0};
+    o.dcm_est_W = Vec3{(*o.dcm_true_W)[0] + 0.003 * std::cos(5.0 * t), (*o.dcm_true_W)[1], 0.0};
+    o.dcm_est_cov_xy = std::array<double, 4>{4e-6, 0.0, 0.0, 2e-6};
+    o.capture_point_W = Vec3{(*o.dcm_true_W)[0] - 0.01, (*o.dcm_true_W)[1] + 0.005, 0.0};
+    o.dcm_error = 0.003 * std::abs(std::cos(5.0 * t));
+  }
+  return traj;
+}
+
+/// An "ffmpeg" that stores the raw frames it is given as its output file (the last argument).
+fs::path rawFrameSink(const fs::path& dir) {
+  const fs::path script = dir / "raw-sink";
+  std::ofstream(script) << "#!/bin/sh\nfor last; do :; done\nexec cat > \"$last\"\n";
+  fs::permissions(script, fs::perms::owner_all);
+  return script;
+}
+
+std::string readBytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// Frames rendered by 2 or 3 renderers on their own threads and OSMesa contexts are the frames
+// one renderer draws, byte for byte (llvmpipe is deterministic across contexts; the camera path
+// is computed ahead, so no frame depends on which renderer drew the one before).
+TEST(Video, ParallelFramesEqualSerialFrames) {
+  auto model = test::loadHumanoid();
+  ASSERT_TRUE(model);
+  test::ScratchDir dir("parallel");
+  EncoderSettings raw;
+  raw.ffmpeg = rawFrameSink(dir.path()).string();
+  const Trajectory traj = swayingHumanoidWithDcm(model.get(), 1.0);
+  RenderSettings settings = smallSettings(15.0);
+  std::string frames[3];
+  for (int workers = 1; workers <= 3; ++workers) {
+    settings.workers = workers;
+    const fs::path out = dir.path() / ("frames-" + std::to_string(workers) + ".rgb");
+    const RenderStats stats = renderTrajectory(model.get(), traj, settings, out, raw);
+    EXPECT_EQ(stats.frames, 15);
+    frames[workers - 1] = readBytes(out);
+  }
+  ASSERT_EQ(frames[0].size(), 15U * 320U * 240U * 3U);
+  for (int w = 1; w < 3; ++w) {
+    SCOPED_TRACE(std::to_string(w + 1) + " renderers");
+    ASSERT_EQ(frames[w].size(), frames[0].size());
+    std::size_t differing = 0;
+    int largest = 0;
+    for (std::size_t i = 0; i < frames[0].size(); ++i) {
+      const int d = std::abs(static_cast<unsigned char>(frames[w][i]) -
+                             static_cast<unsigned char>(frames[0][i]));
+      differing += d != 0 ? 1 : 0;
+      largest = std::max(largest, d);
+    }
+    EXPECT_EQ(differing, 0U) << "largest channel difference " << largest;
+  }
+  // and the frames differ from each other: the robot sways, the plot cursor moves
+  const std::size_t frame_bytes = 320U * 240U * 3U;
+  EXPECT_NE(frames[0].substr(0, frame_bytes), frames[0].substr(7 * frame_bytes, frame_bytes));
+}
+
+// A parallel render's MP4: ffprobe counts round(duration·fps) frames and reads a duration of
+// frames/fps.
+TEST(Video, ParallelRenderFrameCountAndDuration) {
+  auto model = test::loadHumanoid();
+  ASSERT_TRUE(model);
+  test::ScratchDir dir("duration");
+  const fs::path out = dir.path() / "video.mp4";
+  RenderSettings settings = smallSettings(20.0);
+  settings.workers = 2;
+  renderTrajectory(model.get(), swayingHumanoidWithDcm(model.get(), 1.5), settings, out);
+  const std::string info = test::runCommand(
+      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+      "stream=nb_read_frames,duration -of default=nw=1 '" +
+      out.string() + "'");
+  EXPECT_EQ(test::probeValue(info, "nb_read_frames"), "30") << info;
+  EXPECT_NEAR(std::atof(test::probeValue(info, "duration").c_str()), 1.5, 1e-6) << info;
 }
 
 TEST(Video, FrameCountAtAnotherRate) {
