@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <vector>
 
 #include "ow/renders/offscreen_renderer.hpp"
 
@@ -135,10 +136,10 @@ void OffscreenRenderer::drawInset(const FrameOverlay& overlay) {
   // markers, sized in pixels: LIPM point ring, true DCM cross, estimate square on top
   if (overlay.capture_point_W) {
     const Vec2 p = at((*overlay.capture_point_W)[0], (*overlay.capture_point_W)[1]);
-    ring(v, p[0], p[1], 20 * k, 3 * k, style.capture_point);
+    ring(v, p[0], p[1], 18 * k, 3 * k, style.capture_point);
   }
   const Vec2 t = at(c[0], c[1]);
-  cross(v, t[0], t[1], 26 * k, 4 * k, style.dcm_true);
+  cross(v, t[0], t[1], 20 * k, 3 * k, style.dcm_true);
   if (overlay.dcm_est_W) {
     const Vec2 p = at((*overlay.dcm_est_W)[0], (*overlay.dcm_est_W)[1]);
     box(v, p[0], p[1], 10 * k, 10 * k, style.dcm_est);
@@ -178,7 +179,7 @@ void OffscreenRenderer::setTimePlot(const TimePlot& plot) {
   const std::size_t n = std::min(plot.time.size(), plot.value.size());
   const std::size_t buckets = std::min<std::size_t>(n, mjMAXLINEPNT);
   plot_points_ = 0;
-  double top = 0.0;
+  std::vector<double> values;  // for the y range
   for (std::size_t b = 0; b < buckets; ++b) {
     double best = std::nan("");
     for (std::size_t i = b * n / buckets; i < (b + 1) * n / buckets; ++i) {
@@ -190,10 +191,13 @@ void OffscreenRenderer::setTimePlot(const TimePlot& plot) {
       f.linedata[line][2 * plot_points_] = static_cast<float>(t);
       f.linedata[line][2 * plot_points_ + 1] = static_cast<float>(best);
     }
-    top = std::max(top, best);
+    values.push_back(best);
     ++plot_points_;
   }
   if (plot_points_ == 0) return;
+  // y up to 1.2 x the 98th percentile: a start-up transient does not flatten the rest
+  std::sort(values.begin(), values.end());
+  const double top = 1.2 * values[static_cast<std::size_t>(0.98 * (values.size() - 1))];
 
   // whole series grey, the part up to the frame's time blue, a cursor at that time
   f.linepnt[0] = static_cast<int>(plot_points_);
@@ -203,7 +207,6 @@ void OffscreenRenderer::setTimePlot(const TimePlot& plot) {
   f.linergb[1][2] = 1.0F;
   f.linewidth = 2.0F;
   f.flg_extend = 0;
-  f.flg_legend = 0;
   f.flg_selection = 1;
   f.range[0][0] = static_cast<float>(plot.time.front());
   f.range[0][1] = static_cast<float>(std::max(plot.time.back(), plot.time.front() + 1e-3));
@@ -213,8 +216,9 @@ void OffscreenRenderer::setTimePlot(const TimePlot& plot) {
   f.gridsize[1] = 3;
   std::snprintf(f.xformat, sizeof(f.xformat), "%%.0f");
   std::snprintf(f.yformat, sizeof(f.yformat), "%%.0f");
-  std::snprintf(f.title, sizeof(f.title), "%s", plot.title.c_str());
-  std::snprintf(f.xlabel, sizeof(f.xlabel), "time (s)");
+  // the title as the blue line's legend: a figure title takes a third of a short plot's height
+  f.flg_legend = 1;
+  std::snprintf(f.linename[1], sizeof(f.linename[1]), "%s", plot.title.c_str());
 }
 
 void OffscreenRenderer::drawPlot(const FrameOverlay& overlay) {

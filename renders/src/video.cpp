@@ -86,7 +86,7 @@ void setLlvmpipeThreads(const RenderSettings& settings) {
 /// The clip's DCM error (mm) over time, for the plot under the video (empty without overlays).
 TimePlot dcmErrorPlot(const Trajectory& trajectory) {
   TimePlot plot;
-  plot.title = "DCM error |estimated - true| (mm)";
+  plot.title = "DCM error (mm)";
   for (std::size_t i = 0; i < trajectory.overlay.size(); ++i) {
     const std::optional<double>& e = trajectory.overlay[i].dcm_error;
     plot.time.push_back(trajectory.time[i]);

@@ -33,7 +33,7 @@ struct CameraSettings {
 /// llvmpipe_threads is -1: the fastest of the combinations measured on 2 cores
 /// (docs/rendering.md, "Parallel frames").
 inline constexpr int kDefaultRenderWorkers = 2;
-inline constexpr int kDefaultLlvmpipeThreads = 1;
+inline constexpr int kDefaultLlvmpipeThreads = 0;
 
 /// Named render quality levels (`--quality`); applyRenderQuality gives their settings, chosen by
 /// measurement on llvmpipe (docs/rendering.md, "Quality levels").
@@ -74,11 +74,11 @@ struct RenderSettings {
   /// Markers are sized in pixels, so a few millimetres apart they stay separate
   bool inset = true;
   double inset_fraction = 0.42;  ///< inset side as a fraction of the frame height
-  double inset_span = 0.12;      ///< ground distance (m) across the inset's height
+  double inset_span = 0.05;      ///< ground distance (m) across the inset's height
   /// time plot (setTimePlot) in the lower right, beside the inset, with a cursor at the frame's
   /// time
   bool plot = true;
-  double plot_fraction = 0.24;  ///< plot height as a fraction of the frame height
+  double plot_fraction = 0.2;  ///< plot height as a fraction of the frame height
   /// robot geoms whose centre is lower than this above the ground (the feet) are drawn with
   /// foot_alpha, so markers under the soles (CoP, support polygon) stay visible; 0 disables
   double translucent_height = 0.12;
