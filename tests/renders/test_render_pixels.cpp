@@ -181,7 +181,7 @@ TEST(RenderPixels, MarkerColourAtProjectedPixel) {
 }
 
 // The DCM inset draws the true DCM (red cross) at its centre, the estimate (blue square) and the
-// LIPM point (magenta ring) at their offsets at inset_span metres across its height, each in its
+// LIPM point (magenta ring) at their offsets at inset_span (5 cm) across its height, each in its
 // exact colour, whatever the 3-D view shows; none of them where the others are.
 TEST(RenderPixels, DcmInsetMarkersAtTheirOffsets) {
   auto model = test::loadXmlString(test::kFloorXml);
@@ -191,10 +191,10 @@ TEST(RenderPixels, DcmInsetMarkersAtTheirOffsets) {
   OffscreenRenderer renderer(model.get(), fixedCameraSettings());
   const OverlayStyle& style = renderer.settings().style;
 
-  // true DCM, an estimate 2 cm / 1 cm off, the LIPM point 2.5 cm behind: apart in a 12 cm inset
+  // true DCM, an estimate 1 cm / 0.5 cm off, the LIPM point 1 cm behind: apart in a 5 cm inset
   const Vec2 truth{0.2, 0.1};
-  const Vec2 estimate{0.22, 0.11};
-  const Vec2 lipm{0.175, 0.1};
+  const Vec2 estimate{0.21, 0.105};
+  const Vec2 lipm{0.19, 0.1};
   FrameOverlay overlay;
   overlay.dcm_true_W = Vec3{truth[0], truth[1], 0.0};
   overlay.dcm_est_W = Vec3{estimate[0], estimate[1], 0.0};
@@ -211,12 +211,12 @@ TEST(RenderPixels, DcmInsetMarkersAtTheirOffsets) {
   const mjrRect inset = renderer.insetViewport();
   const double px_per_m = inset.height / renderer.settings().inset_span;
   EXPECT_NEAR(renderer.insetPixel(truth, estimate)[0] - renderer.insetPixel(truth, truth)[0],
-              0.02 * px_per_m, 1e-9);
+              0.01 * px_per_m, 1e-9);
   constexpr int kExact = 1;  // 2-D rectangles: no lighting, no blending
   EXPECT_LE(colourDistance(img, pixel(truth, 0.0), style.dcm_true), kExact);
   EXPECT_LE(colourDistance(img, pixel(estimate, 0.0), style.dcm_est), kExact);
-  // the ring's top edge: 20 px side, 3 px line at 480 px height (k = 1)
-  EXPECT_LE(colourDistance(img, pixel(lipm, 8.5), style.capture_point), kExact);
+  // the ring's top edge: 18 px side, 3 px line at 480 px height (k = 1)
+  EXPECT_LE(colourDistance(img, pixel(lipm, 7.5), style.capture_point), kExact);
   EXPECT_GT(colourDistance(img, pixel(lipm, 0.0), style.capture_point), 60) << "a ring, not a disc";
   // negative controls: no marker colour where another marker is
   EXPECT_GT(colourDistance(img, pixel(estimate, 0.0), style.dcm_true), 60);
