@@ -75,12 +75,13 @@ std::vector<ClipFrame> planClip(const mjModel* model, const Trajectory& trajecto
   return clip;
 }
 
-/// Sets LP_NUM_THREADS for llvmpipe unless it is set already (Mesa reads it when the process's
-/// first context is created; later calls change nothing).
+/// Sets LP_NUM_THREADS for llvmpipe unless it is set already or the count is negative (Mesa's
+/// default then); Mesa reads it when the process's first context is created, later calls change
+/// nothing.
 void setLlvmpipeThreads(const RenderSettings& settings) {
   const int threads =
       settings.llvmpipe_threads >= 0 ? settings.llvmpipe_threads : kDefaultLlvmpipeThreads;
-  ::setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 0);
+  if (threads >= 0) ::setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 0);
 }
 
 /// The clip's DCM error (mm) over time, for the plot under the video (empty without overlays).

@@ -6,6 +6,7 @@ if(TARGET owcomm AND TARGET owcomm_scenarios)
   target_compile_definitions(owcomm-test-cli-inputs PRIVATE
     OWCOMM_BINARY="$<TARGET_FILE:owcomm>" OWCOMM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(owcomm-test-cli-inputs owcomm)
+  target_include_directories(owcomm-test-cli-inputs PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   gtest_discover_tests(owcomm-test-cli-inputs DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
 endif()
 
@@ -20,6 +21,7 @@ if(TARGET owcomm AND TARGET owcomm_scenarios)
   target_compile_definitions(owcomm-test-merge PRIVATE
     OWCOMM_BINARY="$<TARGET_FILE:owcomm>" OWCOMM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(owcomm-test-merge owcomm)
+  target_include_directories(owcomm-test-merge PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   gtest_discover_tests(owcomm-test-merge DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300)
 
   add_test(NAME SweepRecipeGnuParallel

@@ -6,8 +6,10 @@
 // under a 3 GB address-space limit and a time limit, so a regression fails instead of taking the
 // machine with it.
 #include <gtest/gtest.h>
+
 #include <sys/wait.h>
 #include <unistd.h>
+#include "captured_command.hpp"
 
 #include <cstdint>
 #include <cstdlib>
@@ -20,12 +22,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using ow::test::readTextFile;
 
 /// A fresh folder under the temp folder, removed at the end of the test.
 struct Scratch {
@@ -44,27 +41,13 @@ struct Scratch {
   }
 };
 
-/// Exit code (-1 if killed by a signal), stdout and stderr of one owcomm command.
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
+using Result = ow::test::CommandResult;
 
-/// `owcomm ARGS` with at most 3 GB of address space and 60 s (timeout's exit code is 124); the
-/// binary is $OWCOMM_UNDER_TEST if set (to run these tests against another build), else this
-/// build's.
+/// `owcomm ARGS` with at most 3 GB of address space and 60 s (timeout's exit code is 124).
 Result owcomm(const Scratch& scratch, const std::string& args) {
-  const char* env = std::getenv("OWCOMM_UNDER_TEST");
-  const std::string binary = env != nullptr && *env != '\0' ? env : OWCOMM_BINARY;
-  const fs::path out = scratch.path / "stdout.txt", err = scratch.path / "stderr.txt";
-  const std::string command = "ulimit -v 3000000; exec timeout 60 '" + binary + "' " + args +
-                              " > '" + out.string() + "' 2> '" + err.string() + "'";
-  const int status = std::system(command.c_str());
-  Result r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = readFile(out);
-  r.err = readFile(err);
-  return r;
+  return ow::test::runCaptured("ulimit -v 3000000; exec timeout 60 '" +
+                                   ow::test::owcommUnderTest(OWCOMM_BINARY) + "' " + args,
+                               scratch.path);
 }
 
 std::string quoted(const fs::path& p) {

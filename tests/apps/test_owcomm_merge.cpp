@@ -4,8 +4,10 @@
 // twice, an incomplete set, two sweeps mixed and malformed lines are refused with exit 1 / 3
 // naming the points and file:line; --flat writes the metrics at the top level.
 #include <gtest/gtest.h>
+
 #include <sys/wait.h>
 #include <unistd.h>
+#include "captured_command.hpp"
 
 #include <cstdlib>
 #include <filesystem>
@@ -20,12 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using ow::test::readTextFile;
 
 /// One scratch folder for the whole suite (the sweeps are made once), removed at its end.
 const fs::path& scratch() {
@@ -38,24 +35,12 @@ const fs::path& scratch() {
   return path;
 }
 
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
+using Result = ow::test::CommandResult;
 
-/// `owcomm ARGS` (the binary is $OWCOMM_UNDER_TEST if set, else this build's), at most 120 s.
+/// `owcomm ARGS`, at most 120 s.
 Result owcomm(const std::string& args) {
-  const char* env = std::getenv("OWCOMM_UNDER_TEST");
-  const std::string binary = env != nullptr && *env != '\0' ? env : OWCOMM_BINARY;
-  const fs::path out = scratch() / "stdout.txt", err = scratch() / "stderr.txt";
-  const std::string command = "exec timeout 120 '" + binary + "' " + args + " > '" + out.string() +
-                              "' 2> '" + err.string() + "'";
-  const int status = std::system(command.c_str());
-  Result r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = readFile(out);
-  r.err = readFile(err);
-  return r;
+  return ow::test::runCaptured(
+      "exec timeout 120 '" + ow::test::owcommUnderTest(OWCOMM_BINARY) + "' " + args, scratch());
 }
 
 /// `p` in single quotes for the shell (appended piece by piece: GCC 12 warns, -Wrestrict, on
@@ -108,8 +93,8 @@ class OwcommMerge : public ::testing::Test {
 };
 
 TEST_F(OwcommMerge, LinesCarryTheSweepIdPointShardAndSize) {
-  const std::vector<Json> all = parseLines(readFile(scratch() / "all.jsonl"));
-  const std::vector<Json> s1 = parseLines(readFile(shard(1)));
+  const std::vector<Json> all = parseLines(readTextFile(scratch() / "all.jsonl"));
+  const std::vector<Json> s1 = parseLines(readTextFile(shard(1)));
   ASSERT_EQ(all.size(), 5u);
   ASSERT_EQ(s1.size(), 2u);
   for (std::size_t i = 0; i < all.size(); ++i) {
@@ -139,14 +124,14 @@ TEST_F(OwcommMerge, ShardsMergedEqualTheUnshardedSweep) {
   const fs::path merged = scratch() / "merged.jsonl";
   const Result r = owcomm("merge " + q(shard(1)) + " " + q(shard(0)) + " --out " + q(merged));
   ASSERT_EQ(r.code, 0) << r.err;
-  const std::vector<Json> a = parseLines(readFile(merged));
-  const std::vector<Json> b = parseLines(readFile(scratch() / "all.jsonl"));
+  const std::vector<Json> a = parseLines(readTextFile(merged));
+  const std::vector<Json> b = parseLines(readTextFile(scratch() / "all.jsonl"));
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
     EXPECT_EQ(comparable(a[i]), comparable(b[i])) << "point " << i;  // metrics bit for bit
   }
   // stdout gets the same lines
-  EXPECT_EQ(owcomm("merge " + q(shard(0)) + " " + q(shard(1))).out, readFile(merged));
+  EXPECT_EQ(owcomm("merge " + q(shard(0)) + " " + q(shard(1))).out, readTextFile(merged));
 }
 
 TEST_F(OwcommMerge, AShardGivenTwiceIsRefusedNamingThePointsAndBothPlaces) {
@@ -160,7 +145,7 @@ TEST_F(OwcommMerge, AShardGivenTwiceIsRefusedNamingThePointsAndBothPlaces) {
   EXPECT_NE(r.err.find("point 4 at " + shard(0).string() + ":3"), std::string::npos) << r.err;
   // `cat s0 s0`: one file holding a shard twice
   const fs::path twice = scratch() / "twice.jsonl";
-  std::ofstream(twice) << readFile(shard(0)) << readFile(shard(0));
+  std::ofstream(twice) << readTextFile(shard(0)) << readTextFile(shard(0));
   const Result c = owcomm("merge " + q(twice) + " " + q(shard(1)));
   EXPECT_EQ(c.code, 1);
   EXPECT_NE(c.err.find("point 2 at " + twice.string() + ":2 and " + twice.string() + ":5"),
@@ -194,7 +179,7 @@ TEST_F(OwcommMerge, LinesOfTwoSweepsAreRefused) {
 
 TEST_F(OwcommMerge, MalformedLinesAndFilesAreInputErrorsNamingFileAndLine) {
   const fs::path bad = scratch() / "bad.jsonl";
-  const std::string first = readFile(shard(1)).substr(0, readFile(shard(1)).find('\n') + 1);
+  const std::string first = readTextFile(shard(1)).substr(0, readTextFile(shard(1)).find('\n') + 1);
   std::ofstream(bad) << first << "{\"index\": 3}\n";
   Result r = owcomm("merge " + q(bad));
   EXPECT_EQ(r.code, 3);
@@ -237,7 +222,7 @@ TEST_F(OwcommMerge, FlatPutsTheMetricsAtTheTopLevel) {
   const Result r = owcomm("merge --flat " + q(shard(0)) + " " + q(shard(1)));
   ASSERT_EQ(r.code, 0) << r.err;
   const std::vector<Json> flat = parseLines(r.out);
-  const std::vector<Json> nested = parseLines(readFile(scratch() / "all.jsonl"));
+  const std::vector<Json> nested = parseLines(readTextFile(scratch() / "all.jsonl"));
   ASSERT_EQ(flat.size(), nested.size());
   for (std::size_t i = 0; i < flat.size(); ++i) {
     EXPECT_FALSE(flat[i].contains("metrics"));

@@ -29,6 +29,7 @@ target_link_libraries(owcomm-test-run-render PRIVATE GTest::gtest_main mujoco::m
     OWCOMM_BINARY="$<TARGET_FILE:owcomm>" OWCOMM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     OWCOMM_HUMANOID_MJCF="${OWCOMM_HUMANOID_MJCF}")
   add_dependencies(owcomm-test-run-render owcomm)
+  target_include_directories(owcomm-test-run-render PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   gtest_discover_tests(owcomm-test-run-render DISCOVERY_TIMEOUT 30
                        PROPERTIES TIMEOUT 120 ${owcomm_render_test_env})
 endif()

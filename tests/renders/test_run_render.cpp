@@ -3,9 +3,11 @@
 // not blank and show the push arrow while the push acts, report.html linking the video, and a
 // machine without OSMesa getting a clear error, exit code 5 and every other file.
 #include <gtest/gtest.h>
+
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include "captured_command.hpp"
 
 #include <cmath>
 #include <cstdint>
@@ -24,28 +26,14 @@ namespace fs = std::filesystem;
 using ow::renders::test::runCommand;
 using ow::renders::test::ScratchDir;
 
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using ow::test::readTextFile;
+
+using Result = ow::test::CommandResult;
 
 /// Exit code, stdout and stderr of `owcomm ARGS` (with ENV prepended, e.g. "VAR=value").
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
 Result owcomm(const fs::path& scratch, const std::string& args, const std::string& env = "") {
-  const fs::path out = scratch / "stdout.txt", err = scratch / "stderr.txt";
-  const std::string command = (env.empty() ? "" : "env " + env + " ") + "'" OWCOMM_BINARY "' " +
-                              args + " > '" + out.string() + "' 2> '" + err.string() + "'";
-  const int status = std::system(command.c_str());
-  Result r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = readFile(out);
-  r.err = readFile(err);
-  return r;
+  return ow::test::runCaptured(
+      (env.empty() ? "" : "env " + env + " ") + "'" OWCOMM_BINARY "' " + args, scratch);
 }
 
 bool haveFfmpeg() {
@@ -143,7 +131,7 @@ TEST(RunRender, PushScenarioWritesVideoOfDurationTimesFpsFramesAndReport) {
   std::printf("orange pixels before / during the push: %d / %d\n", orange_before, orange_during);
 
   // report.html beside the outputs, linking the video; the run's other files
-  const std::string html = readFile(dir / "report.html");
+  const std::string html = readTextFile(dir / "report.html");
   EXPECT_NE(html.find("src=\"video.mp4\""), std::string::npos);
   for (const char* f : {"summary.json", "timeseries.csv", "trajectory.bin", "support_polygon.csv"})
     EXPECT_TRUE(fs::is_regular_file(dir / f)) << f;
@@ -170,7 +158,7 @@ TEST(RunRender, WithoutOsmesaClearErrorExitCode5AndEverythingElseWritten) {
     EXPECT_TRUE(fs::is_regular_file(dir / f)) << f;
   EXPECT_FALSE(fs::exists(dir / "video.mp4"));
   EXPECT_FALSE(fs::exists(dir / "video.mp4.partial"));
-  EXPECT_EQ(readFile(dir / "report.html").find("video.mp4"), std::string::npos);
+  EXPECT_EQ(readTextFile(dir / "report.html").find("video.mp4"), std::string::npos);
 }
 
 TEST(RunRender, RenderDirRendersAFinishedRunAndRefreshesItsReport) {
@@ -180,12 +168,12 @@ TEST(RunRender, RenderDirRendersAFinishedRunAndRefreshesItsReport) {
   Result r = owcomm(s.path(), "run " + kScenario + " --out '" + dir.string() + "'" + kShort);
   ASSERT_TRUE(ranToEnd(r.code)) << r.code << ": " << r.err;
   EXPECT_FALSE(fs::exists(dir / "video.mp4"));  // no --render: no video
-  EXPECT_EQ(readFile(dir / "report.html").find("video.mp4"), std::string::npos);
+  EXPECT_EQ(readTextFile(dir / "report.html").find("video.mp4"), std::string::npos);
 
   r = owcomm(s.path(), "render '" + dir.string() + "' --width 160 --height 120 --fps 8");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(countFrames(dir / "video.mp4"), 8);  // round(1 s · 8 fps)
-  EXPECT_NE(readFile(dir / "report.html").find("src=\"video.mp4\""), std::string::npos);
+  EXPECT_NE(readTextFile(dir / "report.html").find("src=\"video.mp4\""), std::string::npos);
 
   // a folder without trajectory.bin: input error 3 naming the file; odd width: usage error 2
   r = owcomm(s.path(), "render '" + (s.path() / "nothing").string() + "'");
@@ -262,7 +250,7 @@ TEST(RunRender, SweepOutGetsReport) {
       owcomm(s.path(), "sweep " + kScenario + kShort + " --grid seed=[1,2] --jobs 2 --out '" +
                            jsonl.string() + "'");
   ASSERT_EQ(r.code, 0) << r.err;
-  const std::string html = readFile(s.path() / "points" / "report.html");
+  const std::string html = readTextFile(s.path() / "points" / "report.html");
   EXPECT_NE(html.find("points.jsonl"), std::string::npos) << r.err;
 }
 

@@ -30,10 +30,11 @@ struct CameraSettings {
 };
 
 /// Renderers of renderTrajectory when RenderSettings::workers is 0, and LP_NUM_THREADS when
-/// llvmpipe_threads is -1: the fastest of the combinations measured on 2 cores
-/// (docs/rendering.md, "Parallel frames").
+/// llvmpipe_threads is -1 (negative: not set, Mesa's own default of one rasterizer thread per
+/// core): the fastest of the combinations measured on 2 idle cores (docs/rendering.md, "Parallel
+/// frames").
 inline constexpr int kDefaultRenderWorkers = 2;
-inline constexpr int kDefaultLlvmpipeThreads = 0;
+inline constexpr int kDefaultLlvmpipeThreads = -1;
 
 /// Named render quality levels (`--quality`); applyRenderQuality gives their settings, chosen by
 /// measurement on llvmpipe (docs/rendering.md, "Quality levels").
