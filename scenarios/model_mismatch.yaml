@@ -1,6 +1,7 @@
 name: model_mismatch
 description: 20 N s forward push; the robot-side URDF's link masses are off (torso +5 %, 3 % random on every link)
 duration_s: 4.0
+check_seeds: 8  # owcomm check gates every seed 1-8 (issue 13: the gates had been fitted to seed 1)
 model_mismatch:
   link_mass_scale: {torso: 1.05}
   mass_noise_rel: 0.03

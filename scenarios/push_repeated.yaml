@@ -1,6 +1,7 @@
 name: push_repeated
 description: Four 15 N s pushes (forward, left, backward, right) 1 s apart
 duration_s: 5.5
+check_seeds: 8  # owcomm check gates every seed 1-8 (issue 13: the gates had been fitted to seed 1)
 pushes:
   - {body: pelvis, start_s: 1.0, duration_s: 0.1, impulse_ns: [15, 0, 0]}
   - {body: pelvis, start_s: 2.0, duration_s: 0.1, impulse_ns: [0, 15, 0]}

@@ -1,6 +1,7 @@
 name: push_right_small
 description: 15 N s right push on the pelvis at 1 s (0.1 s), default sensors
 duration_s: 4.0
+check_seeds: 8  # owcomm check gates every seed 1-8 (issue 13: the gates had been fitted to seed 1)
 pushes:
   - {body: pelvis, start_s: 1.0, duration_s: 0.1, impulse_ns: [0, -15, 0]}
 expect:

@@ -1,6 +1,7 @@
 name: sensors_absolute_19bit
 description: 20 N s forward push with 19-bit absolute joint encoders
 duration_s: 4.0
+check_seeds: 8  # owcomm check gates every seed 1-8 (issue 13: the gates had been fitted to seed 1)
 sensors:
   encoders: {preset: absolute_19bit}
 pushes:

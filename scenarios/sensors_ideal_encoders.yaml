@@ -1,6 +1,7 @@
 name: sensors_ideal_encoders
 description: 20 N s forward push with ideal joint encoders and F/T sensors
 duration_s: 4.0
+check_seeds: 8  # owcomm check gates every seed 1-8 (issue 13: the gates had been fitted to seed 1)
 sensors:
   encoders: {preset: ideal}
   ft: {preset: ideal}

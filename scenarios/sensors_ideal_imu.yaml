@@ -1,6 +1,7 @@
 name: sensors_ideal_imu
 description: 20 N s forward push with an ideal IMU
 duration_s: 4.0
+check_seeds: 8  # owcomm check gates every seed 1-8 (issue 13: the gates had been fitted to seed 1)
 sensors:
   imu: {preset: ideal}
 pushes:

@@ -1,6 +1,7 @@
 name: sensors_mpu6050
 description: 20 N s forward push with the MPU-6050 IMU preset (estimator noise densities matched)
 duration_s: 4.0
+check_seeds: 8  # owcomm check gates every seed 1-8 (issue 13: the gates had been fitted to seed 1)
 sensors:
   imu: {preset: mpu6050}
 estimator:

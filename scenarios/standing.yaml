@@ -1,6 +1,7 @@
 name: standing
 description: Standing still for 4 s, default (datasheet) sensors, estimated DCM in the loop
 duration_s: 4.0
+check_seeds: 8  # owcomm check gates every seed 1-8 (issue 13: the gates had been fitted to seed 1)
 expect:
   dcm_est_rmse_m: {max: 0.003}  # issue target; measured 1.6 mm
   dcm_est_to_raw_rmse_ratio: {max: 0.333}  # >= 3x better than raw; measured 0.024
