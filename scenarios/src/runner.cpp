@@ -265,6 +265,8 @@ class TickRecorder {
   /// the pushes).
   Eigen::Vector3d trackJumps(const ow::sim::StepRecord& r) {
     Eigen::Vector3d xi_lipm = Eigen::Vector3d::Constant(kNaN);
+    const bool cop_measured = r.truth.cop.head<2>().allFinite();
+    if (cop_measured) last_cop_ = r.truth.cop.head<2>();
     for (std::size_t i = 0; i < jumps_.size(); ++i) {
       PushJump& j = jumps_[i];
       const ow::sim::Push& push = pushes_[i];
@@ -287,11 +289,7 @@ class TickRecorder {
         }
         continue;
       }
-      if (r.truth.cop.head<2>().allFinite()) {
-        last_cop_ = r.truth.cop.head<2>();
-      } else {
-        ++j.cop_missing;
-      }
+      if (!cop_measured) ++j.cop_missing;
       const Eigen::Vector2d& p = last_cop_;
       j.xi_unpushed = p + (j.xi_unpushed - p) * std::exp(omega_ * dt_);
       ++j.ticks;
