@@ -110,10 +110,7 @@ int gridMain(const SweepArgs& a, const sc::Shard& shard) {
   std::vector<sc::ScenarioSpec> specs;
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (!shard.owns(i)) continue;
-    std::vector<std::string> overrides = a.sets;
-    overrides.insert(overrides.end(), points[i].begin(), points[i].end());
-    specs.push_back(sc::loadScenarioFile(a.scenario, overrides));
-    sc::toHarnessConfig(specs.back(), dataDir());  // the model must exist and fit
+    specs.push_back(sc::loadSweepPoint(a.scenario, a.sets, points[i], dataDir()));
     mine.push_back(i);
   }
   sc::RunOptions options;

@@ -17,22 +17,22 @@ namespace {
 
 namespace sc = ow::scenarios;
 
-/// The scenario at `path` with `overrides`; a sweep scenario is refused (as `owcomm run` does).
-sc::ScenarioSpec loadForRun(const std::string& path, const std::vector<std::string>& overrides) {
-  sc::ScenarioSpec spec = sc::loadScenarioFile(path, overrides);
+/// A scenario with a sweep: block is refused (as `owcomm run` does): one run of it would be its
+/// push at the impulse in the file, not its result.
+void refuseSweepBlock(const sc::ScenarioSpec& spec, const std::string& path) {
   if (spec.sweep) {
     throw py::value_error(path +
-                          ": has a sweep: block, a bisection over many runs: the "
-                          "command `owcomm sweep " +
+                          ": has a sweep: block, a bisection over many runs: the command "
+                          "`owcomm sweep " +
                           path + "` runs it");
   }
-  return spec;
 }
 
 /// One run: (summary.json text, column names, rows × columns array).
 py::tuple run(const std::string& path, const std::vector<std::string>& overrides,
               const std::string& data_dir, bool timeseries) {
-  const sc::ScenarioSpec spec = loadForRun(path, overrides);
+  const sc::ScenarioSpec spec = sc::loadScenarioFile(path, overrides);
+  refuseSweepBlock(spec, path);
   sc::RunOptions options;
   options.repo_root = data_dir;
   std::vector<double> values;
@@ -76,10 +76,8 @@ py::list sweep(const std::string& path, const std::vector<std::string>& override
   // every point is loaded (validated) before anything runs, as `owcomm sweep` does
   std::vector<sc::ScenarioSpec> specs;
   for (const std::vector<std::string>& point : points) {
-    std::vector<std::string> all = overrides;
-    all.insert(all.end(), point.begin(), point.end());
-    specs.push_back(loadForRun(path, all));
-    sc::toHarnessConfig(specs.back(), data_dir);  // the model must exist and fit
+    specs.push_back(sc::loadSweepPoint(path, overrides, point, data_dir));
+    refuseSweepBlock(specs.back(), path);
   }
   sc::RunOptions options;
   options.repo_root = data_dir;

@@ -1,5 +1,8 @@
 #include "ow/scenarios/sweep.hpp"
 
+#include "ow/scenarios/runner.hpp"
+#include "ow/scenarios/scenario_loader.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -195,6 +198,17 @@ nlohmann::ordered_json flattenMetrics(const nlohmann::ordered_json& line) {
     }
   }
   return flat;
+}
+
+ScenarioSpec loadSweepPoint(const std::filesystem::path& path,
+                            const std::vector<std::string>& overrides,
+                            const std::vector<std::string>& point,
+                            const std::filesystem::path& repo_root) {
+  std::vector<std::string> all = overrides;
+  all.insert(all.end(), point.begin(), point.end());
+  ScenarioSpec spec = loadScenarioFile(path, all);
+  toHarnessConfig(spec, repo_root);  // the model must exist and fit
+  return spec;
 }
 
 void parallelFor(std::size_t n, int jobs, const std::function<void(std::size_t)>& work) {

@@ -10,9 +10,12 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
+
+#include "ow/scenarios/scenario_spec.hpp"
 
 namespace ow::scenarios {
 
@@ -92,6 +95,15 @@ nlohmann::ordered_json sweepLineHead(const std::string& sweep_id, std::size_t in
 /// ("metrics": {"fell": false} → "fell": false); a line without a metrics object unchanged.
 /// Throws std::invalid_argument naming the key if a metric's name is a key of the line already.
 nlohmann::ordered_json flattenMetrics(const nlohmann::ordered_json& line);
+
+/// The scenario of one sweep point: the file at `path` with `overrides`, then the point's own
+/// overrides, validated and checked against its model (toHarnessConfig) before anything runs;
+/// throws ScenarioError naming what does not fit. `owcomm sweep` and the Python sweep load every
+/// point through it.
+ScenarioSpec loadSweepPoint(const std::filesystem::path& path,
+                            const std::vector<std::string>& overrides,
+                            const std::vector<std::string>& point,
+                            const std::filesystem::path& repo_root);
 
 /// Calls `work(i)` for every i in [0, n) on `jobs` threads (≥ 1; 1 = this thread, in order). If
 /// a call throws, no new call starts and the first exception is rethrown once all threads stopped.
