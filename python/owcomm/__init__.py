@@ -136,7 +136,7 @@ def sweep(scenario, grid=None, uniform=None, samples=1, sweep_seed=1, seed=None,
         row = {"point": index}
         for text in point:
             key, _, value = text.partition("=")
-            row[key] = json.loads(value) if _is_json(value) else value
+            row[key] = _json_or_text(value)
         if summary:
             s = json.loads(summary)
             row.update(s["metrics"])
@@ -146,9 +146,9 @@ def sweep(scenario, grid=None, uniform=None, samples=1, sweep_seed=1, seed=None,
     return pandas.DataFrame(rows)
 
 
-def _is_json(text):
+def _json_or_text(text):
+    """A point's override value as JSON reads it ([10, 0, 0], 3), else the text as given."""
     try:
-        json.loads(text)
-        return True
+        return json.loads(text)
     except ValueError:
-        return False
+        return text
