@@ -2,6 +2,7 @@
 # base attitude, the stance-anchored leg odometry and both CoMMs, ticked together. Eigen and the
 # URDF kinematics only: no simulator.
 add_library(owcomm_robot
+  ${CMAKE_CURRENT_LIST_DIR}/src/robot/com_offset.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/robot/contacts.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/robot/base_attitude.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/robot/leg_odometry.cpp

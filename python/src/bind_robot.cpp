@@ -42,6 +42,18 @@ void bindDescription(py::module_& m) {
       .def_readwrite("cop_edge_margin", &ContactConfig::cop_edge_margin)
       .def_readwrite("sole_compliance", &ContactConfig::sole_compliance)
       .def_readwrite("sole_time_constant", &ContactConfig::sole_time_constant);
+  py::class_<ComOffsetConfig>(m, "ComOffsetConfig")
+      .def(py::init(&configFromKwargs<ComOffsetConfig>))
+      .def_readwrite("enabled", &ComOffsetConfig::enabled)
+      .def_readwrite("initial_stddev", &ComOffsetConfig::initial_stddev)
+      .def_readwrite("random_walk", &ComOffsetConfig::random_walk)
+      .def_readwrite("observation_time_constant", &ComOffsetConfig::observation_time_constant)
+      .def_readwrite("observation_stddev", &ComOffsetConfig::observation_stddev)
+      .def_readwrite("quasi_static_speed", &ComOffsetConfig::quasi_static_speed)
+      .def_readwrite("max_offset", &ComOffsetConfig::max_offset)
+      .def_readwrite("gate_probability", &ComOffsetConfig::gate_probability)
+      .def_readwrite("hold_time", &ComOffsetConfig::hold_time)
+      .def_readwrite("load_tolerance", &ComOffsetConfig::load_tolerance);
   py::class_<RobotPipelineConfig>(m, "RobotPipelineConfig")
       .def(py::init(&configFromKwargs<RobotPipelineConfig>))
       .def_readwrite("base_orientation", &RobotPipelineConfig::base_orientation)
@@ -49,7 +61,8 @@ void bindDescription(py::module_& m) {
       .def_readwrite("comm", &RobotPipelineConfig::comm)
       .def_readwrite("joint_angle_variance", &RobotPipelineConfig::joint_angle_variance)
       .def_readwrite("joint_velocity_variance", &RobotPipelineConfig::joint_velocity_variance)
-      .def_readwrite("joint_limit_margin", &RobotPipelineConfig::joint_limit_margin);
+      .def_readwrite("joint_limit_margin", &RobotPipelineConfig::joint_limit_margin)
+      .def_readwrite("com_offset", &RobotPipelineConfig::com_offset);
 }
 
 /// One tick's output, copied out with both estimates (the C++ output points into the pipeline).
@@ -82,6 +95,9 @@ void bindOutput(py::module_& m) {
       .def_property_readonly("W_v_M", field(&RobotOutput::W_v_M))
       .def_property_readonly("kinematic_covariance", field(&RobotOutput::kinematic_covariance))
       .def_property_readonly("W_r_IM", field(&RobotOutput::W_r_IM))
+      .def_property_readonly("com_offset", field(&RobotOutput::com_offset))
+      .def_property_readonly("com_offset_covariance", field(&RobotOutput::com_offset_covariance))
+      .def_property_readonly("zmp", field(&RobotOutput::zmp))
       .def_property_readonly("W_T_Mc", field(&RobotOutput::W_T_Mc))
       .def_property_readonly("W_v_Mc", field(&RobotOutput::W_v_Mc))
       .def_readonly("real", &RobotTick::real)

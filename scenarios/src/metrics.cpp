@@ -50,6 +50,12 @@ const std::vector<MetricInfo>& metricCatalog() {
        "mean normalized estimation error squared of the estimated DCM in x, error^2 / variance "
        "(about 1 for a right covariance; > 1 overconfident)"},
       {"dcm_est_nees_y", "1", false, "the same for y"},
+      {"com_offset_est_rmse_m", "m", false,
+       "RMS of the horizontal distance between the robot side's CoM offset estimate and the "
+       "true one (the true CoM minus the robot-side model's CoM at the true state)"},
+      {"com_offset_true_m", "m", false,
+       "mean horizontal CoM error of the robot-side model at the true state (0 for an exact "
+       "model)"},
       {"lipm_dcm_jump_error_rel", "1", false,
        "mean relative error of the analytic LIPM DCM jump vs the simulated one"},
       {"lipm_pushes_skipped", "1", false,

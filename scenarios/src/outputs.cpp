@@ -28,6 +28,9 @@ std::vector<std::string> makeColumns() {
   for (const char* a : {"x", "y"}) c.push_back(std::string("cop_true_") + a);
   for (const char* a : {"fx", "fy", "fz"}) c.push_back(std::string("push_") + a);
   for (const char* a : kAxes) c.push_back(std::string("dcm_est_var_") + a);
+  for (const char* q : {"com_offset_est_", "com_offset_est_var_", "com_offset_true_"}) {
+    for (const char* a : {"x", "y"}) c.push_back(std::string(q) + a);
+  }
   // integers last: write(TimeseriesRow) formats the numbers above, then these
   for (Source s : {Source::kEst, Source::kCmd}) c.push_back(std::string("status_") + name(s));
   return c;
@@ -160,6 +163,11 @@ void appendTimeseriesValues(const TimeseriesRow& row, std::vector<double>& out) 
   out.push_back(row.cop_true.y());
   push3(row.push_force);
   push3(row.dcm_est_var);
+  for (const Eigen::Vector2d* v :
+       {&row.com_offset_est, &row.com_offset_est_var, &row.com_offset_true}) {
+    out.push_back(v->x());
+    out.push_back(v->y());
+  }
   // the status bits last (a uint32 is exact in a double)
   out.push_back(static_cast<double>(row.status_est));
   out.push_back(static_cast<double>(row.status_cmd));

@@ -67,24 +67,42 @@ std::shared_ptr<const ow::RobotModel> robotModelOf(const fs::path& mjcf) {
   return model;
 }
 
+/// The link of the robot-side model that `what` names, with mass; throws naming the links with
+/// mass otherwise.
+Link& massiveLink(const ScenarioSpec& spec, ow::RobotModel& model, const std::string& what,
+                  const std::string& name) {
+  const int k = model.linkIndex(name);
+  if (k < 0 || !(model.links[static_cast<std::size_t>(k)].mass > 0.0)) {
+    std::string massive;
+    for (const Link& l : model.links) {
+      if (l.mass > 0.0) massive += (massive.empty() ? "" : ", ") + l.name;
+    }
+    throw ScenarioError(
+        sourceOf(spec) + ": " + what + ": expected a link with mass of the robot-side URDF (" +
+        massive + "), got " + (k < 0 ? "an unknown link" : "a massless link") + " '" + name + "'");
+  }
+  return model.links[static_cast<std::size_t>(k)];
+}
+
+/// model_mismatch.com_shift_m: the whole-body CoM moved by moving one link's CoM by
+/// shift · M / m_link (its frame; the whole body's shift in W where that frame is W's).
+void shiftCom(const ScenarioSpec& spec, ow::RobotModel& model) {
+  const ModelMismatchSpec& mm = spec.model_mismatch;
+  if (mm.com_shift.isZero()) return;
+  Link& l = massiveLink(spec, model, "model_mismatch.com_shift_link", mm.com_shift_link);
+  l.L_p_C += mm.com_shift * (model.total_mass / l.mass);
+}
+
 /// The robot-side model with the scenario's mass errors: named factors first, then the noise.
 std::shared_ptr<const ow::RobotModel> mismatchedModel(const ScenarioSpec& spec,
                                                       const ow::RobotModel& exact) {
   const ModelMismatchSpec& mm = spec.model_mismatch;
-  if (mm.link_mass_scale.empty() && mm.mass_noise_rel == 0.0) return nullptr;
+  if (mm.link_mass_scale.empty() && mm.mass_noise_rel == 0.0 && mm.com_shift.isZero()) {
+    return nullptr;
+  }
   auto model = std::make_shared<ow::RobotModel>(exact);
   for (const auto& [name, factor] : mm.link_mass_scale) {
-    const int k = model->linkIndex(name);
-    if (k < 0 || !(model->links[static_cast<std::size_t>(k)].mass > 0.0)) {
-      std::string massive;
-      for (const Link& l : model->links) {
-        if (l.mass > 0.0) massive += (massive.empty() ? "" : ", ") + l.name;
-      }
-      throw ScenarioError(sourceOf(spec) + ": model_mismatch.link_mass_scale." + name +
-                          ": expected a link with mass of the robot-side URDF (" + massive +
-                          "), got " + (k < 0 ? "an unknown link" : "a massless link"));
-    }
-    model->links[static_cast<std::size_t>(k)].mass *= factor;
+    massiveLink(spec, *model, "model_mismatch.link_mass_scale." + name, name).mass *= factor;
   }
   if (mm.mass_noise_rel > 0.0) {
     ow::sim::Rng rng(ow::sim::streamSeed(mm.seed, "model_mismatch"));
@@ -101,6 +119,7 @@ std::shared_ptr<const ow::RobotModel> mismatchedModel(const ScenarioSpec& spec,
     model->links[static_cast<std::size_t>(parent)].subtree_mass += model->links[k].subtree_mass;
   }
   model->total_mass = model->links.front().subtree_mass;
+  shiftCom(spec, *model);
   return model;
 }
 
@@ -149,6 +168,25 @@ struct DcmConsistency {
   std::array<double, 2> nees_sum{}, inside_1sigma{}, inside_2sigma{};
 };
 
+/// The CoM offset estimate against the robot-side model's true error, over the samples after
+/// settle_s: the RMS of ‖δ̂ − δ‖ and the mean ‖δ‖ (m, horizontal).
+struct ComOffsetErrors {
+  void add(double t, const Eigen::Vector2d& estimate, const Eigen::Vector2d& truth) {
+    if (t < settle_s || !estimate.allFinite() || !truth.allFinite()) return;
+    ++count;
+    error_ss += (estimate - truth).squaredNorm();
+    truth_sum += truth.norm();
+  }
+  void write(MetricValues& m) const {
+    const double n = count == 0 ? kNaN : static_cast<double>(count);
+    m["com_offset_est_rmse_m"] = std::sqrt(error_ss / n);
+    m["com_offset_true_m"] = truth_sum / n;
+  }
+  double settle_s;
+  std::size_t count = 0;
+  double error_ss = 0.0, truth_sum = 0.0;
+};
+
 /// The metrics of the three DCMs against the truth, accumulated tick by tick in memory bounded by
 /// the configuration (online_metrics.hpp), and the estimate's RMS error per minute.
 struct DcmErrors {
@@ -156,6 +194,7 @@ struct DcmErrors {
       : est(spec.settle_s, spec.max_lag_s, dt),
         raw(spec.settle_s, spec.max_lag_s, dt),
         lpf(spec.settle_s, spec.max_lag_s, dt),
+        offset{spec.settle_s},
         settle_s(spec.settle_s),
         keep_error_series(!spec.sensors.faults.empty()) {
     const auto minutes = static_cast<std::size_t>(std::ceil(spec.duration_s / 60.0));
@@ -192,6 +231,7 @@ struct DcmErrors {
   }
   OnlineHorizontalError est, raw, lpf;
   DcmConsistency consistency;
+  ComOffsetErrors offset;
   double settle_s;
   /// the estimate's horizontal error per tick, for recovery_time_s: kept only in a run with
   /// sensor faults (16 bytes per tick: 58 MB for an hour)
@@ -229,6 +269,7 @@ class TickRecorder {
     const Eigen::Vector3d v_lpf = lowPassVelocity(r);
     const Eigen::Vector3d xi_lpf = r.raw_com + b_ * v_lpf;
     errors_.add(r.t, r.truth.dcm, r.est_dcm, r.raw_dcm, xi_lpf, r.est_dcm_covariance.diagonal());
+    errors_.offset.add(r.t, r.est_com_offset, r.model_com_offset);
     recordPrePush(r);
     const Eigen::Vector3d xi_lipm = trackJumps(r);
     if (csv_ != nullptr || on_row_) writeRow(r, v_lpf, xi_lpf, xi_lipm);
@@ -329,6 +370,9 @@ class TickRecorder {
     row_.cop_true = r.truth.cop.head<2>();
     row_.push_force = r.push_force;
     row_.dcm_est_var = r.est_dcm_covariance.diagonal();
+    row_.com_offset_est = r.est_com_offset;
+    row_.com_offset_est_var = r.est_com_offset_variance;
+    row_.com_offset_true = r.model_com_offset;
     row_.status_est = r.real_status;
     row_.status_cmd = r.commanded_status;
     if (csv_ != nullptr) csv_->write(row_);
@@ -418,6 +462,7 @@ void computeMetrics(const ScenarioSpec& spec, const DcmErrors& d, RunResult& res
   errors("est", d.est);
   errors("raw", d.raw);
   errors("lpf", d.lpf);
+  d.offset.write(m);
   m["dcm_est_to_lpf_rmse_ratio"] = m["dcm_est_rmse_m"] / m["dcm_lpf_rmse_m"];
   m["dcm_est_to_raw_rmse_ratio"] = m["dcm_est_rmse_m"] / m["dcm_raw_rmse_m"];
   m["dcm_lag_advantage_s"] = m["dcm_lpf_lag_s"] - m["dcm_est_lag_s"];

@@ -526,6 +526,34 @@ void readMassScales(Reader& r, const Node& node, const std::string& path, ModelM
   });
 }
 
+const Table<ow::ComOffsetConfig>& comOffsetTable() {
+  using O = ow::ComOffsetConfig;
+  static const Table<O> t = [] {
+    Table<O> t;
+    t.boolean("enabled", &O::enabled,
+              "estimate the real robot's CoM offset from the ankle CoP and add it to the CoM and "
+              "the DCM")
+        .number("initial_stddev", &O::initial_stddev, Range::openClosed(0.0, 1.0), "m",
+                "prior standard deviation of the offset per axis")
+        .number("random_walk", &O::random_walk, Range::closed(0.0, 1.0), "m/√s",
+                "how fast the offset may change")
+        .number("observation_time_constant", &O::observation_time_constant,
+                Range::openClosed(0.0, 10.0), "s", "time constant of the observation's low-pass")
+        .number("observation_stddev", &O::observation_stddev, Range::openClosed(0.0, 1.0), "m",
+                "standard deviation of the filtered observation standing")
+        .number("quasi_static_speed", &O::quasi_static_speed, Range::openClosed(0.0, 10.0), "m/s",
+                "observed only while the CoM is slower than this")
+        .number("max_offset", &O::max_offset, Range::openClosed(0.0, 1.0), "m",
+                "bound on the offset per axis")
+        .number("hold_time", &O::hold_time, Range::closed(0.0, 10.0), "s",
+                "frozen this long after a disturbance, a fast CoM or a gated observation")
+        .number("load_tolerance", &O::load_tolerance, Range::open(0.0, 1.0), "1",
+                "observed while the feet carry (1 ± this) × the robot's weight");
+    return t;
+  }();
+  return t;
+}
+
 const Table<ModelMismatchSpec>& mismatchTable() {
   static const Table<ModelMismatchSpec> t = [] {
     Table<ModelMismatchSpec> t;
@@ -533,6 +561,12 @@ const Table<ModelMismatchSpec>& mismatchTable() {
              Range::openClosed(0.0, 10.0).interval(), "mass factors, applied first", readMassScales)
         .number("mass_noise_rel", &ModelMismatchSpec::mass_noise_rel, Range::closed(0.0, 0.5), "1",
                 "every link mass × (1 + N(0, σ²)), applied second")
+        .vector3("com_shift_m", &ModelMismatchSpec::com_shift, Range::closed(-0.1, 0.1), "m",
+                 "the whole-body CoM of the robot-side model moved by this much (in "
+                 "`com_shift_link`'s frame) by moving that link's CoM, applied last: the URDF "
+                 "that misses a payload or a heavier part")
+        .text("com_shift_link", &ModelMismatchSpec::com_shift_link,
+              "the link whose CoM `com_shift_m` moves")
         .seed("seed", &ModelMismatchSpec::seed, "seed of that noise")
         .defaultText("the scenario `seed`");
     return t;
@@ -647,6 +681,8 @@ const Table<ScenarioSpec>& topTable() {
         .section("estimator", member(&S::robot, &ow::RobotPipelineConfig::comm), estimatorTable(),
                  "both CoMMs (ow::ComEstimatorConfig): `estimator` below")
         .section("fkm", &S::robot, fkmTable(), "robot-side kinematics: `fkm` below")
+        .section("com_offset", member(&S::robot, &ow::RobotPipelineConfig::com_offset),
+                 comOffsetTable(), "the real robot's CoM offset estimate: `com_offset` below")
         .section("model_mismatch", &S::model_mismatch, mismatchTable(),
                  "robot-side model errors: `model_mismatch` below")
         .number("lpf_cutoff_hz", &S::lpf_cutoff_hz, Range::positive(), "Hz",
@@ -793,6 +829,7 @@ const std::vector<SectionDoc>& scenarioSchema() {
         faultTable().doc("sensors.faults[i]", ow::sim::SensorFault{}),
         estimatorTable().doc("estimator", d.robot.comm),
         fkmTable().doc("fkm", d.robot),
+        comOffsetTable().doc("com_offset", d.robot.com_offset),
         mismatchTable().doc("model_mismatch", d.model_mismatch),
         sweepTable().doc("sweep", SweepSpec{}),
     };

@@ -91,8 +91,11 @@ Harness::Harness(const HarnessConfig& config)
   truth_ = GroundTruthComputer(m, tc);
   pushes_ = PushSchedule(m, config_.pushes);
 
-  // the robot side, then the controller holding the posture
+  // the robot side, the robot-side model at the true state, the controller holding the posture
   buildRobotSide();
+  model_joints_ = std::make_unique<ow::JointIndexMap>(*robot_, joint_names_);
+  model_kinematics_ = std::make_unique<ow::KinematicsData>(*robot_);
+  q_model_ = Eigen::VectorXd::Zero(robot_->nq());
   ControllerConfig cc = config_.controller;
   cc.dcm_time_constant = b_;
   controller_ = std::make_unique<BalanceController>(cc, joint_names_, posture, limits);
@@ -216,8 +219,10 @@ const StepRecord& Harness::step() {
   sense(t);
   // the commanded joints being applied
   commandJoints(dt);
-  // the robot side: contacts, attitude, leg odometry, both CoMMs
+  // the robot side: contacts, attitude, leg odometry, both CoMMs; the robot-side model's CoM
+  // error at the true state
   recordRobotSide(pipeline_->update(input_));
+  recordModelComOffset();
   // controller: torques for the next tick
   control(dt);
   // fall: pelvis too low or its z axis tilted too far
@@ -298,6 +303,8 @@ void Harness::recordRobotSide(const ow::RobotOutput& robot) {
   record_.raw_com_velocity = robot.W_v_M.head<3>();
   record_.raw_dcm = record_.raw_com + b_ * record_.raw_com_velocity;
   record_.stance_foot_flat = robot.stance_foot_flat;
+  record_.est_com_offset = robot.com_offset;
+  record_.est_com_offset_variance = robot.com_offset_covariance.diagonal();
   record_.est_com = robot.real->pose.head<3>();
   record_.est_com_velocity = robot.real->twist.head<3>();
   record_.est_dcm = robot.real->dcm;
@@ -312,6 +319,17 @@ void Harness::recordRobotSide(const ow::RobotOutput& robot) {
   if (first_tick_) {
     controller_->setStance(ankle_anchor_[0], ankle_anchor_[1], record_.raw_com.head<2>());
   }
+}
+
+void Harness::recordModelComOffset() {
+  // the pelvis is the URDF's root link (the URDF is the MJCF's, converted)
+  const Eigen::Vector4d& q = record_.truth.pelvis_quaternion;
+  ow::HomogeneousTransformation W_T_B = ow::HomogeneousTransformation::Identity();
+  W_T_B.topLeftCorner<3, 3>() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).toRotationMatrix();
+  W_T_B.topRightCorner<3, 1>() = record_.truth.pelvis_position;
+  model_joints_->toModel(q_true_, q_model_);
+  const Eigen::Vector3d& c = ow::centerOfMass(*robot_, *model_kinematics_, W_T_B, q_model_);
+  record_.model_com_offset = (record_.truth.com - c).head<2>();
 }
 
 void Harness::control(double dt) {

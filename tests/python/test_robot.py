@@ -51,3 +51,22 @@ def test_bad_joint_sample_gets_a_status_and_bad_sizes_an_error(humanoid):
         pipeline.update(0.06, np.zeros(3), np.zeros(humanoid.nq), imu, wrench)
     with pytest.raises(ValueError, match="nope"):
         owcomm.RobotPipeline(humanoid, description=owcomm.RobotDescription(imu_link="nope"))
+
+
+def test_com_offset_from_the_ankle_cop_is_added_to_the_real_estimate(humanoid):
+    # the ankle CoPs 10 mm ahead of the soles' centres while standing still: the model's CoM
+    # is behind the weight by about that much, and the estimate's DCM moves with the offset
+    config = owcomm.RobotPipelineConfig(com_offset=owcomm.ComOffsetConfig(enabled=True))
+    assert config.com_offset.enabled and not owcomm.RobotPipelineConfig().com_offset.enabled
+    outs = []
+    for shift in (0.0, 0.01):
+        pipeline = owcomm.RobotPipeline(humanoid, config=config)
+        imu, wrench = still_inputs(humanoid)
+        wrench[:, 4] = -shift * wrench[:, 2]  # τ_y = −x f_z moves the CoP by x
+        for k in range(2000):
+            out = pipeline.update(k * 1e-3, np.zeros(humanoid.nq), np.zeros(humanoid.nq), imu, wrench)
+        outs.append(out)
+    d = outs[1].com_offset - outs[0].com_offset
+    assert abs(d[1]) < 1e-3 and 0.008 < d[0] < 0.011  # the feet's weight dilutes it slightly
+    assert outs[1].com_offset_covariance[0, 0] > 0.0
+    assert np.allclose(outs[1].zmp - outs[0].zmp, [d[0], 0.0], atol=1e-3)

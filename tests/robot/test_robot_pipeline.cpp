@@ -12,9 +12,11 @@
 namespace ow {
 namespace {
 
-RobotPipelineConfig bipedConfig(BaseOrientationSource source = BaseOrientationSource::kFused) {
+RobotPipelineConfig bipedConfig(BaseOrientationSource source = BaseOrientationSource::kFused,
+                                bool com_offset = false) {
   RobotPipelineConfig c;
   c.base_orientation = source;
+  c.com_offset.enabled = com_offset;
   c.comm.estimator.nominal_com_height = 0.85;
   // 12-bit encoders: LSB²/12, finite differences at 1 kHz
   const double lsb = 2.0 * 3.14159265358979323846 / 4096.0;
@@ -25,9 +27,10 @@ RobotPipelineConfig bipedConfig(BaseOrientationSource source = BaseOrientationSo
 
 /// A biped standing still on both feet, IMU level: the pipeline, its input and the tick count.
 struct Standing {
-  explicit Standing(BaseOrientationSource source = BaseOrientationSource::kFused)
+  explicit Standing(BaseOrientationSource source = BaseOrientationSource::kFused,
+                    bool com_offset = false)
       : model(test::bipedModel(), test::bipedDescription(), test::bipedJoints(),
-              bipedConfig(source)),
+              bipedConfig(source, com_offset)),
         pipeline(model),
         in(model.makeInput()) {
     setLoads(0.5, 0.5);
@@ -431,6 +434,70 @@ TEST(RobotStatusNames, EveryFlagHasAName) {
   s.set(RobotFlag::kGyroMissing);
   EXPECT_STREQ(describe(s, buf, sizeof buf), "wrench_rejected,gyro_missing");
   EXPECT_STREQ(describe(RobotStatus{}, buf, sizeof buf), "ok");
+}
+
+}  // namespace
+}  // namespace ow
+
+namespace ow {
+namespace {
+
+/// The standing biped with its CoPs `shift` ahead of the soles' centres: the true CoM is that
+/// much ahead of the model's; the pipeline with the CoM offset switched on, after 3 s.
+struct OffsetRun {
+  explicit OffsetRun(double shift, bool enabled) : s(BaseOrientationSource::kFused, enabled) {
+    const double w = test::bipedMass() * 9.81;
+    s.in.ankle_wrench = {test::ankleWrench(0.5 * w, 0.02 + shift),
+                         test::ankleWrench(0.5 * w, 0.02 + shift)};
+    s.run(3000);
+  }
+  Standing s;
+};
+
+TEST(RobotPipeline, ComOffsetFromTheAnkleCopIsAddedToTheRealRobotsCoMAndDcm) {
+  const OffsetRun base(0.0, true), shifted(0.015, true), off(0.015, false);
+  const RobotOutput& o = shifted.s.pipeline.output();
+  // the CoPs 15 mm ahead: the ZMP, which weighs the feet below the sensors at their CoMs too,
+  // 15 mm × W / (W + m_feet g) ahead, and the offset with it against the one with the CoPs at
+  // the sole centres (to 0.3 mm: the CoPs off the soles' centres tilt the compliant soles, and
+  // with them the fused attitude and the kinematic CoM, by 0.16 mm)
+  const RobotModel& robot = *test::bipedModel();
+  double feet = 0.0;
+  for (const FootDescription& f : test::bipedDescription().feet) {
+    feet += robot.links[static_cast<std::size_t>(robot.linkIndex(f.link))].mass;
+  }
+  const double expected = 0.015 * test::bipedMass() / (test::bipedMass() + feet);
+  EXPECT_GT(feet, 0.0);
+  const Eigen::Vector2d d = o.com_offset - base.s.pipeline.output().com_offset;
+  EXPECT_NEAR(d.x(), expected, 3e-4);
+  EXPECT_NEAR(d.y(), 0.0, 1e-4);
+  // added to the CoMM's own estimate: position and DCM moved, variances grown, velocity kept
+  const ComEstimate& comm = shifted.s.pipeline.comm().real().estimate();
+  EXPECT_EQ(o.real->pose.head<2>(), comm.pose.head<2>() + o.com_offset);
+  EXPECT_EQ(o.real->dcm.head<2>(), comm.dcm.head<2>() + o.com_offset);
+  EXPECT_EQ(o.real->twist, comm.twist);
+  EXPECT_NEAR(o.real->dcm_covariance(0, 0) - comm.dcm_covariance(0, 0),
+              o.com_offset_covariance(0, 0), 1e-18);
+  EXPECT_GT(o.com_offset_covariance(0, 0), 0.0);
+  // the commanded robot has none
+  EXPECT_EQ(o.commanded->dcm, shifted.s.pipeline.comm().commanded().estimate().dcm);
+  // switched off (the default): no offset, the CoMM's estimate as it is
+  const RobotOutput& n = off.s.pipeline.output();
+  EXPECT_EQ(n.com_offset, Eigen::Vector2d::Zero());
+  EXPECT_EQ(n.com_offset_covariance, Eigen::Matrix2d::Zero());
+  EXPECT_EQ(n.real->dcm, off.s.pipeline.comm().real().estimate().dcm);
+  EXPECT_EQ(n.real->dcm_covariance, off.s.pipeline.comm().real().estimate().dcm_covariance);
+}
+
+TEST(RobotPipeline, ComOffsetFreezesWhileAFootRolls) {
+  OffsetRun r(0.0, true);
+  const Eigen::Vector2d before = r.s.pipeline.output().com_offset;
+  // the CoPs on the toes' edge (a foot about to roll): not flat, so no observation, flagged
+  const double w = test::bipedMass() * 9.81;
+  r.s.in.ankle_wrench = {test::ankleWrench(0.5 * w, 0.125), test::ankleWrench(0.5 * w, 0.125)};
+  r.s.run(500);
+  EXPECT_TRUE(r.s.pipeline.output().status.has(RobotFlag::kComOffsetFrozen));
+  EXPECT_EQ(r.s.pipeline.output().com_offset, before);
 }
 
 }  // namespace

@@ -93,8 +93,8 @@ TEST_F(OutputsTest, AtomicFileMoveKeepsOneOwner) {
 TEST(Outputs, ColumnsAreTheDocumentedNames) {
   const std::vector<std::string>& c = ow::scenarios::timeseriesColumns();
   // 1 time + 5 sources × (com, comvel) × 3 + 6 DCM sources × 3 + 2 CoP + 3 push + 3 variance
-  // + 2 status
-  ASSERT_EQ(c.size(), 1u + 30u + 18u + 2u + 3u + 3u + 2u);
+  // + 3 × 2 CoM offset + 2 status
+  ASSERT_EQ(c.size(), 1u + 30u + 18u + 2u + 3u + 3u + 6u + 2u);
   std::string header;
   for (const std::string& s : c) header += (header.empty() ? "" : ",") + s;
   EXPECT_EQ(header,
@@ -109,6 +109,8 @@ TEST(Outputs, ColumnsAreTheDocumentedNames) {
             "dcm_cmd_x,dcm_cmd_y,dcm_cmd_z,dcm_lipm_x,dcm_lipm_y,dcm_lipm_z,"
             "cop_true_x,cop_true_y,push_fx,push_fy,push_fz,"
             "dcm_est_var_x,dcm_est_var_y,dcm_est_var_z,"
+            "com_offset_est_x,com_offset_est_y,com_offset_est_var_x,com_offset_est_var_y,"
+            "com_offset_true_x,com_offset_true_y,"
             "status_est,status_cmd");
 }
 

@@ -27,6 +27,9 @@ constexpr FlagName kRobotFlagNames[] = {
     {static_cast<std::uint32_t>(RobotFlag::kClockRestarted), "clock_restarted"},
     {static_cast<std::uint32_t>(RobotFlag::kJointPositionImplausible),
      "joint_position_implausible"},
+    {static_cast<std::uint32_t>(RobotFlag::kComOffsetFrozen), "com_offset_frozen"},
+    {static_cast<std::uint32_t>(RobotFlag::kComOffsetGated), "com_offset_gated"},
+    {static_cast<std::uint32_t>(RobotFlag::kComOffsetClamped), "com_offset_clamped"},
 };
 
 std::string invalid(const std::string& what) {
@@ -88,6 +91,7 @@ std::string checkConfig(const RobotPipelineConfig& c) {
     return "joint_angle_variance, joint_velocity_variance: expected finite numbers >= 0";
   }
   if (!(c.joint_limit_margin >= 0.0)) return "joint_limit_margin: expected a number >= 0";
+  if (std::string e = c.com_offset.validate(); !e.empty()) return e;
   return c.comm.estimator.validate();
 }
 
@@ -191,9 +195,16 @@ RobotPipeline::RobotPipeline(const RobotPipelineModel& model)
       real_(model.robot(), model.jointNames(), odometryConfig(model, true)),
       commanded_(model.robot(), model.jointNames(), odometryConfig(model, false)),
       attitude_(model.attitudeConfig(), model.B_R_I()),
-      comm_(model.config().comm) {
+      comm_(model.config().comm),
+      offset_(model.config().com_offset) {
   // the estimates exist (not initialized) before the first tick: a caller may read them at once
-  out_.real = &comm_.real().estimate();
+  real_corrected_ = comm_.real().estimate();
+  for (int i = 0; i < 2; ++i) {
+    foot_link_[i] =
+        model.robot().linkIndex(model.description().feet[static_cast<std::size_t>(i)].link);
+  }
+  out_.com_offset_covariance = offset_.covariance();
+  out_.real = &real_corrected_;
   out_.commanded = &comm_.commanded().estimate();
   out_.real_status.set(UpdateFlag::kNotInitialized);
   out_.commanded_status = out_.real_status;
@@ -230,6 +241,8 @@ const RobotOutput& RobotPipeline::update(const RobotInput& in) noexcept {
   // the commanded robot, then both CoM estimators
   commandedOdometryStep(in);
   estimateCom(in);
+  // the real robot's CoM offset from the ankle CoPs, added to its CoM and DCM
+  estimateComOffset();
   started_ = true;
   out_.stamp = in.stamp;
   return out_;
@@ -494,10 +507,94 @@ void RobotPipeline::estimateCom(const RobotInput& in) noexcept {
   // configured standard deviations apply
   const ComModuleOutput o = comm_.update(comInput(in.stamp, real_.output(), in.imu),
                                          comInput(in.stamp, commanded_.output(), in.imu));
-  out_.real = o.real;
   out_.commanded = o.commanded;
   out_.real_status = o.real_status;
   out_.commanded_status = o.commanded_status;
+}
+
+}  // namespace ow
+
+namespace ow {
+
+void RobotPipeline::updateZmp() noexcept {
+  // the ankle sensors do not weigh the feet below them: each loaded foot's CoP under its load,
+  // plus the foot link's weight at its CoM (a foot of 1 kg with its CoM 20 mm ahead of the
+  // ankle moves the ZMP of a 40 kg robot by 1 mm)
+  const Eigen::Matrix3d R = out_.W_T_B.topLeftCorner<3, 3>();
+  const Eigen::Vector3d p_B = out_.W_T_B.topRightCorner<3, 1>();
+  const double g = model_->config().comm.estimator.gravity;
+  double force = 0.0;
+  Eigen::Vector2d moment = Eigen::Vector2d::Zero();
+  for (int i = 0; i < 2; ++i) {
+    const FootState& f = out_.feet[static_cast<std::size_t>(i)];
+    if (!f.loaded) continue;
+    const Link& foot = model_->robot().links[static_cast<std::size_t>(foot_link_[i])];
+    const Eigen::Vector3d W_c_foot = p_B + R * (real_.B_p_foot(i) + real_.B_R_foot(i) * foot.L_p_C);
+    force += f.load + foot.mass * g;
+    moment += f.load * f.W_p_cop.head<2>() + foot.mass * g * W_c_foot.head<2>();
+  }
+  if (force > 0.0) out_.zmp = moment / force;
+}
+
+void RobotPipeline::offsetObservability(ComOffsetObservation& o) const noexcept {
+  // standing on flat feet: a rolling foot's CoP is on an edge, not where the weight is
+  bool any_loaded = false;
+  double load = 0.0;
+  o.disturbed = false;
+  for (const FootState& f : out_.feet) {
+    o.disturbed = o.disturbed || (f.loaded && !f.flat);
+    any_loaded = any_loaded || f.loaded;
+    load += f.loaded ? f.load : 0.0;
+  }
+  o.disturbed = o.disturbed || !any_loaded;
+  // this tick's inputs: the CoMM took its kinematics as they were, the joints and the wrenches
+  // were read, the feet carry the robot's weight (not in flight, not an impact's peak)
+  const UpdateStatus st = out_.real_status;
+  const ComEstimatorConfig& e = model_->config().comm.estimator;
+  const double weight = model_->robot().total_mass * e.gravity;
+  for (int i = 0; i < 2; ++i) {
+    if (out_.feet[static_cast<std::size_t>(i)].loaded) {
+      load += model_->robot().links[static_cast<std::size_t>(foot_link_[i])].mass * e.gravity;
+    }
+  }
+  o.observable = comm_.real().initialized() && st.accepted() && !st.kinematicsDoubted() &&
+                 !st.has(UpdateFlag::kInitialized) && !st.has(UpdateFlag::kReset) &&
+                 last_odometry_ok_ && !out_.status.has(RobotFlag::kWrenchRejected) &&
+                 std::abs(load - weight) <= model_->config().com_offset.load_tolerance * weight;
+}
+
+void RobotPipeline::estimateComOffset() noexcept {
+  // the observation: the ZMP, the CoMM's (uncorrected) CoM and velocity
+  const ComEstimate& e = comm_.real().estimate();
+  ComOffsetObservation o;
+  updateZmp();
+  o.zmp = out_.zmp;
+  o.com = e.pose.head<2>();
+  o.com_velocity = e.twist.head<2>();
+  o.dcm_time_constant = e.dcm_time_constant;
+  offsetObservability(o);
+  switch (offset_.update(o, dt_)) {
+    case ComOffsetResult::kFrozen:
+      out_.status.set(RobotFlag::kComOffsetFrozen);
+      break;
+    case ComOffsetResult::kGated:
+      out_.status.set(RobotFlag::kComOffsetGated);
+      break;
+    case ComOffsetResult::kClamped:
+      out_.status.set(RobotFlag::kComOffsetClamped);
+      break;
+    case ComOffsetResult::kDisabled:
+    case ComOffsetResult::kUpdated:
+      break;
+  }
+  // the real robot's estimate with the offset: CoM and DCM moved by δ, their variances by P_δ
+  out_.com_offset = offset_.offset();
+  out_.com_offset_covariance = offset_.covariance();
+  real_corrected_ = e;
+  real_corrected_.pose.head<2>() += out_.com_offset;
+  real_corrected_.dcm.head<2>() += out_.com_offset;
+  real_corrected_.pose_covariance.topLeftCorner<2, 2>() += out_.com_offset_covariance;
+  real_corrected_.dcm_covariance.topLeftCorner<2, 2>() += out_.com_offset_covariance;
 }
 
 }  // namespace ow

@@ -17,6 +17,8 @@
 //   correction  the fused attitude corrected by the flat stance foot and the IMU attitude
 //   commanded   the commanded robot's CoM state from the commanded joints
 //   CoMM        both CoM estimators (ow::ComModule): filtered CoM, DCM, covariances
+//   offset      the real robot's CoM offset from the ankle CoP (ComOffsetEstimator), added to its
+//               CoM and DCM
 //
 // update() is noexcept, allocates nothing and runs in bounded time; it returns a RobotStatus and
 // never lets a NaN into its state.
@@ -33,6 +35,7 @@
 #include "ow/estimator/kinematics/joint_index_map.hpp"
 #include "ow/estimator/kinematics/robot_model.hpp"
 #include "ow/robot/base_attitude.hpp"
+#include "ow/robot/com_offset.hpp"
 #include "ow/robot/contacts.hpp"
 #include "ow/robot/leg_odometry.hpp"
 
@@ -113,6 +116,8 @@ struct RobotPipelineConfig {
   /// measurement (a corrupt encoder word, a wrong offset): the tick's kinematics are rejected.
   /// MuJoCo's soft limits and a real joint's compliance stay well within it
   double joint_limit_margin = 0.1;
+  /// the real robot's CoM offset from the ankle CoP (com_offset.hpp)
+  ComOffsetConfig com_offset;
 };
 
 /// One tick's input. Vectors in the joint order given to the model
@@ -152,6 +157,10 @@ enum class RobotFlag : std::uint32_t {
                                ///< the last accepted one: a new clock, the CoM estimators restarted
   kJointPositionImplausible = 1u << 15,  ///< a measured angle beyond its URDF limits by more than
                                          ///< joint_limit_margin: no kinematics this tick
+  kComOffsetFrozen = 1u << 16,   ///< the CoM offset was not observable (a foot rolling, the weight
+                                 ///< not on the feet, the CoMM doubting its input) or is held
+  kComOffsetGated = 1u << 17,    ///< the CoP observation of the offset failed its gate (a push)
+  kComOffsetClamped = 1u << 18,  ///< the CoM offset estimate reached its bound (max_offset)
 };
 
 /// Set of RobotFlag returned by RobotPipeline::update().
@@ -203,13 +212,22 @@ struct RobotOutput {
   Eigen::Matrix<double, 6, 6> kinematic_covariance =
       Eigen::Matrix<double, 6, 6>::Constant(std::numeric_limits<double>::quiet_NaN());
   Eigen::Vector3d W_r_IM = Eigen::Vector3d::Zero();
+  /// real robot: the horizontal offset δ of the robot-side mass model (true CoM − model CoM, W,
+  /// m) and its covariance (m²), estimated from the ankle CoPs (ComOffsetEstimator), and the
+  /// measured ZMP it used (W, m; the last one while no foot is loaded). δ is already added to
+  /// *real's CoM and DCM. The commanded robot has no offset: its CoM is the model's by
+  /// construction (what the controller commands, computed with the same URDF)
+  Eigen::Vector2d com_offset = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d com_offset_covariance = Eigen::Matrix2d::Zero();
+  Eigen::Vector2d zmp = Eigen::Vector2d::Zero();
   /// commanded robot: CoM pose and twist
   HomogeneousTransformation W_T_Mc = HomogeneousTransformation::Identity();
   CartesianVelocity W_v_Mc = CartesianVelocity::Zero();
-  /// the CoMM outputs for the real and the commanded robot, and their statuses; the estimates
-  /// live in the pipeline's CoMM (no copy per tick): valid while the pipeline lives, so a copy of
-  /// this output that outlives it must copy *real / *commanded too. Never null: before the
-  /// estimators start (statuses not_initialized) they hold default values
+  /// the CoMM outputs for the real robot (with the CoM offset added to its CoM and DCM and their
+  /// covariances; comm().real().estimate() is the CoMM's own) and for the commanded robot, and
+  /// their statuses; the estimates live in the pipeline: valid while the pipeline lives, so a
+  /// copy of this output that outlives it must copy *real / *commanded too. Never null: before
+  /// the estimators start (statuses not_initialized) they hold default values
   const ComEstimate* real = nullptr;
   const ComEstimate* commanded = nullptr;
   UpdateStatus real_status;
@@ -285,6 +303,8 @@ class RobotPipeline {
   /// the fused base attitude (meaningful with BaseOrientationSource::kFused)
   const BaseAttitudeFilter& attitude() const noexcept { return attitude_; }
   const ComModule& comm() const noexcept { return comm_; }
+  /// the real robot's CoM offset estimator
+  const ComOffsetEstimator& comOffset() const noexcept { return offset_; }
 
  private:
   // IMU channels usable this tick
@@ -304,12 +324,18 @@ class RobotPipeline {
   void correctAttitude(const ImuChannels& imu) noexcept;
   void commandedOdometryStep(const RobotInput& in) noexcept;
   void estimateCom(const RobotInput& in) noexcept;
+  void updateZmp() noexcept;
+  void offsetObservability(ComOffsetObservation& o) const noexcept;
+  void estimateComOffset() noexcept;
 
   const RobotPipelineModel* model_;
   LegOdometry real_;
   LegOdometry commanded_;
   BaseAttitudeFilter attitude_;
   ComModule comm_;
+  ComOffsetEstimator offset_;
+  ComEstimate real_corrected_;            // the real CoMM's estimate with the CoM offset added
+  std::array<int, 2> foot_link_{-1, -1};  // the feet's links in the robot model
   RobotOutput out_;
   // per-tick contact scratch: the stance weights, those of the real robot's odometry (a foot
   // waiting to be re-anchored left out), each foot's pivot

@@ -34,7 +34,8 @@ const char* name(Source source);
 
 /// The standard timeseries.csv columns, in file order: t; com_S_A, comvel_S_A for S in true, est,
 /// raw, lpf, cmd (A in x, y, z); dcm_S_A for S in true, est, raw, lpf, cmd, lipm; cop_true_x/y;
-/// push_fx/fy/fz; dcm_est_var_x/y/z; status_est, status_cmd (integers: the CoMMs' UpdateStatus
+/// push_fx/fy/fz; dcm_est_var_x/y/z; com_offset_est_x/y, com_offset_est_var_x/y,
+/// com_offset_true_x/y; status_est, status_cmd (integers: the CoMMs' UpdateStatus
 /// bits).
 const std::vector<std::string>& timeseriesColumns();
 
@@ -55,6 +56,10 @@ struct TimeseriesRow {
   Eigen::Vector3d push_force = Eigen::Vector3d::Constant(kNaN);
   /// diagonal of the estimated DCM covariance in W (m²)
   Eigen::Vector3d dcm_est_var = Eigen::Vector3d::Constant(kNaN);
+  /// the real robot's CoM offset in W (x, y): estimated (m), its variance (m²), the true one (m)
+  Eigen::Vector2d com_offset_est = Eigen::Vector2d::Constant(kNaN);
+  Eigen::Vector2d com_offset_est_var = Eigen::Vector2d::Constant(kNaN);
+  Eigen::Vector2d com_offset_true = Eigen::Vector2d::Constant(kNaN);
   /// the tick's ow::UpdateStatus bits of the real robot's CoMM (est) and of the commanded
   /// robot's (cmd), written as decimal integers (docs/scenarios.md, "Status flags")
   std::uint32_t status_est = 0;

@@ -105,6 +105,10 @@ struct ModelMismatchSpec {
   std::map<std::string, double> link_mass_scale;
   /// relative standard deviation of a Gaussian factor 1 + N(0, σ²) on every link mass, second
   double mass_noise_rel = 0.0;
+  /// the robot-side model's whole-body CoM moved by this vector (m, in com_shift_link's frame)
+  /// by moving that link's CoM by com_shift · M / m_link, applied last
+  Eigen::Vector3d com_shift = Eigen::Vector3d::Zero();
+  std::string com_shift_link = "torso";
   /// seed of that noise (default: the scenario seed)
   std::uint64_t seed = 1;
 };

@@ -100,6 +100,12 @@ struct StepRecord {
   std::uint32_t commanded_status = 0;
   /// robot-side pipeline status bits (ow::RobotStatus::bits())
   std::uint32_t robot_status = 0;
+  /// the real robot's CoM offset: estimated by the robot side (δ̂, m) with its variances (m²), and
+  /// the true one, what the robot-side model gets wrong at the true state: the true CoM minus the
+  /// robot-side model's CoM at the true joint angles and pelvis pose (x, y in W)
+  Eigen::Vector2d est_com_offset = Eigen::Vector2d::Zero();
+  Eigen::Vector2d est_com_offset_variance = Eigen::Vector2d::Zero();
+  Eigen::Vector2d model_com_offset = Eigen::Vector2d::Zero();
   /// DCM the controller used (m) and its desired / clamped CoP (x, y, m)
   Eigen::Vector3d controller_dcm = Eigen::Vector3d::Zero();
   Eigen::Vector2d cop_desired = Eigen::Vector2d::Zero();
@@ -172,6 +178,7 @@ class Harness {
   void senseAnkles();
   void commandJoints(double dt);
   void recordRobotSide(const ow::RobotOutput& robot);
+  void recordModelComOffset();
   void control(double dt);
   void detectFall();
 
@@ -191,6 +198,10 @@ class Harness {
   JointEncoders encoders_;
   ForceTorqueModel ft_left_, ft_right_;
   std::shared_ptr<const ow::RobotModel> robot_;
+  // the robot-side model at the true state, for StepRecord::model_com_offset
+  std::unique_ptr<ow::JointIndexMap> model_joints_;
+  std::unique_ptr<ow::KinematicsData> model_kinematics_;
+  Eigen::VectorXd q_model_;
   std::unique_ptr<ow::RobotPipelineModel> robot_model_;
   std::unique_ptr<ow::RobotPipeline> pipeline_;
   ow::RobotInput input_;  // the robot side's input, sized once, refilled every tick
