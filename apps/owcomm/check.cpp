@@ -1,7 +1,8 @@
 // `owcomm check [SCENARIO...]`: runs every scenario with an expect: block (default: the data
 // folder's scenarios/*.yaml) and fails, naming scenario and metric, when any expectation does
-// not hold — on every seed 1..N of a scenario with check_seeds: N (or --seeds N). Scenarios named
-// in a --pending file are run and printed but their failures do not fail the check.
+// not hold — max/min/booleans on every seed 1..N of a scenario with check_seeds: N (or --seeds N),
+// mean_max/mean_min on the mean over those seeds. Scenarios named in a --pending file are run and
+// printed but their failures do not fail the check.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -67,7 +68,9 @@ Checked checkOne(const sc::ScenarioSpec& spec, const CheckArgs& a) {
       if (!a.out.empty())
         folder.emplace(fs::path(a.out) / (spec.name + (spec.check_seeds > 1 ? seed : "")));
       if (folder) options.out_dir = folder->staging();
-      c.results = sc::runScenario(spec, options).summary.expectations;
+      // every expectation, the mean bounds too (a single run leaves those out of its summary)
+      c.results =
+          sc::evaluateExpectations(spec.expect, sc::runScenario(spec, options).summary.metrics);
       if (folder) folder->publish();
     }
   } catch (const sc::SimulationError& e) {
@@ -76,14 +79,6 @@ Checked checkOne(const sc::ScenarioSpec& spec, const CheckArgs& a) {
   c.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return c;
 }
-
-/// One gated metric of one scenario over its seeds: the worst value (the one furthest on the
-/// failing side; NaN if a seed did not compute it), the mean, how many seeds failed.
-struct Gate {
-  sc::ExpectationResult worst;
-  double sum = 0.0;
-  int seeds = 0, failed = 0;
-};
 
 /// The scenario files: given, or every *.yaml of the folder, sorted.
 std::vector<fs::path> scenarioFiles(const CheckArgs& a) {
@@ -137,61 +132,67 @@ std::set<std::string> pendingNames(const std::string& path) {
   return names;
 }
 
-/// true if `candidate` is further on the failing side of e's threshold than `current`.
-bool worse(const sc::ExpectationResult& candidate, const sc::ExpectationResult& current) {
-  if (std::isnan(current.value)) return false;
-  if (std::isnan(candidate.value)) return true;
-  if (candidate.pass != current.pass) return !candidate.pass;
-  if (candidate.op == sc::ExpectOp::kMin) return candidate.value < current.value;
-  return candidate.value > current.value;
-}
-
-/// Per scenario (in run order) and metric (in file order): the gate over the scenario's seeds.
-std::vector<std::pair<std::string, std::vector<Gate>>> gatesOf(const std::vector<Checked>& runs) {
-  std::vector<std::pair<std::string, std::vector<Gate>>> out;
+/// Per scenario (in run order) and expectation (in file order): the gate over the scenario's seeds.
+std::vector<std::pair<std::string, std::vector<sc::SeedGate>>> gatesOf(
+    const std::vector<Checked>& runs) {
+  std::vector<std::pair<std::string, std::vector<std::vector<sc::ExpectationResult>>>> per_seed;
   for (const Checked& c : runs) {
-    if (out.empty() || out.back().first != c.name) out.push_back({c.name, {}});
-    std::vector<Gate>& gates = out.back().second;
-    gates.resize(std::max(gates.size(), c.results.size()));
-    for (std::size_t i = 0; i < c.results.size(); ++i) {
-      Gate& g = gates[i];
-      const sc::ExpectationResult& e = c.results[i];
-      if (g.seeds == 0 || worse(e, g.worst)) g.worst = e;
-      g.sum += e.value;
-      ++g.seeds;
-      if (!e.pass) ++g.failed;
-    }
+    if (per_seed.empty() || per_seed.back().first != c.name) per_seed.push_back({c.name, {}});
+    auto& results = per_seed.back().second;
+    results.resize(std::max(results.size(), c.results.size()));
+    for (std::size_t i = 0; i < c.results.size(); ++i) results[i].push_back(c.results[i]);
+  }
+  std::vector<std::pair<std::string, std::vector<sc::SeedGate>>> out;
+  for (const auto& [name, results] : per_seed) {
+    out.push_back({name, {}});
+    for (const auto& r : results) out.back().second.push_back(sc::gateOverSeeds(r));
   }
   return out;
 }
 
-/// The table (worst and mean over the seeds), then one stderr line per failed gate: REGRESSION,
-/// or PENDING for a scenario of the pending list. Returns the number of failed gates that count.
-int printGates(const std::vector<std::pair<std::string, std::vector<Gate>>>& scenarios,
+/// "REGRESSION scenario: metric worst = V (max X) on k/N seeds" or "... metric mean = V over N
+/// seeds (mean_max X)": which of the two failed.
+std::string failureLine(const std::string& name, const sc::SeedGate& g, bool is_pending) {
+  const sc::ExpectationResult& e = g.worst;
+  std::ostringstream out;
+  out << "owcomm check: " << (is_pending ? "PENDING " : "REGRESSION ") << name << ": " << e.metric;
+  if (sc::isMeanOp(e.op)) {
+    out << " mean = " << g.mean << " over " << g.seeds << " seed" << (g.seeds > 1 ? "s" : "")
+        << " (" << sc::toString(e.op) << " " << e.threshold << ")";
+  } else {
+    out << (g.seeds > 1 ? " worst = " : " = ") << e.value << " (" << sc::toString(e.op) << " "
+        << e.threshold << ")";
+    if (g.seeds > 1) out << " on " << g.failed_seeds << "/" << g.seeds << " seeds";
+  }
+  return out.str() + "\n";
+}
+
+/// The table (worst and mean over the seeds; the failed column: seeds that fail a per-seed bound,
+/// or "mean" for a failed mean bound), then one stderr line per failed gate: REGRESSION, or PENDING
+/// for a scenario of the pending list. Returns the number of failed gates that count.
+int printGates(const std::vector<std::pair<std::string, std::vector<sc::SeedGate>>>& scenarios,
                const std::set<std::string>& pending) {
   char line[384];
-  std::snprintf(line, sizeof(line), "%-30s %-28s %12s %12s %-4s %12s %6s  %s\n", "scenario",
+  std::snprintf(line, sizeof(line), "%-30s %-30s %12s %12s %-8s %12s %6s  %s\n", "scenario",
                 "metric", "worst", "mean", "op", "threshold", "failed", "result");
   std::cout << line;
   int failed = 0, total = 0;
   std::ostringstream notes;
   for (const auto& [name, gates] : scenarios) {
     const bool is_pending = pending.count(name) != 0;
-    for (const Gate& g : gates) {
+    for (const sc::SeedGate& g : gates) {
       const sc::ExpectationResult& e = g.worst;
-      const char* result = g.failed == 0 ? "pass" : (is_pending ? "PENDING" : "FAIL");
-      const std::string seeds = std::to_string(g.failed) + "/" + std::to_string(g.seeds);
-      std::snprintf(line, sizeof(line), "%-30s %-28s %12.6g %12.6g %-4s %12.6g %6s  %s\n",
-                    name.c_str(), e.metric.c_str(), e.value, g.sum / g.seeds, sc::toString(e.op),
+      const char* result = g.pass ? "pass" : (is_pending ? "PENDING" : "FAIL");
+      const std::string seeds =
+          sc::isMeanOp(e.op) ? (g.pass ? "-" : "mean")
+                             : std::to_string(g.failed_seeds) + "/" + std::to_string(g.seeds);
+      std::snprintf(line, sizeof(line), "%-30s %-30s %12.6g %12.6g %-8s %12.6g %6s  %s\n",
+                    name.c_str(), e.metric.c_str(), e.value, g.mean, sc::toString(e.op),
                     e.threshold, seeds.c_str(), result);
       std::cout << line;
       ++total;
-      if (g.failed == 0) continue;
-      notes << "owcomm check: " << (is_pending ? "PENDING " : "REGRESSION ") << name << ": "
-            << e.metric << " = " << e.value << " (" << sc::toString(e.op) << " " << e.threshold
-            << ")";
-      if (g.seeds > 1) notes << " on " << seeds << " seeds";
-      notes << "\n";
+      if (g.pass) continue;
+      notes << failureLine(name, g, is_pending);
       if (!is_pending) ++failed;
     }
   }
@@ -237,8 +238,8 @@ void addCheckCommand(CLI::App& app) {
       "check",
       "Run every scenario that has an expect: block (default: the data folder's\n"
       "scenarios/*.yaml) and print metric / value / threshold / pass for each expectation;\n"
-      "exit 1 naming the scenario and metric of every failed one (the regression gate of\n"
-      "scripts/test.sh).\n"
+      "exit 1 naming the scenario and metric of every failed one, and whether the worst seed\n"
+      "or the mean over the seeds failed (the regression gate of scripts/test.sh).\n"
       "Sweep scenarios are checked by their bisection (max_recovered_impulse_ns).");
   cmd->add_option("scenarios", args->files, "scenario files (default: every *.yaml of --dir)");
   cmd->add_option("--dir", args->dir,
@@ -250,7 +251,8 @@ void addCheckCommand(CLI::App& app) {
       "--out,-o", args->out,
       "also write each run's files to DIR/<scenario>/ (DIR/<scenario>_seed<N>/ on several seeds)");
   cmd->add_option("--seeds", args->seeds,
-                  "run every scenario on seeds 1..N, gating each (default: its check_seeds)")
+                  "run every scenario on seeds 1..N, gating each seed (max, min, booleans) and\n"
+                  "the mean over them (mean_max, mean_min) (default: its check_seeds)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--pending", args->pending,
                   "file of scenario names (one a line, # comments) whose failures are printed\n"

@@ -173,9 +173,11 @@ std::vector<ExpectationResult> evaluateExpectations(const std::vector<Expectatio
     if (!std::isnan(r.value)) {
       switch (e.op) {
         case ExpectOp::kMax:
+        case ExpectOp::kMeanMax:
           r.pass = r.value <= e.threshold;
           break;
         case ExpectOp::kMin:
+        case ExpectOp::kMeanMin:
           r.pass = r.value >= e.threshold;
           break;
         case ExpectOp::kEquals:
@@ -186,6 +188,49 @@ std::vector<ExpectationResult> evaluateExpectations(const std::vector<Expectatio
     out.push_back(r);
   }
   return out;
+}
+
+std::vector<Expectation> perRunExpectations(const std::vector<Expectation>& expectations) {
+  std::vector<Expectation> out;
+  for (const Expectation& e : expectations) {
+    if (!isMeanOp(e.op)) out.push_back(e);
+  }
+  return out;
+}
+
+namespace {
+
+/// true if `candidate` is further on the failing side of its threshold than `current`.
+bool worse(const ExpectationResult& candidate, const ExpectationResult& current) {
+  if (std::isnan(current.value)) return false;
+  if (std::isnan(candidate.value)) return true;
+  if (candidate.pass != current.pass) return !candidate.pass;
+  if (candidate.op == ExpectOp::kMin || candidate.op == ExpectOp::kMeanMin) {
+    return candidate.value < current.value;
+  }
+  return candidate.value > current.value;
+}
+
+}  // namespace
+
+SeedGate gateOverSeeds(const std::vector<ExpectationResult>& per_seed) {
+  SeedGate g;
+  if (per_seed.empty()) return g;
+  double sum = 0.0;
+  for (const ExpectationResult& e : per_seed) {
+    if (g.seeds == 0 || worse(e, g.worst)) g.worst = e;
+    sum += e.value;
+    ++g.seeds;
+    if (!e.pass) ++g.failed_seeds;
+  }
+  g.mean = sum / g.seeds;  // NaN if a seed did not compute the metric
+  if (isMeanOp(g.worst.op)) {
+    const Expectation e{g.worst.metric, g.worst.op, g.worst.threshold};
+    g.pass = evaluateExpectations({e}, {{e.metric, g.mean}}).front().pass;
+  } else {
+    g.pass = g.failed_seeds == 0;
+  }
+  return g;
 }
 
 bool allPassed(const std::vector<ExpectationResult>& results) {

@@ -431,7 +431,8 @@ void computeMetrics(const ScenarioSpec& spec, const DcmErrors& d, RunResult& res
   m["fell"] = result.sim.fell ? 1.0 : 0.0;
   m["max_recovered_impulse_ns"] = kNaN;
   computeRecovery(spec, d, result);
-  result.summary.expectations = evaluateExpectations(spec.expect, m);
+  // the mean bounds over seeds are owcomm check's (scenario_spec.hpp, ExpectOp)
+  result.summary.expectations = evaluateExpectations(perRunExpectations(spec.expect), m);
 }
 
 /// summary.json's fields besides metrics and expectations (wall_time_s last, by the caller).

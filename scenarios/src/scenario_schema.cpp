@@ -540,17 +540,42 @@ const Table<ModelMismatchSpec>& mismatchTable() {
   return t;
 }
 
-/// The comparisons of a numeric expectation.
-const std::vector<std::pair<std::string, ExpectOp>>& expectOps() {
-  static const std::vector<std::pair<std::string, ExpectOp>> ops{{"max", ExpectOp::kMax},
-                                                                 {"min", ExpectOp::kMin}};
-  return ops;
+/// The bounds of one numeric expectation while they are read: each key appends its Expectation.
+struct ExpectBounds {
+  std::string metric;
+  std::vector<Expectation>* out = nullptr;
+};
+
+/// The keys of a numeric expectation `METRIC: {max: X, mean_max: Y, …}`: the loader's check and
+/// the docs' table of `expect.<metric>`.
+const Table<ExpectBounds>& expectBoundsTable() {
+  const auto bound = [](ExpectOp op) {
+    return [op](Reader& r, const Node& v, const std::string& p, ExpectBounds& b) {
+      b.out->push_back({b.metric, op, r.number(v, p, Range::any())});
+    };
+  };
+  static const Table<ExpectBounds> t = [&] {
+    Table<ExpectBounds> t;
+    t.custom("max", "number", "the metric's", "absent", "any",
+             "pass iff value ≤ X on every run: in `owcomm check`, on every seed (the worst)",
+             bound(ExpectOp::kMax))
+        .custom("min", "number", "the metric's", "absent", "any",
+                "pass iff value ≥ X on every run (every seed)", bound(ExpectOp::kMin))
+        .custom("mean_max", "number", "the metric's", "absent", "any",
+                "pass iff the mean of the value over the seeds `owcomm check` runs is ≤ X; a "
+                "single run (`owcomm run`, a sweep point) leaves it out",
+                bound(ExpectOp::kMeanMax))
+        .custom("mean_min", "number", "the metric's", "absent", "any",
+                "pass iff that mean is ≥ X; left out of a single run likewise",
+                bound(ExpectOp::kMeanMin));
+    return t;
+  }();
+  return t;
 }
 
 void readExpect(Reader& r, const Node& node, const std::string& path, ScenarioSpec& s) {
-  std::vector<std::string> names, ops;
+  std::vector<std::string> names;
   for (const MetricInfo& m : metricCatalog()) names.push_back(m.name);
-  for (const auto& op : expectOps()) ops.push_back(op.first);
   r.forEach(node, path, names, [&](const std::string& k, const Node& v, const std::string& p) {
     const MetricInfo& info = *std::find_if(metricCatalog().begin(), metricCatalog().end(),
                                            [&](const MetricInfo& m) { return m.name == k; });
@@ -559,14 +584,10 @@ void readExpect(Reader& r, const Node& node, const std::string& path, ScenarioSp
       return;
     }
     if (!v.IsMap() || v.size() == 0) {
-      r.ctx().fail(v, p, "a map {max: X} and/or {min: X}", describe(v));
+      r.ctx().fail(v, p, "a map of " + joinKeys(expectBoundsTable().names()), describe(v));
     }
-    r.forEach(v, p, ops, [&](const std::string& op, const Node& t, const std::string& q) {
-      const ExpectOp o = std::find_if(expectOps().begin(), expectOps().end(), [&](const auto& e) {
-                           return e.first == op;
-                         })->second;
-      s.expect.push_back({k, o, r.number(t, q, Range::any())});
-    });
+    ExpectBounds bounds{k, &s.expect};
+    readSection(r, v, p, expectBoundsTable(), bounds);
   });
 }
 
@@ -656,7 +677,8 @@ const Table<ScenarioSpec>& topTable() {
         .custom("expect", "map metric → threshold", "", "`{}`", "",
                 "checked after the run: `expect` below", readExpect)
         .integer("check_seeds", &S::check_seeds, 1, 64, "",
-                 "`owcomm check` runs the scenario on seeds 1..N when N > 1 (each seed gated)")
+                 "`owcomm check` runs the scenario on seeds 1..N when N > 1 (`max`/`min` gate each "
+                 "seed, `mean_max`/`mean_min` their mean)")
         .custom("sweep", "map", "", "absent", "", "present = the run is a sweep: `sweep` below",
                 readSweep);
     return t;
@@ -794,6 +816,7 @@ const std::vector<SectionDoc>& scenarioSchema() {
         estimatorTable().doc("estimator", d.robot.comm),
         fkmTable().doc("fkm", d.robot),
         mismatchTable().doc("model_mismatch", d.model_mismatch),
+        expectBoundsTable().doc("expect.<metric>", ExpectBounds{}),
         sweepTable().doc("sweep", SweepSpec{}),
     };
   }();

@@ -88,6 +88,10 @@ const char* toString(ExpectOp op) {
       return "min";
     case ExpectOp::kEquals:
       return "eq";
+    case ExpectOp::kMeanMax:
+      return "mean_max";
+    case ExpectOp::kMeanMin:
+      return "mean_min";
   }
   return "?";
 }

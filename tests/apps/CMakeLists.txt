@@ -8,6 +8,14 @@ if(TARGET owcomm AND TARGET owcomm_scenarios)
   add_dependencies(owcomm-test-cli-inputs owcomm)
   target_include_directories(owcomm-test-cli-inputs PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   gtest_discover_tests(owcomm-test-cli-inputs DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
+
+  # owcomm check's worst-seed and mean gates (docs/scenarios.md, expect)
+  add_executable(owcomm-test-check test_owcomm_check.cpp)
+  target_link_libraries(owcomm-test-check PRIVATE GTest::gtest_main ow::warnings)
+  target_compile_definitions(owcomm-test-check PRIVATE OWCOMM_BINARY="$<TARGET_FILE:owcomm>")
+  add_dependencies(owcomm-test-check owcomm)
+  target_include_directories(owcomm-test-check PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+  gtest_discover_tests(owcomm-test-check DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300)
 endif()
 
 # owcomm sweep's line format and owcomm merge end to end (docs/sweeps.md), the GNU parallel

@@ -250,4 +250,57 @@ TEST(Metrics, ExpectationsPassAndFail) {
   EXPECT_TRUE(ow::scenarios::allPassed({}));
 }
 
+/// The results of one expectation on seeds with these values.
+std::vector<ow::scenarios::ExpectationResult> onSeeds(ow::scenarios::ExpectOp op, double threshold,
+                                                      const std::vector<double>& values) {
+  std::vector<ow::scenarios::ExpectationResult> out;
+  for (const double v : values) {
+    const auto r = ow::scenarios::evaluateExpectations({{"dcm_est_rmse_m", op, threshold}},
+                                                       {{"dcm_est_rmse_m", v}});
+    out.push_back(r.front());
+  }
+  return out;
+}
+
+TEST(Metrics, MeanGateOverSeedsIsSeparateFromTheWorstSeed) {
+  using ow::scenarios::ExpectOp;
+  using ow::scenarios::gateOverSeeds;
+  const std::vector<double> seeds{0.003, 0.0035, 0.0055, 0.004};  // mean 0.0040, worst 0.0055
+  // every seed passes max 0.006, but their mean fails mean_max 0.0039
+  const auto worst = gateOverSeeds(onSeeds(ExpectOp::kMax, 0.006, seeds));
+  EXPECT_TRUE(worst.pass);
+  EXPECT_DOUBLE_EQ(worst.worst.value, 0.0055);
+  EXPECT_NEAR(worst.mean, 0.004, 1e-15);
+  const auto mean_fails = gateOverSeeds(onSeeds(ExpectOp::kMeanMax, 0.0039, seeds));
+  EXPECT_FALSE(mean_fails.pass);
+  EXPECT_EQ(mean_fails.worst.op, ExpectOp::kMeanMax);
+  // one seed above mean_max 0.0045 does not fail it when the mean is below
+  const auto mean_passes = gateOverSeeds(onSeeds(ExpectOp::kMeanMax, 0.0045, seeds));
+  EXPECT_TRUE(mean_passes.pass);
+  EXPECT_EQ(mean_passes.failed_seeds, 1);
+  // ... while max 0.0045 fails on that seed
+  const auto max_fails = gateOverSeeds(onSeeds(ExpectOp::kMax, 0.0045, seeds));
+  EXPECT_FALSE(max_fails.pass);
+  EXPECT_EQ(max_fails.failed_seeds, 1);
+  // mean_min on a signed value (a lag): the mean of -4, +1, +1 ms is -0.67 ms
+  EXPECT_TRUE(gateOverSeeds(onSeeds(ExpectOp::kMeanMin, -0.003, {-0.004, 0.001, 0.001})).pass);
+  EXPECT_FALSE(gateOverSeeds(onSeeds(ExpectOp::kMeanMin, -0.0005, {-0.004, 0.001, 0.001})).pass);
+  // a seed that did not compute the metric fails the mean; no seeds fail every gate
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(gateOverSeeds(onSeeds(ExpectOp::kMeanMax, 1.0, {0.001, nan})).pass);
+  EXPECT_FALSE(gateOverSeeds({}).pass);
+}
+
+TEST(Metrics, ASingleRunLeavesTheMeanBoundsOut) {
+  using ow::scenarios::ExpectOp;
+  const auto per_run =
+      ow::scenarios::perRunExpectations({{"dcm_est_rmse_m", ExpectOp::kMax, 0.006},
+                                         {"dcm_est_rmse_m", ExpectOp::kMeanMax, 0.004},
+                                         {"dcm_est_lag_s", ExpectOp::kMeanMin, -0.003},
+                                         {"fell", ExpectOp::kEquals, 0.0}});
+  ASSERT_EQ(per_run.size(), 2u);
+  EXPECT_EQ(per_run[0].op, ExpectOp::kMax);
+  EXPECT_EQ(per_run[1].op, ExpectOp::kEquals);
+}
+
 }  // namespace

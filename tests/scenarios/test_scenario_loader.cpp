@@ -213,6 +213,20 @@ TEST(ScenarioLoader, SensorPresetComesFirstWhateverTheKeyOrder) {
   EXPECT_DOUBLE_EQ(t.sensors.imu.config.gyroscope.noise_density, 0.001);
 }
 
+TEST(ScenarioLoader, MeanBoundsAreReadBesideTheWorstSeedOnes) {
+  const ScenarioSpec s = loadScenarioString(
+      "expect:\n  dcm_est_rmse_m: {max: 0.006, mean_max: 0.004}\n"
+      "  dcm_est_lag_s: {min: -0.007, mean_min: -0.003, mean_max: 0.003}\n",
+      "s.yaml");
+  ASSERT_EQ(s.expect.size(), 5u);
+  EXPECT_EQ(s.expect[0].op, ExpectOp::kMax);
+  EXPECT_EQ(s.expect[1].op, ExpectOp::kMeanMax);
+  EXPECT_DOUBLE_EQ(s.expect[1].threshold, 0.004);
+  EXPECT_EQ(s.expect[3].op, ExpectOp::kMeanMin);
+  EXPECT_EQ(s.expect[3].metric, "dcm_est_lag_s");
+  EXPECT_DOUBLE_EQ(s.expect[4].threshold, 0.003);
+}
+
 TEST(ScenarioLoader, ControlPeriodDefaultsToTheTimestep) {
   EXPECT_DOUBLE_EQ(loadScenarioString("timestep_s: 0.002\n", "s.yaml").control_period_s, 0.002);
 }
@@ -232,6 +246,15 @@ TEST(ScenarioLoader, UnknownKeyAtDepthNamesLineColumnAndPath) {
   EXPECT_TRUE(startsWith(errorOf("pushes:\n  - start_s: 1\n    impulse_ns: [1, 0, 0]\n"
                                  "    bodyy: torso\n"),
                          "s.yaml:4:5: pushes[0].bodyy: expected one of body, point,"));
+  EXPECT_EQ(errorOf("duration_s: 2\nexpect:\n  dcm_est_rmse_m: {max: 1, mean_maxx: 0.5}\n"),
+            "s.yaml:3:28: expect.dcm_est_rmse_m.mean_maxx: expected one of max, min, mean_max, "
+            "mean_min, got unknown key 'mean_maxx'");
+  EXPECT_EQ(errorOf("expect:\n  dcm_est_rmse_m: 0.004\n"),
+            "s.yaml:2:19: expect.dcm_est_rmse_m: expected a map of max, min, mean_max, mean_min, "
+            "got 0.004");
+  EXPECT_TRUE(
+      startsWith(errorOf("expect:\n  dcm_est_lag_s: {mean_min: fast}\n"),
+                 "s.yaml:2:29: expect.dcm_est_lag_s.mean_min: expected a finite number, got fast"));
   EXPECT_TRUE(startsWith(errorOf("expect:\n  dcm_est_rmse: {max: 1}\n"),
                          "s.yaml:2:3: expect.dcm_est_rmse: expected a key of expect "
                          "(docs/scenarios.md), did you mean 'dcm_est_rmse_m'?"));

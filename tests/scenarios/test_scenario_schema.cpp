@@ -192,7 +192,11 @@ TEST(ScenarioSchema, EveryKeyListOfAnErrorIsATable) {
     if (s.keys.size() > 10 || s.path.find("[i]") != std::string::npos) continue;
     std::string list;
     for (const KeyDoc& k : s.keys) list += (list.empty() ? "" : ", ") + k.key;
-    const std::string yaml = s.path.empty() ? "" : s.path;
+    std::string yaml = s.path.empty() ? "" : s.path;
+    // a placeholder segment (expect.<metric>) stands for any of its keys: take a real one
+    if (const auto at = yaml.find("<metric>"); at != std::string::npos) {
+      yaml.replace(at, std::string("<metric>").size(), "dcm_est_rmse_m");
+    }
     std::string text, indent;
     for (std::size_t b = 0, e; b < yaml.size(); b = e + 1) {
       e = yaml.find('.', b);

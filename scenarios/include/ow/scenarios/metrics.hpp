@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -84,9 +85,30 @@ struct ExpectationResult {
   bool pass = false;
 };
 
-/// Checks each expectation against `values`, in order.
+/// Checks each expectation against `values`, in order; a mean bound (kMeanMax, kMeanMin) is
+/// compared with the value as given (the mean of one seed is its value).
 std::vector<ExpectationResult> evaluateExpectations(const std::vector<Expectation>& expectations,
                                                     const MetricValues& values);
+
+/// The expectations a single run gates: all but the mean bounds over seeds (isMeanOp).
+std::vector<Expectation> perRunExpectations(const std::vector<Expectation>& expectations);
+
+/// One expectation over the seeds of a check.
+struct SeedGate {
+  /// the seed furthest on the failing side (a seed that did not compute the metric first)
+  ExpectationResult worst;
+  /// mean of the seeds' values (NaN if one did not compute it)
+  double mean = std::numeric_limits<double>::quiet_NaN();
+  int seeds = 0;
+  /// seeds whose own value fails the threshold (for a mean bound: information only)
+  int failed_seeds = 0;
+  /// the gate holds: every seed (kMax, kMin, kEquals), or the mean (kMeanMax, kMeanMin)
+  bool pass = false;
+};
+
+/// The gate of one expectation from its results on each seed (the same expectation, evaluated by
+/// evaluateExpectations on each seed's metrics); pass is false for no seeds.
+SeedGate gateOverSeeds(const std::vector<ExpectationResult>& per_seed);
 
 /// True iff every result passed (true for none).
 bool allPassed(const std::vector<ExpectationResult>& results);

@@ -109,12 +109,21 @@ struct ModelMismatchSpec {
   std::uint64_t seed = 1;
 };
 
-/// Comparison of an expectation.
+/// Comparison of an expectation. kMax, kMin and kEquals gate every run (in `owcomm check`: every
+/// seed, so the worst); kMeanMax and kMeanMin gate the mean over the seeds `owcomm check` runs,
+/// and a single run (`owcomm run`, a sweep point) leaves them out.
 enum class ExpectOp {
-  kMax,     ///< pass iff value <= threshold
-  kMin,     ///< pass iff value >= threshold
-  kEquals,  ///< pass iff value == threshold (booleans as 0/1, e.g. fell)
+  kMax,      ///< pass iff value <= threshold
+  kMin,      ///< pass iff value >= threshold
+  kEquals,   ///< pass iff value == threshold (booleans as 0/1, e.g. fell)
+  kMeanMax,  ///< pass iff the mean over the seeds <= threshold
+  kMeanMin,  ///< pass iff the mean over the seeds >= threshold
 };
+
+/// true for the comparisons of the mean over seeds (kMeanMax, kMeanMin).
+constexpr bool isMeanOp(ExpectOp op) noexcept {
+  return op == ExpectOp::kMeanMax || op == ExpectOp::kMeanMin;
+}
 
 /// One threshold on a metric of summary.json.
 struct Expectation {
