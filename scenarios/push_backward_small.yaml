@@ -5,9 +5,9 @@ check_seeds: 8  # owcomm check gates every seed 1-8 (issue 13: the gates had bee
 pushes:
   - {body: pelvis, start_s: 1.0, duration_s: 0.1, impulse_ns: [-15, 0, 0]}
 expect:
-  dcm_est_rmse_m: {max: 0.008}  # issue target; measured 1.8 mm
+  dcm_est_rmse_m: {max: 0.006, mean_max: 0.004}  # issue 13 targets worst <= 6 mm, mean <= 4 mm; 8 seeds: mean 1.90, worst 2.01 mm
   dcm_est_to_raw_rmse_ratio: {max: 0.333}  # >= 3x better than raw; measured 0.026
   dcm_est_to_lpf_rmse_ratio: {max: 1.0}  # beats the low-pass baseline; measured 0.495
-  dcm_est_lag_s: {min: -0.005, max: 0.005}  # issue target |lag| <= 5 ms; measured 1.5 ms
+  dcm_est_lag_s: {min: -0.005, max: 0.005, mean_min: -0.003, mean_max: 0.003}  # issue target |lag| <= 5 ms; measured 1.5 ms; |mean| <= 3 ms (issue 13) met: 8 seeds mean +1.76 ms
   lipm_dcm_jump_error_rel: {max: 0.15}  # target 0.10 NOT met (whole-body angular momentum, docs/scenarios.md); measured 0.119
   fell: false

@@ -5,9 +5,9 @@ check_seeds: 8  # owcomm check gates every seed 1-8 (issue 13: the gates had bee
 pushes:
   - {body: pelvis, start_s: 1.0, duration_s: 0.1, impulse_ns: [30, 0, 0]}
 expect:
-  dcm_est_rmse_m: {max: 0.008}  # issue target; measured 5.2 mm
+  dcm_est_rmse_m: {max: 0.006, mean_max: 0.0057}  # worst <= 6 mm met (5.78 mm); mean <= 4 mm NOT met: 8 seeds mean 4.77 mm (mean gate: mean + 20 %)
   dcm_est_to_raw_rmse_ratio: {max: 0.333}  # >= 3x better than raw; measured 0.071
   dcm_est_to_lpf_rmse_ratio: {max: 1.0}  # beats the low-pass baseline; measured 0.678
-  dcm_est_lag_s: {min: -0.0076, max: 0.005}  # target |lag| <= 5 ms NOT met on 1 of 8 seeds: mean -1.7, worst -6.3 ms (gate: worst + 20 %)
+  dcm_est_lag_s: {min: -0.0076, max: 0.005, mean_min: -0.003, mean_max: 0.003}  # target |lag| <= 5 ms NOT met on 1 of 8 seeds: mean -1.7, worst -6.3 ms (gate: worst + 20 %); |mean| <= 3 ms (issue 13) met: 8 seeds mean -1.75 ms
   lipm_dcm_jump_error_rel: {max: 0.15}  # target 0.10 NOT met (whole-body angular momentum, docs/scenarios.md); measured 0.113
   fell: false

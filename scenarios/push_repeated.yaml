@@ -8,9 +8,9 @@ pushes:
   - {body: pelvis, start_s: 3.0, duration_s: 0.1, impulse_ns: [-15, 0, 0]}
   - {body: pelvis, start_s: 4.0, duration_s: 0.1, impulse_ns: [0, -15, 0]}
 expect:
-  dcm_est_rmse_m: {max: 0.008}  # issue target; measured 2.3 mm
+  dcm_est_rmse_m: {max: 0.006, mean_max: 0.004}  # issue 13 targets worst <= 6 mm, mean <= 4 mm; 8 seeds: mean 2.29, worst 2.44 mm
   dcm_est_to_raw_rmse_ratio: {max: 0.333}  # >= 3x better than raw; measured 0.031
   dcm_est_to_lpf_rmse_ratio: {max: 1.0}  # beats the low-pass baseline; measured 0.338
-  dcm_est_lag_s: {min: -0.005, max: 0.005}  # issue target |lag| <= 5 ms; measured 0.4 ms
+  dcm_est_lag_s: {min: -0.005, max: 0.005, mean_min: -0.003, mean_max: 0.003}  # issue target |lag| <= 5 ms; measured 0.4 ms; |mean| <= 3 ms (issue 13) met: 8 seeds mean +0.61 ms
   lipm_dcm_jump_error_rel: {max: 0.15}  # target 0.10 NOT met (whole-body angular momentum, docs/scenarios.md); measured 0.105
   fell: false

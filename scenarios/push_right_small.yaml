@@ -5,9 +5,9 @@ check_seeds: 8  # owcomm check gates every seed 1-8 (issue 13: the gates had bee
 pushes:
   - {body: pelvis, start_s: 1.0, duration_s: 0.1, impulse_ns: [0, -15, 0]}
 expect:
-  dcm_est_rmse_m: {max: 0.008}  # issue target; measured 1.9 mm
+  dcm_est_rmse_m: {max: 0.006, mean_max: 0.004}  # issue 13 targets worst <= 6 mm, mean <= 4 mm; 8 seeds: mean 1.77, worst 1.94 mm
   dcm_est_to_raw_rmse_ratio: {max: 0.333}  # >= 3x better than raw; measured 0.030
   dcm_est_to_lpf_rmse_ratio: {max: 1.0}  # beats the low-pass baseline; measured 0.383
-  dcm_est_lag_s: {min: -0.005, max: 0.005}  # issue target |lag| <= 5 ms; measured 1.0 ms
+  dcm_est_lag_s: {min: -0.005, max: 0.005, mean_min: -0.003, mean_max: 0.003}  # issue target |lag| <= 5 ms; measured 1.0 ms; |mean| <= 3 ms (issue 13) met: 8 seeds mean +0.66 ms
   lipm_dcm_jump_error_rel: {max: 0.10}  # issue target; measured 0.096
   fell: false
