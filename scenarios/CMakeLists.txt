@@ -2,6 +2,7 @@
 # loader, metrics and runner are added to this list by their own work.
 set(OWCOMM_SCENARIOS_SOURCES
   src/lipm.cpp
+  src/centroidal.cpp
   src/atomic_file.cpp
   src/butterworth.cpp
   src/metrics.cpp

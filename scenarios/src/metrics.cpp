@@ -52,6 +52,10 @@ const std::vector<MetricInfo>& metricCatalog() {
       {"dcm_est_nees_y", "1", false, "the same for y"},
       {"lipm_dcm_jump_error_rel", "1", false,
        "mean relative error of the analytic LIPM DCM jump vs the simulated one"},
+      {"centroidal_dcm_jump_error_rel", "1", false,
+       "mean relative error of the centroidal DCM jump (the whole body as one rigid body of its "
+       "centroidal inertia pivoting on the CoP, docs/lipm.md) vs the simulated one, over the "
+       "pushes lipm_dcm_jump_error_rel scores"},
       {"lipm_pushes_skipped", "1", false,
        "pushes left out of lipm_dcm_jump_error_rel: no CoP for over 10 % of their ticks, or not "
        "over before the run ended"},
@@ -144,22 +148,25 @@ LagResult lagFromMeanSquares(const std::vector<double>& ms, int max_shift, doubl
   return result;
 }
 
-double lipmDcmJumpErrorRel(const Vec3Series& simulated_jumps, const Vec3Series& lipm_jumps) {
-  if (simulated_jumps.size() != lipm_jumps.size()) {
+double dcmJumpErrorRel(const Vec3Series& simulated_jumps, const Vec3Series& reference_jumps) {
+  if (simulated_jumps.size() != reference_jumps.size()) {
     throw std::invalid_argument(
-        "lipmDcmJumpErrorRel: expected as many simulated as analytic "
-        "jumps, got " +
-        std::to_string(simulated_jumps.size()) + " and " + std::to_string(lipm_jumps.size()));
+        "dcmJumpErrorRel: expected as many simulated as reference jumps, got " +
+        std::to_string(simulated_jumps.size()) + " and " + std::to_string(reference_jumps.size()));
   }
   double sum = 0.0;
   std::size_t n = 0;
-  for (std::size_t i = 0; i < lipm_jumps.size(); ++i) {
-    const double reference = lipm_jumps[i].head<2>().norm();
+  for (std::size_t i = 0; i < reference_jumps.size(); ++i) {
+    const double reference = reference_jumps[i].head<2>().norm();
     if (reference < 1e-12) continue;  // a vertical push has no horizontal jump to compare
-    sum += (simulated_jumps[i] - lipm_jumps[i]).head<2>().norm() / reference;
+    sum += (simulated_jumps[i] - reference_jumps[i]).head<2>().norm() / reference;
     ++n;
   }
   return n == 0 ? kNaN : sum / static_cast<double>(n);
+}
+
+double lipmDcmJumpErrorRel(const Vec3Series& simulated_jumps, const Vec3Series& lipm_jumps) {
+  return dcmJumpErrorRel(simulated_jumps, lipm_jumps);
 }
 
 std::vector<ExpectationResult> evaluateExpectations(const std::vector<Expectation>& expectations,

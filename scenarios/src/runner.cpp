@@ -15,6 +15,7 @@
 #include "ow/estimator/kinematics/urdf_loader.hpp"
 #include "ow/models/mjcf_to_urdf.hpp"
 #include "ow/scenarios/butterworth.hpp"
+#include "ow/scenarios/centroidal.hpp"
 #include "ow/scenarios/lipm.hpp"
 #include "ow/scenarios/online_metrics.hpp"
 #include "ow/scenarios/scenario_loader.hpp"
@@ -120,6 +121,7 @@ struct PushJump {
   int ticks = 0;        // force steps applied so far
   int cop_missing = 0;  // of them, ticks without a CoP (no contact force): the last one held
   Eigen::Vector2d xi_unpushed = Eigen::Vector2d::Zero();  // LIPM DCM without the push (W, m)
+  ow::centroidal::PivotPush pivot;  // the centroidal reference's state at the push's start
 };
 
 /// How well the estimate's reported DCM variance describes its error, per horizontal axis, over
@@ -225,12 +227,13 @@ class TickRecorder {
         first_push_(pushes.empty() ? kNaN : pushes.front().start),
         errors_(spec, dt) {}
 
-  void record(const ow::sim::StepRecord& r) {
+  /// Records tick `r`; `m`, `d` hold its state (the kinematics of time r.t).
+  void record(const ow::sim::StepRecord& r, const mjModel* m, const mjData* d) {
     const Eigen::Vector3d v_lpf = lowPassVelocity(r);
     const Eigen::Vector3d xi_lpf = r.raw_com + b_ * v_lpf;
     errors_.add(r.t, r.truth.dcm, r.est_dcm, r.raw_dcm, xi_lpf, r.est_dcm_covariance.diagonal());
     recordPrePush(r);
-    const Eigen::Vector3d xi_lipm = trackJumps(r);
+    const Eigen::Vector3d xi_lipm = trackJumps(r, m, d);
     if (csv_ != nullptr || on_row_) writeRow(r, v_lpf, xi_lpf, xi_lipm);
   }
 
@@ -263,10 +266,10 @@ class TickRecorder {
   /// LIPM DCM jump of each push: the unpushed LIPM DCM evolves under the measured CoP (exact for
   /// a CoP constant over the tick); the push adds (L7) on top. Returns the LIPM DCM (NaN outside
   /// the pushes).
-  Eigen::Vector3d trackJumps(const ow::sim::StepRecord& r) {
+  Eigen::Vector3d trackJumps(const ow::sim::StepRecord& r, const mjModel* m, const mjData* d) {
     Eigen::Vector3d xi_lipm = Eigen::Vector3d::Constant(kNaN);
-    const bool cop_measured = r.truth.cop.head<2>().allFinite();
-    if (cop_measured) last_cop_ = r.truth.cop.head<2>();
+    const bool cop_measured = r.truth.cop.allFinite();
+    if (cop_measured) last_cop_ = r.truth.cop;
     for (std::size_t i = 0; i < jumps_.size(); ++i) {
       PushJump& j = jumps_[i];
       const ow::sim::Push& push = pushes_[i];
@@ -275,6 +278,7 @@ class TickRecorder {
       if (active && !j.started) {
         j.started = true;
         j.xi_unpushed = r.truth.dcm.head<2>();
+        j.pivot = pivotPushAt(push, m, d);
       }
       if (!j.started) continue;
       const Eigen::Vector2d lipm_jump =
@@ -286,15 +290,33 @@ class TickRecorder {
           const Eigen::Vector2d sim_jump = r.truth.dcm.head<2>() - j.xi_unpushed;
           result_.simulated_jumps.emplace_back(sim_jump.x(), sim_jump.y(), 0.0);
           result_.lipm_jumps.emplace_back(lipm_jump.x(), lipm_jump.y(), 0.0);
+          const Eigen::Vector2d centroidal_jump =
+              ow::centroidal::pivotDcmJump(j.pivot, j.ticks * dt_, omega_);
+          result_.centroidal_jumps.emplace_back(centroidal_jump.x(), centroidal_jump.y(), 0.0);
         }
         continue;
       }
       if (!cop_measured) ++j.cop_missing;
-      const Eigen::Vector2d& p = last_cop_;
+      const Eigen::Vector2d p = last_cop_.head<2>();
       j.xi_unpushed = p + (j.xi_unpushed - p) * std::exp(omega_ * dt_);
       ++j.ticks;
     }
     return xi_lipm;
+  }
+
+  /// The centroidal reference's state at the start of `push` (centroidal.hpp): the whole body's
+  /// centroidal inertia, pivoting on the last measured CoP, pushed at the push's point.
+  ow::centroidal::PivotPush pivotPushAt(const ow::sim::Push& push, const mjModel* m,
+                                        const mjData* d) const {
+    ow::centroidal::PivotPush p;
+    p.body = ow::centroidal::centroidalInertia(m, d);
+    p.pivot = last_cop_;
+    const int b = mj_name2id(m, mjOBJ_BODY, push.body.c_str());  // checked by the harness
+    const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> R(d->xmat + 9 * b);
+    p.point = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * b) + R * push.point;
+    p.force = push.force;
+    p.gravity = -m->opt.gravity[2];
+    return p;
   }
 
   /// The unpushed LIPM DCM of push `j` is defined: it evolved under a measured CoP, a tick without
@@ -344,7 +366,7 @@ class TickRecorder {
   bool first_ = true;
   std::vector<PushJump> jumps_;
   static constexpr double kMaxCopMissingFraction = 0.1;
-  Eigen::Vector2d last_cop_ = Eigen::Vector2d::Constant(kNaN);  // last measured true CoP (W, m)
+  Eigen::Vector3d last_cop_ = Eigen::Vector3d::Constant(kNaN);  // last measured true CoP (W, m)
   bool have_pre_push_ = false;
   double first_push_;
   DcmErrors errors_;
@@ -426,6 +448,10 @@ void computeMetrics(const ScenarioSpec& spec, const DcmErrors& d, RunResult& res
       result.simulated_jumps.empty()
           ? kNaN
           : lipmDcmJumpErrorRel(result.simulated_jumps, result.lipm_jumps);
+  m["centroidal_dcm_jump_error_rel"] =
+      result.simulated_jumps.empty()
+          ? kNaN
+          : dcmJumpErrorRel(result.simulated_jumps, result.centroidal_jumps);
   m["lipm_pushes_skipped"] =
       static_cast<double>(spec.pushes.size() - result.simulated_jumps.size());
   m["fell"] = result.sim.fell ? 1.0 : 0.0;
@@ -463,8 +489,9 @@ void fillSummary(const ScenarioSpec& spec, const ow::sim::HarnessConfig& config,
   x["pushes"] = pushes;
   nlohmann::ordered_json jumps_json = nlohmann::ordered_json::array();
   for (std::size_t i = 0; i < result.simulated_jumps.size(); ++i) {
-    jumps_json.push_back(
-        {{"simulated_m", vec(result.simulated_jumps[i])}, {"lipm_m", vec(result.lipm_jumps[i])}});
+    jumps_json.push_back({{"simulated_m", vec(result.simulated_jumps[i])},
+                          {"lipm_m", vec(result.lipm_jumps[i])},
+                          {"centroidal_m", vec(result.centroidal_jumps[i])}});
   }
   x["lipm"] = {{"mass_kg", result.mass}, {"omega_per_s", result.omega}, {"dcm_jumps", jumps_json}};
   x["steps"] = result.sim.steps;
@@ -532,7 +559,7 @@ RunResult runScenario(const ScenarioSpec& spec, const RunOptions& options) {
                         csv.get(), options.on_row);
   std::int64_t tick = 0;
   const auto on_step = [&](const ow::sim::StepRecord& r) {
-    recorder.record(r);
+    recorder.record(r, harness->world().model(), harness->world().data());
     if (options.on_step) options.on_step(r, harness->world().model(), harness->world().data());
     if (options.progress && ++tick % 200 == 0) options.progress(r.t / spec.duration_s);
   };

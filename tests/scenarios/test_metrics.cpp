@@ -250,6 +250,14 @@ TEST(Metrics, ExpectationsPassAndFail) {
   EXPECT_TRUE(ow::scenarios::allPassed({}));
 }
 
+TEST(Metrics, ANonFiniteReferenceJumpMakesTheJumpErrorNaN) {
+  const Vec3Series sim{{0.11, 0.0, 0.0}, {0.0, -0.18, 0.0}};
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NEAR(ow::scenarios::dcmJumpErrorRel(sim, {{0.10, 0.0, 0.0}, {0.0, -0.2, 0.0}}), 0.1,
+              1e-12);
+  EXPECT_TRUE(std::isnan(ow::scenarios::dcmJumpErrorRel(sim, {{0.10, 0.0, 0.0}, {nan, nan, 0.0}})));
+}
+
 /// The results of one expectation on seeds with these values.
 std::vector<ow::scenarios::ExpectationResult> onSeeds(ow::scenarios::ExpectOp op, double threshold,
                                                       const std::vector<double>& values) {

@@ -74,6 +74,9 @@ LagResult lagFromMeanSquares(const std::vector<double>& ms, int max_shift, doubl
 /// analytic horizontal jump is below 1e-12 m are skipped; NaN if no push remains; throws
 /// std::invalid_argument if the sizes differ.
 double lipmDcmJumpErrorRel(const Vec3Series& simulated_jumps, const Vec3Series& lipm_jumps);
+/// The same for any reference's jumps (the centroidal one of centroidal.hpp); NaN also when a
+/// reference is not finite (a push with no reference never passes silently).
+double dcmJumpErrorRel(const Vec3Series& simulated_jumps, const Vec3Series& reference_jumps);
 
 /// Outcome of one expectation.
 struct ExpectationResult {

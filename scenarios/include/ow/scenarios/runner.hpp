@@ -59,6 +59,8 @@ struct RunResult {
   /// per push: simulated and analytic LIPM DCM jump (x, y, 0 in W, m)
   Vec3Series simulated_jumps;
   Vec3Series lipm_jumps;
+  /// per push: the centroidal (rigid body pivoting on the CoP) DCM jump (x, y, 0 in W, m)
+  Vec3Series centroidal_jumps;
   /// true DCM just before the first push (W, m) and the support polygon at that time (W, m)
   Eigen::Vector3d dcm_before_push = Eigen::Vector3d::Zero();
   std::vector<Eigen::Vector2d> support_polygon;
