@@ -11,4 +11,5 @@ expect:
   dcm_est_to_lpf_rmse_ratio: {max: 1.0}  # beats the low-pass baseline; measured 0.609
   dcm_est_lag_s: {min: -0.0067, max: 0.005}  # target |lag| <= 5 ms NOT met on 1 of 8 seeds: mean -2.6, worst -5.6 ms (gate: worst + 20 %)
   lipm_dcm_jump_error_rel: {max: 0.18}  # target 0.10 NOT met (whole-body angular momentum, docs/scenarios.md); measured 0.145
+  centroidal_dcm_jump_error_rel: {max: 0.05}  # issue 13 target (rigid-body centroidal reference, docs/lipm.md); 8 seeds: mean 0.013, worst 0.023
   fell: false

@@ -11,4 +11,5 @@ expect:
   dcm_est_to_lpf_rmse_ratio: {max: 1.0}  # beats the low-pass baseline; measured 0.611
   dcm_est_lag_s: {min: -0.0077, max: 0.005}  # target |lag| <= 5 ms NOT met on 2 of 8 seeds: mean -3.6, worst -6.4 ms (gate: worst + 20 %)
   lipm_dcm_jump_error_rel: {max: 0.15}  # target 0.10 NOT met (whole-body angular momentum, docs/scenarios.md); measured 0.114
+  centroidal_dcm_jump_error_rel: {max: 0.05}  # issue 13 target (rigid-body centroidal reference, docs/lipm.md); 8 seeds: mean 0.042, worst 0.047
   fell: false

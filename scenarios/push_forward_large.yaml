@@ -10,4 +10,5 @@ expect:
   dcm_est_to_lpf_rmse_ratio: {max: 1.0}  # beats the low-pass baseline; measured 0.678
   dcm_est_lag_s: {min: -0.0076, max: 0.005, mean_min: -0.003, mean_max: 0.003}  # target |lag| <= 5 ms NOT met on 1 of 8 seeds: mean -1.7, worst -6.3 ms (gate: worst + 20 %); |mean| <= 3 ms (issue 13) met: 8 seeds mean -1.75 ms
   lipm_dcm_jump_error_rel: {max: 0.15}  # target 0.10 NOT met (whole-body angular momentum, docs/scenarios.md); measured 0.113
+  centroidal_dcm_jump_error_rel: {max: 0.05}  # issue 13 target (rigid-body centroidal reference, docs/lipm.md); 8 seeds: mean 0.043, worst 0.050
   fell: false

@@ -10,4 +10,5 @@ expect:
   dcm_est_to_lpf_rmse_ratio: {max: 1.0}  # beats the low-pass baseline; measured 0.460
   dcm_est_lag_s: {min: -0.010, max: 0.010, mean_min: -0.0067, mean_max: 0.003}  # target |lag| <= 5 ms NOT met; measured -6.2 ms; |mean| <= 3 ms (issue 13) NOT met: 8 seeds mean -5.55 ms (mean gate: mean + 20 %)
   lipm_dcm_jump_error_rel: {max: 0.15}  # target 0.10 NOT met (whole-body angular momentum, docs/scenarios.md); measured 0.112
+  centroidal_dcm_jump_error_rel: {max: 0.079}  # target 0.05 NOT met: sideways the legs are no rigid pivot (docs/scenarios.md); 8 seeds: mean 0.064, worst 0.066 (gate: worst + 20 %)
   fell: false
