@@ -58,6 +58,10 @@ const std::vector<MetricInfo>& metricCatalog() {
        "model)"},
       {"lipm_dcm_jump_error_rel", "1", false,
        "mean relative error of the analytic LIPM DCM jump vs the simulated one"},
+      {"centroidal_dcm_jump_error_rel", "1", false,
+       "mean relative error of the centroidal DCM jump (the whole body as one rigid body of its "
+       "centroidal inertia pivoting on the CoP, docs/lipm.md) vs the simulated one, over the "
+       "pushes lipm_dcm_jump_error_rel scores"},
       {"lipm_pushes_skipped", "1", false,
        "pushes left out of lipm_dcm_jump_error_rel: no CoP for over 10 % of their ticks, or not "
        "over before the run ended"},
@@ -150,22 +154,25 @@ LagResult lagFromMeanSquares(const std::vector<double>& ms, int max_shift, doubl
   return result;
 }
 
-double lipmDcmJumpErrorRel(const Vec3Series& simulated_jumps, const Vec3Series& lipm_jumps) {
-  if (simulated_jumps.size() != lipm_jumps.size()) {
+double dcmJumpErrorRel(const Vec3Series& simulated_jumps, const Vec3Series& reference_jumps) {
+  if (simulated_jumps.size() != reference_jumps.size()) {
     throw std::invalid_argument(
-        "lipmDcmJumpErrorRel: expected as many simulated as analytic "
-        "jumps, got " +
-        std::to_string(simulated_jumps.size()) + " and " + std::to_string(lipm_jumps.size()));
+        "dcmJumpErrorRel: expected as many simulated as reference jumps, got " +
+        std::to_string(simulated_jumps.size()) + " and " + std::to_string(reference_jumps.size()));
   }
   double sum = 0.0;
   std::size_t n = 0;
-  for (std::size_t i = 0; i < lipm_jumps.size(); ++i) {
-    const double reference = lipm_jumps[i].head<2>().norm();
+  for (std::size_t i = 0; i < reference_jumps.size(); ++i) {
+    const double reference = reference_jumps[i].head<2>().norm();
     if (reference < 1e-12) continue;  // a vertical push has no horizontal jump to compare
-    sum += (simulated_jumps[i] - lipm_jumps[i]).head<2>().norm() / reference;
+    sum += (simulated_jumps[i] - reference_jumps[i]).head<2>().norm() / reference;
     ++n;
   }
   return n == 0 ? kNaN : sum / static_cast<double>(n);
+}
+
+double lipmDcmJumpErrorRel(const Vec3Series& simulated_jumps, const Vec3Series& lipm_jumps) {
+  return dcmJumpErrorRel(simulated_jumps, lipm_jumps);
 }
 
 std::vector<ExpectationResult> evaluateExpectations(const std::vector<Expectation>& expectations,
@@ -179,9 +186,11 @@ std::vector<ExpectationResult> evaluateExpectations(const std::vector<Expectatio
     if (!std::isnan(r.value)) {
       switch (e.op) {
         case ExpectOp::kMax:
+        case ExpectOp::kMeanMax:
           r.pass = r.value <= e.threshold;
           break;
         case ExpectOp::kMin:
+        case ExpectOp::kMeanMin:
           r.pass = r.value >= e.threshold;
           break;
         case ExpectOp::kEquals:
@@ -192,6 +201,49 @@ std::vector<ExpectationResult> evaluateExpectations(const std::vector<Expectatio
     out.push_back(r);
   }
   return out;
+}
+
+std::vector<Expectation> perRunExpectations(const std::vector<Expectation>& expectations) {
+  std::vector<Expectation> out;
+  for (const Expectation& e : expectations) {
+    if (!isMeanOp(e.op)) out.push_back(e);
+  }
+  return out;
+}
+
+namespace {
+
+/// true if `candidate` is further on the failing side of its threshold than `current`.
+bool worse(const ExpectationResult& candidate, const ExpectationResult& current) {
+  if (std::isnan(current.value)) return false;
+  if (std::isnan(candidate.value)) return true;
+  if (candidate.pass != current.pass) return !candidate.pass;
+  if (candidate.op == ExpectOp::kMin || candidate.op == ExpectOp::kMeanMin) {
+    return candidate.value < current.value;
+  }
+  return candidate.value > current.value;
+}
+
+}  // namespace
+
+SeedGate gateOverSeeds(const std::vector<ExpectationResult>& per_seed) {
+  SeedGate g;
+  if (per_seed.empty()) return g;
+  double sum = 0.0;
+  for (const ExpectationResult& e : per_seed) {
+    if (g.seeds == 0 || worse(e, g.worst)) g.worst = e;
+    sum += e.value;
+    ++g.seeds;
+    if (!e.pass) ++g.failed_seeds;
+  }
+  g.mean = sum / g.seeds;  // NaN if a seed did not compute the metric
+  if (isMeanOp(g.worst.op)) {
+    const Expectation e{g.worst.metric, g.worst.op, g.worst.threshold};
+    g.pass = evaluateExpectations({e}, {{e.metric, g.mean}}).front().pass;
+  } else {
+    g.pass = g.failed_seeds == 0;
+  }
+  return g;
 }
 
 bool allPassed(const std::vector<ExpectationResult>& results) {

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -73,6 +74,9 @@ LagResult lagFromMeanSquares(const std::vector<double>& ms, int max_shift, doubl
 /// analytic horizontal jump is below 1e-12 m are skipped; NaN if no push remains; throws
 /// std::invalid_argument if the sizes differ.
 double lipmDcmJumpErrorRel(const Vec3Series& simulated_jumps, const Vec3Series& lipm_jumps);
+/// The same for any reference's jumps (the centroidal one of centroidal.hpp); NaN also when a
+/// reference is not finite (a push with no reference never passes silently).
+double dcmJumpErrorRel(const Vec3Series& simulated_jumps, const Vec3Series& reference_jumps);
 
 /// Outcome of one expectation.
 struct ExpectationResult {
@@ -84,9 +88,30 @@ struct ExpectationResult {
   bool pass = false;
 };
 
-/// Checks each expectation against `values`, in order.
+/// Checks each expectation against `values`, in order; a mean bound (kMeanMax, kMeanMin) is
+/// compared with the value as given (the mean of one seed is its value).
 std::vector<ExpectationResult> evaluateExpectations(const std::vector<Expectation>& expectations,
                                                     const MetricValues& values);
+
+/// The expectations a single run gates: all but the mean bounds over seeds (isMeanOp).
+std::vector<Expectation> perRunExpectations(const std::vector<Expectation>& expectations);
+
+/// One expectation over the seeds of a check.
+struct SeedGate {
+  /// the seed furthest on the failing side (a seed that did not compute the metric first)
+  ExpectationResult worst;
+  /// mean of the seeds' values (NaN if one did not compute it)
+  double mean = std::numeric_limits<double>::quiet_NaN();
+  int seeds = 0;
+  /// seeds whose own value fails the threshold (for a mean bound: information only)
+  int failed_seeds = 0;
+  /// the gate holds: every seed (kMax, kMin, kEquals), or the mean (kMeanMax, kMeanMin)
+  bool pass = false;
+};
+
+/// The gate of one expectation from its results on each seed (the same expectation, evaluated by
+/// evaluateExpectations on each seed's metrics); pass is false for no seeds.
+SeedGate gateOverSeeds(const std::vector<ExpectationResult>& per_seed);
 
 /// True iff every result passed (true for none).
 bool allPassed(const std::vector<ExpectationResult>& results);
