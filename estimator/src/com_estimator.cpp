@@ -179,6 +179,10 @@ std::string ComEstimatorConfig::validate() const {
            "), got " + std::to_string(reset_timeout);
   }
   if (!finite(support_height)) return "ComEstimatorConfig.support_height must be finite";
+  if (!(dcm_height_tolerance > 0.0 && dcm_height_tolerance <= 1.0)) {
+    return "ComEstimatorConfig.dcm_height_tolerance must be in (0, 1], got " +
+           std::to_string(dcm_height_tolerance);
+  }
   if (!(gate_probability > 0.0 && gate_probability < 1.0)) {
     return "ComEstimatorConfig.gate_probability must be in (0, 1), got " +
            std::to_string(gate_probability);
@@ -717,6 +721,39 @@ bool ComEstimator::correctPerAxis(const ComInput& in, const std::array<AxisKf::M
   return gated;
 }
 
+double ComEstimator::dcmTimeConstant(double com_z, double& db_dz, UpdateStatus& st) const noexcept {
+  const ComEstimatorConfig& c = model_->config();
+  db_dz = 0.0;
+  if (c.dcm_height_mode == DcmHeightMode::kNominal) {
+    return std::sqrt(c.nominal_com_height / c.gravity);
+  }
+  // implausible (not finite, or beyond the tolerance): the nominal height, flagged
+  const double h = com_z - c.support_height;
+  if (!(std::abs(h - c.nominal_com_height) <= c.dcm_height_tolerance * c.nominal_com_height)) {
+    st.set(UpdateFlag::kDcmHeightFallback);
+    return std::sqrt(c.nominal_com_height / c.gravity);
+  }
+  const double b = std::sqrt(h / c.gravity);
+  db_dz = 0.5 / (c.gravity * b);  // d√(h/g)/dh
+  return b;
+}
+
+Eigen::Matrix3d ComEstimator::dcmCovariance(double b,
+                                            const Eigen::Vector3d& J_dcm_cz) const noexcept {
+  // ζ_i = c_i + b(c_z) ċ_i: per axis J = [1, b, 0] on [c_i, ċ_i, bias_i], plus ∂ζ_i/∂c_z =
+  // ∂b/∂c_z · ċ_i on the z axis's position. The axes' filters are independent (no cross-axis
+  // covariance), so Σ = Σ_i J_i P_i J_iᵀ with J_i the 3×3 block of ζ with respect to axis i
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (int i = 0; i < 3; ++i) {
+    Eigen::Matrix3d J = Eigen::Matrix3d::Zero();  // ∂ζ / ∂[c_i, ċ_i, bias_i]
+    J(i, 0) = 1.0;
+    J(i, 1) = b;
+    if (i == 2) J.col(0) += J_dcm_cz;
+    cov += J * axes_[i].covariance() * J.transpose();
+  }
+  return 0.5 * (cov + cov.transpose());
+}
+
 void ComEstimator::computeOutputs(const Eigen::Vector3d& I_f, const Eigen::Vector3d& I_omega,
                                   const Eigen::Vector3d& lever_acc, UpdateStatus& st) noexcept {
   const ComEstimatorConfig& c = model_->config();
@@ -757,32 +794,23 @@ void ComEstimator::computeOutputs(const Eigen::Vector3d& I_f, const Eigen::Vecto
                                             Eigen::Vector3d(0.0, 0.0, -c.gravity) + lever_acc)
                           : Eigen::Vector3d::Zero();
 
-  // DCM time constant b = √(Δz / g)
-  double dz = c.nominal_com_height;
-  if (c.dcm_height_mode == DcmHeightMode::kFilteredHeight) {
-    const double h = position.z() - c.support_height;
-    if (h > 0.0) {
-      dz = h;
-    } else {
-      st.set(UpdateFlag::kDcmHeightFallback);
-    }
-  }
-  const double b = std::sqrt(dz / c.gravity);
+  // DCM time constant b = √(Δz / g), from the filtered CoM height or the nominal one
+  double db_dz = 0.0;  // ∂b/∂c_z: 1/(2 g b) with the filtered height, 0 with the nominal one
+  const double b = dcmTimeConstant(position.z(), db_dz, st);
   out_.dcm_time_constant = b;
 
-  // DCM ζ = c + b ċ (per axis J = [1, b, 0]) and ζ̇ = ċ + b c̈ (J = [0, 1, −b] plus the sampled
-  // accelerometer noise)
+  // DCM ζ = c + b ċ and ζ̇ = ċ + b c̈ (J = [0, 1, −b] per axis plus the sampled accelerometer
+  // noise)
   const double a_k = constantVelocityAccelDensity(c);
   const double sampled_acc_var =
       imu_translation_ ? c.accel_noise_density * c.accel_noise_density / c.nominal_period
                        : a_k * a_k / c.nominal_period;
   out_.dcm = position + b * velocity;
   out_.dcm_velocity = velocity + b * out_.acceleration;
-  out_.dcm_covariance.setZero();
+  out_.dcm_covariance = dcmCovariance(b, db_dz * velocity);
   out_.dcm_velocity_covariance.setZero();
   for (int i = 0; i < 3; ++i) {
     const AxisKf::StateMatrix& P = axes_[i].covariance();
-    out_.dcm_covariance(i, i) = P(0, 0) + 2.0 * b * P(0, 1) + b * b * P(1, 1);
     const double bb = imu_translation_ ? b : 0.0;
     out_.dcm_velocity_covariance(i, i) =
         P(1, 1) - 2.0 * bb * P(1, 2) + bb * bb * P(2, 2) + b * b * sampled_acc_var;

@@ -438,6 +438,9 @@ void addEstimatorNumbers(Table<ow::ComModuleConfig>& t) {
               "Δz of b = √(Δz/g); the default is the project humanoid's (library: 0.85 m)")
       .number("support_height", e(&E::support_height), Range::closed(-100.0, 100.0), "m",
               "support surface height for `filtered_height`")
+      .number("dcm_height_tolerance", e(&E::dcm_height_tolerance), Range::openClosed(0.0, 1.0), "1",
+              "`filtered_height`: a height further than this × nominal_com_height from it is "
+              "implausible, the nominal one used (`dcm_height_fallback`)")
       .number("gravity", e(&E::gravity), Range::openClosed(0.0, 100.0), "m/s²", "g")
       .number("gate_probability", e(&E::gate_probability), Range::open(0.0, 1.0), "1",
               "probability of the χ² innovation gate")
@@ -474,7 +477,8 @@ const Table<ow::ComModuleConfig>& estimatorTable() {
                 std::vector<std::pair<std::string, DcmHeightMode>>{
                     {"nominal", DcmHeightMode::kNominal},
                     {"filtered_height", DcmHeightMode::kFilteredHeight}},
-                "Δz of the DCM: nominal_com_height, or the filtered CoM height − support_height")
+                "Δz of the DCM: nominal_com_height, or the filtered CoM height − support_height "
+                "(the commanded robot's: its commanded posture's)")
         .integer("max_consecutive_rejections", e(&E::max_consecutive_rejections), 1, 1000000, "",
                  "ticks with a gated kinematic measurement before a reset")
         .boolean("commanded_uses_imu", &M::commanded_uses_imu,

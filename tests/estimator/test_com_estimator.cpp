@@ -144,6 +144,7 @@ TEST(ComEstimatorLipm, ConvergentComponentDoesNotMatch) {
 
 TEST(ComEstimatorLipm, TimeConstantIsSqrtHeightOverGravity) {
   ComEstimatorConfig c;
+  c.dcm_height_mode = ow::DcmHeightMode::kNominal;
   c.nominal_com_height = 0.8;
   c.gravity = 9.81;
   const ComEstimatorModel model(c);
@@ -395,6 +396,117 @@ TEST(ComEstimatorBadInput, FilteredHeightModeUsesCoMHeight) {
   EXPECT_NEAR(est.estimate().dcm_time_constant, std::sqrt(0.80 / c.gravity), 1e-12);
 }
 
+// The default: the DCM's b from the filtered CoM height (not from the kinematic or the nominal
+// one). A CoM moving at (0.4, −0.3, 0.2) m/s from 0.75 m (0.79 m at the end), nominal 0.87 m:
+// ζ = c + √(c_z/g) ċ with c and ċ the estimator's own state, to rounding (1e-15 s on b, 1e-12 m
+// on ζ); with the nominal b ζ would differ by (√(0.87/g) − √(0.79/g))·|ċ| ≈ 7.6 mm, which the
+// test requires to be over 5 mm.
+TEST(ComEstimatorDcmHeight, FilteredHeightIsTheDefaultAndUsesTheFilteredCoMZ) {
+  ComEstimatorConfig c;
+  c.nominal_com_height = 0.87;
+  EXPECT_EQ(c.dcm_height_mode, ow::DcmHeightMode::kFilteredHeight);
+  const ComEstimatorModel model(c);
+  ComEstimator est(model);
+  const Eigen::Vector3d v(0.4, -0.3, 0.2);
+  UpdateStatus st;
+  for (int k = 0; k < 200; ++k) {
+    const double t = k * 1e-3;
+    ComInput in = standing(t);
+    in.W_T_M.topRightCorner<3, 1>() = Eigen::Vector3d(0.0, 0.0, 0.75) + v * t;
+    in.W_v_M.head<3>() = v;
+    st = est.update(in);
+    ASSERT_FALSE(st.has(UpdateFlag::kDcmHeightFallback)) << k;
+  }
+  const ow::ComEstimate& o = est.estimate();
+  const Eigen::Vector3d com = o.pose.head<3>(), vel = o.twist.head<3>();
+  const double b = std::sqrt(com.z() / c.gravity);
+  EXPECT_NEAR(o.dcm_time_constant, b, 1e-15);
+  EXPECT_LT((o.dcm - (com + b * vel)).norm(), 1e-12);
+  const double b_nominal = std::sqrt(c.nominal_com_height / c.gravity);
+  EXPECT_GT((o.dcm - (com + b_nominal * vel)).norm(), 5e-3);
+}
+
+// Implausible heights fall back to the nominal b and say so (kDcmHeightFallback): the CoM at
+// 0.85 m is beyond dcm_height_tolerance (0.5) of a nominal 0.5 m (at most 0.75 m) and of 1.8 m
+// (at least 0.9 m), inside it for 0.6 m (0.3-0.9 m); a NaN support height cannot be configured
+// (validate), a tolerance of 0.2 puts 0.85 m beyond a nominal 0.6 m.
+TEST(ComEstimatorDcmHeight, ImplausibleHeightFallsBackToNominalFlagged) {
+  struct Case {
+    double nominal, tolerance;
+    bool fallback;
+  };
+  for (const Case& k : {Case{0.5, 0.5, true}, Case{1.8, 0.5, true}, Case{0.6, 0.5, false},
+                        Case{0.6, 0.2, true}, Case{0.85, 0.01, false}}) {
+    ComEstimatorConfig c;
+    c.nominal_com_height = k.nominal;
+    c.dcm_height_tolerance = k.tolerance;
+    const ComEstimatorModel model(c);
+    ComEstimator est(model);
+    UpdateStatus st;
+    for (int i = 0; i < 10; ++i) st = est.update(standing(i * 1e-3));
+    SCOPED_TRACE("nominal " + std::to_string(k.nominal) + ", tolerance " +
+                 std::to_string(k.tolerance));
+    EXPECT_EQ(st.has(UpdateFlag::kDcmHeightFallback), k.fallback);
+    const double b = k.fallback ? std::sqrt(k.nominal / c.gravity)
+                                : std::sqrt(est.estimate().pose.z() / c.gravity);
+    EXPECT_NEAR(est.estimate().dcm_time_constant, b, 1e-15);
+  }
+  ComEstimatorConfig c;
+  for (const double bad : {0.0, -0.1, 1.5, kNaN}) {
+    c.dcm_height_tolerance = bad;
+    EXPECT_NE(c.validate().find("dcm_height_tolerance"), std::string::npos) << bad;
+  }
+}
+
+// The DCM covariance carries the height's share: ζ = c + b(c_z) ċ, so ∂ζ/∂c_z = ∂b/∂c_z · ċ
+// beside ∂ζ_i/∂[c_i, ċ_i] = [1, b]. Against J P Jᵀ with J by central differences of that
+// formula over the estimator's own state (step 1e-6: the formula is smooth, the difference errs
+// by O(h²) ≈ 1e-13 relative) and P its three axes' covariances: 1e-7 relative. The coupling
+// cov(ζ_x, ζ_z), zero with a nominal b, must be there; in kNominal it is not.
+TEST(ComEstimatorDcmHeight, DcmCovarianceIncludesTheHeightJacobian) {
+  for (const auto mode : {ow::DcmHeightMode::kFilteredHeight, ow::DcmHeightMode::kNominal}) {
+    ComEstimatorConfig c;
+    c.dcm_height_mode = mode;
+    c.kinematic_position_stddev = 0.01;  // a height uncertainty large enough to see
+    const ComEstimatorModel model(c);
+    ComEstimator est(model);
+    const Eigen::Vector3d v(0.6, -0.4, 0.1);
+    for (int k = 0; k < 100; ++k) {
+      ComInput in = standing(k * 1e-3);
+      in.W_T_M.topRightCorner<3, 1>() = Eigen::Vector3d(0.0, 0.0, 0.85) + v * (k * 1e-3);
+      in.W_v_M.head<3>() = v;
+      est.update(in);
+    }
+    const ow::ComEstimate& o = est.estimate();
+    // ζ(x) for the stacked state x = [c_x, ċ_x, bias_x, c_y, …]
+    Eigen::Matrix<double, 9, 1> x;
+    for (int i = 0; i < 3; ++i) x.segment<3>(3 * i) = Eigen::Vector3d(o.pose(i), o.twist(i), 0.0);
+    const auto zeta = [&](const Eigen::Matrix<double, 9, 1>& s) {
+      const double b = mode == ow::DcmHeightMode::kNominal
+                           ? std::sqrt(c.nominal_com_height / c.gravity)
+                           : std::sqrt((s(6) - c.support_height) / c.gravity);
+      return Eigen::Vector3d(s(0) + b * s(1), s(3) + b * s(4), s(6) + b * s(7));
+    };
+    Eigen::Matrix<double, 3, 9> J;
+    for (int j = 0; j < 9; ++j) {
+      Eigen::Matrix<double, 9, 1> dx = Eigen::Matrix<double, 9, 1>::Zero();
+      dx(j) = 1e-6;
+      J.col(j) = (zeta(x + dx) - zeta(x - dx)) / 2e-6;
+    }
+    Eigen::Matrix<double, 9, 9> P = Eigen::Matrix<double, 9, 9>::Zero();
+    for (int i = 0; i < 3; ++i) P.block<3, 3>(3 * i, 3 * i) = est.axisCovariance(i);
+    const Eigen::Matrix3d expected = J * P * J.transpose();
+    SCOPED_TRACE(mode == ow::DcmHeightMode::kNominal ? "nominal" : "filtered height");
+    EXPECT_LT((o.dcm_covariance - expected).norm(), 1e-7 * expected.norm());
+    if (mode == ow::DcmHeightMode::kFilteredHeight) {
+      EXPECT_GT(std::abs(o.dcm_covariance(0, 2)),
+                1e-3 * std::sqrt(expected(0, 0) * expected(2, 2)));
+    } else {
+      EXPECT_EQ(o.dcm_covariance(0, 2), 0.0);
+    }
+  }
+}
+
 TEST(ComEstimatorConfigTest, EveryBadSettingIsNamed) {
   struct Case {
     const char* field;
@@ -431,6 +543,10 @@ TEST(ComModuleTest, RealUsesImuCommandedDoesNot) {
   ow::ComModule module{ow::ComModuleConfig{}};
   EXPECT_TRUE(module.real().model().config().use_imu);
   EXPECT_FALSE(module.commanded().model().config().use_imu);
+  // both robots' DCMs follow their own CoM height (com_estimator_config.hpp: the commanded
+  // posture's height for the commanded robot)
+  EXPECT_EQ(module.commanded().model().config().dcm_height_mode,
+            ow::DcmHeightMode::kFilteredHeight);
   // the commanded CoM moves 1 cm while the IMU says the real robot is at rest
   for (int k = 0; k < 300; ++k) {
     const double t = k * 1e-3;

@@ -44,7 +44,7 @@ def test_config_from_keywords_and_unknown_keyword():
 
 def test_still_com_gives_its_dcm_and_a_moving_one_its_capture_point():
     """An independent check: for a CoM moving at constant velocity v the DCM is c + b v,
-    b = sqrt(Δz / g), Δz the nominal CoM height (the estimator's default DCM height mode)."""
+    b = sqrt(Δz / g), Δz the filtered CoM height (the estimator's default DCM height mode)."""
     config = owcomm.ComEstimatorConfig(nominal_com_height=0.85, gravity=G)
     est = owcomm.ComEstimator(config)
     v = np.array([0.1, -0.05, 0.0])
@@ -56,8 +56,8 @@ def test_still_com_gives_its_dcm_and_a_moving_one_its_capture_point():
         status = est.update(t, com_pose(c), np.r_[v, 0, 0, 0], standing_imu())
     assert status.accepted()
     e = est.estimate
-    b = math.sqrt(0.85 / G)
-    assert e.dcm_time_constant == pytest.approx(b)
+    b = math.sqrt(e.pose[2] / G)
+    assert e.dcm_time_constant == pytest.approx(b, rel=1e-12)
     assert np.allclose(e.pose[:3], c, atol=2e-3)
     assert np.allclose(e.twist[:3], v, atol=2e-2)
     assert np.allclose(e.dcm[:2], (c + b * v)[:2], atol=5e-3)

@@ -76,13 +76,15 @@ struct ComEstimate {
   Eigen::Vector3d acceleration = Eigen::Vector3d::Zero();
   /// DCM ζ = c + b ċ (m)
   DivergentComponentOfMotion dcm = DivergentComponentOfMotion::Zero();
-  /// covariance of `dcm` (m²)
+  /// covariance of `dcm` (m²), with the height's share when b follows the filtered CoM height
+  /// (∂ζ/∂c_z = ∂b/∂c_z · ċ: full 3×3)
   Eigen::Matrix3d dcm_covariance = Eigen::Matrix3d::Zero();
   /// DCM velocity ζ̇ = ċ + b c̈ (m/s)
   DivergentComponentOfMotion dcm_velocity = DivergentComponentOfMotion::Zero();
   /// covariance of `dcm_velocity` ((m/s)²)
   Eigen::Matrix3d dcm_velocity_covariance = Eigen::Matrix3d::Zero();
-  /// DCM time constant b = √(Δz/g) used (s)
+  /// DCM time constant b = √(Δz/g) used (s): Δz the filtered CoM height above the support, or
+  /// the nominal one (config dcm_height_mode, kDcmHeightFallback)
   double dcm_time_constant = 0.0;
   /// estimated accelerometer bias in I (m/s²), the world-frame bias state rotated into I
   Eigen::Vector3d accel_bias = Eigen::Vector3d::Zero();
@@ -194,6 +196,12 @@ class ComEstimator {
                         const Eigen::Vector3d* W_velocity = nullptr) noexcept;
   void computeOutputs(const Eigen::Vector3d& I_f, const Eigen::Vector3d& I_omega,
                       const Eigen::Vector3d& lever_acc, UpdateStatus& st) noexcept;
+  // the DCM time constant b (s) for the filtered CoM height com_z (m, W) under the configured
+  // DcmHeightMode, and ∂b/∂c_z (s/m, 0 when b does not follow c_z); flags a fallback
+  double dcmTimeConstant(double com_z, double& db_dz, UpdateStatus& st) const noexcept;
+  // covariance of ζ = c + b(c_z) ċ from the three axes' state covariances; J_dcm_cz = ∂ζ/∂c_z
+  // through b (∂b/∂c_z · ċ)
+  Eigen::Matrix3d dcmCovariance(double b, const Eigen::Vector3d& J_dcm_cz) const noexcept;
 
   const ComEstimatorModel* model_;
   std::array<AxisKf, 3> axes_;

@@ -12,8 +12,10 @@ namespace ow {
 
 /// How the DCM time constant b = √(Δz/g) obtains Δz.
 enum class DcmHeightMode {
-  kNominal,         ///< Δz = nominal_com_height, a constant
-  kFilteredHeight,  ///< Δz = filtered CoM z − support_height (falls back to nominal if ≤ 0)
+  kNominal,  ///< Δz = nominal_com_height, a constant
+  /// Δz = filtered CoM z − support_height; nominal_com_height instead (kDcmHeightFallback) when
+  /// that is not finite or further than dcm_height_tolerance × nominal_com_height from it
+  kFilteredHeight,
 };
 
 /// Everything the estimator needs to know, set once. Defaults: a Bosch BMI088 IMU at 1 kHz
@@ -90,11 +92,22 @@ struct ComEstimatorConfig {
   double imu_dropout_accel_density = 0.5;
 
   // DCM
-  DcmHeightMode dcm_height_mode = DcmHeightMode::kNominal;
-  /// nominal CoM height above the support Δz (m)
+  /// Δz of the DCM time constant. Default kFilteredHeight: the robot's own CoM height, so a
+  /// crouch or a push that lowers the CoM changes b as it changes the pendulum (1 cm of 0.87 m is
+  /// 0.6 % of b). Both robots of a ComModule share it: the commanded robot's height is that of
+  /// the commanded posture (noise-free), so real − commanded DCM is the tracking error in c and
+  /// in b alike. kNominal for a controller that wants the DCM of its own constant-ω plan.
+  DcmHeightMode dcm_height_mode = DcmHeightMode::kFilteredHeight;
+  /// nominal CoM height above the support Δz (m); kFilteredHeight's fallback
   double nominal_com_height = 0.85;
-  /// height of the support surface in W (m) for kFilteredHeight
+  /// height of the support surface in W (m) for kFilteredHeight (W's z of the floor)
   double support_height = 0.0;
+  /// kFilteredHeight: a filtered height further than this fraction of nominal_com_height from
+  /// it is implausible and the nominal one is used (kDcmHeightFallback). 0.5: below half its
+  /// standing height a humanoid sits or lies (no pendulum left to speak of), above 1.5× its legs
+  /// cannot reach the floor (a CoM that high is in flight, or a support_height that is not W's
+  /// floor); in between b stays within 0.71–1.22 × the nominal b
+  double dcm_height_tolerance = 0.5;
   /// gravity magnitude g (m/s²); the gravity vector is (0, 0, −g) in W
   double gravity = 9.81;
 

@@ -24,7 +24,7 @@ enum class UpdateFlag : std::uint32_t {
   kPositionGated = 1u << 12,      ///< kinematic position innovation beyond the χ² gate: not used
   kVelocityGated = 1u << 13,      ///< kinematic velocity innovation beyond the χ² gate: not used
   kOrientationGated = 1u << 14,   ///< an orientation measurement beyond the χ² gate: not used
-  kDcmHeightFallback = 1u << 15,  ///< CoM height above support ≤ 0: DCM used the nominal Δz
+  kDcmHeightFallback = 1u << 15,  ///< CoM height implausible: DCM used the nominal Δz
   kNumericalFailure = 1u << 16,   ///< a non-finite or singular result was discarded, state kept
   kNotInitialized = 1u << 17,     ///< no valid measurement yet: outputs are not meaningful
   kPositionDownweighted = 1u << 18,  ///< kinematic position beyond the gate: used, noise inflated
