@@ -314,7 +314,7 @@ class TickRecorder {
         {Source::kEst, {r.est_com, r.est_com_velocity}},
         {Source::kRaw, {r.raw_com, r.raw_com_velocity}},
         {Source::kLpf, {r.raw_com, v_lpf}},
-        {Source::kCmd, {r.cmd_com, (r.cmd_dcm - r.cmd_com) / b_}},
+        {Source::kCmd, {r.cmd_com, r.cmd_com_velocity}},
     }};
     for (const auto& [s, cv] : coms) {
       row_.comOf(s) = cv.first;

@@ -126,6 +126,7 @@ GroundTruthComputer::GroundTruthComputer(const mjModel* m, const GroundTruthConf
   right_sole_ = requireId(m, mjOBJ_GEOM, config.right_sole_geom, "geom");
   floor_ = requireId(m, mjOBJ_GEOM, config.floor_geom, "geom");
   floor_z_ = m->geom_pos[3 * floor_ + 2];
+  gravity_ = Eigen::Map<const Eigen::Vector3d>(m->opt.gravity).norm();
   // the robot is the subtree of the root body
   for (int b = 0; b < m->nbody; ++b) {
     int p = b;
@@ -142,7 +143,11 @@ void GroundTruthComputer::compute(const mjModel* m, mjData* d, double time,
   const int r = root_;
   out.com = Eigen::Map<const Eigen::Vector3d>(d->subtree_com + 3 * r);
   rootMomentum(m, d, r, out.com_velocity, out.angular_momentum);
-  out.dcm = out.com + config_.dcm_time_constant * out.com_velocity;
+  // the true DCM: b = √(Δz/g) from the CoM's height above the floor, not a nominal height
+  const double height = out.com.z() - floor_z_;
+  out.dcm_time_constant =
+      height > 0.0 && gravity_ > 0.0 ? std::sqrt(height / gravity_) : config_.dcm_time_constant;
+  out.dcm = out.com + out.dcm_time_constant * out.com_velocity;
   out.pelvis_position = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * r);
   out.pelvis_quaternion = Eigen::Map<const Eigen::Vector4d>(d->xquat + 4 * r);
 

@@ -83,7 +83,9 @@ Harness::Harness(const HarnessConfig& config)
   ft_torque_ = {world_.sensorAddress("l_ankle_torque"), world_.sensorAddress("r_ankle_torque")};
   cos_fall_tilt_ = std::cos(config_.fall_tilt);
 
-  // DCM time constant shared by truth, estimator and controller
+  // the nominal DCM time constant: the controller's, the raw and low-pass baselines', the
+  // truth's below the floor (the truth takes b from the true CoM height, the estimator from its
+  // filtered one by default)
   const ow::ComEstimatorConfig& ec = config_.robot.comm.estimator;
   b_ = std::sqrt(ec.nominal_com_height / ec.gravity);
   GroundTruthConfig tc;
@@ -296,6 +298,7 @@ void Harness::commandJoints(double dt) {
 void Harness::recordRobotSide(const ow::RobotOutput& robot) {
   record_.raw_com = robot.W_T_M.topRightCorner<3, 1>();
   record_.raw_com_velocity = robot.W_v_M.head<3>();
+  // the raw kinematic DCM keeps the nominal b, as the released OpenWalker module it stands for
   record_.raw_dcm = record_.raw_com + b_ * record_.raw_com_velocity;
   record_.stance_foot_flat = robot.stance_foot_flat;
   record_.est_com = robot.real->pose.head<3>();
@@ -303,6 +306,7 @@ void Harness::recordRobotSide(const ow::RobotOutput& robot) {
   record_.est_dcm = robot.real->dcm;
   record_.est_dcm_covariance = robot.real->dcm_covariance;
   record_.cmd_com = robot.commanded->pose.head<3>();
+  record_.cmd_com_velocity = robot.commanded->twist.head<3>();
   record_.cmd_dcm = robot.commanded->dcm;
   record_.cmd_dcm_covariance = robot.commanded->dcm_covariance;
   record_.real_status = robot.real_status.bits();

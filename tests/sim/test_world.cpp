@@ -1,5 +1,6 @@
 // World, ground truth and pushes: load errors, MuJoCo warnings as errors, push torque at a point
 // (cross-checked with MuJoCo's mj_applyFT), CoM velocity/acceleration against finite differences,
+// the true DCM's b from the CoM height against MuJoCo's subtree_com / subtree_linvel,
 // CoP against the ankle force/torque sensors, support polygon.
 #include <gtest/gtest.h>
 
@@ -64,6 +65,48 @@ TEST(GroundTruth, RootMomentumEqualsMjSubtreeVel) {
     ASSERT_LT((v - v_mj).norm(), 1e-10 * (1.0 + v_mj.norm())) << trial;
     ASSERT_LT((h - h_mj).norm(), 1e-10 * (1.0 + h_mj.norm())) << trial;
   }
+}
+
+// The true DCM uses the true CoM height: ζ = c + √(c_z / g) ċ with c and ċ from MuJoCo itself
+// (subtree_com, mj_subtreeVel's subtree_linvel), the floor plane at z = 0 and g = 9.81 (the
+// model's option), over 50 random states whose pelvis height spans 0.55-1.05 m. 1e-12 m: the
+// same few products in double precision. A nominal b (0.870 m) would be off by up to
+// |√(z/g) − √(0.87/g)|·|ċ| ≈ 1 cm at these speeds (checked, so the test can tell the two apart);
+// a CoM below the floor takes the configured b.
+TEST(GroundTruth, TrueDcmUsesTheTrueCoMHeightAboveTheFloor) {
+  World w(humanoid());
+  const mjModel* m = w.model();
+  mjData* d = w.data();
+  ASSERT_EQ(m->geom_pos[3 * mj_name2id(m, mjOBJ_GEOM, "floor") + 2], 0.0);
+  ASSERT_EQ(m->opt.gravity[2], -9.81);
+  GroundTruthConfig config;
+  config.dcm_time_constant = std::sqrt(0.87 / 9.81);
+  const GroundTruthComputer truth(m, config);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  double worst = 0.0, worst_nominal = 0.0;
+  GroundTruth g;
+  for (int trial = 0; trial < 50; ++trial) {
+    d->qpos[2] = 0.8 + 0.25 * u(rng);
+    for (int i = 7; i < m->nq; ++i) d->qpos[i] = 0.3 * u(rng);
+    for (int i = 0; i < m->nv; ++i) d->qvel[i] = u(rng);
+    mj_forward(m, d);
+    truth.compute(m, d, 0.0, g);
+    mj_subtreeVel(m, d);
+    const Eigen::Vector3d c(d->subtree_com + 3);
+    const Eigen::Vector3d v(d->subtree_linvel + 3);
+    const double b = std::sqrt(c.z() / 9.81);
+    EXPECT_NEAR(g.dcm_time_constant, b, 1e-15) << trial;
+    worst = std::max(worst, (g.dcm - (c + b * v)).norm());
+    worst_nominal = std::max(worst_nominal, (g.dcm - (c + config.dcm_time_constant * v)).norm());
+  }
+  EXPECT_LT(worst, 1e-12);
+  EXPECT_GT(worst_nominal, 5e-3);
+  // below the floor there is no height to take b from: the configured one
+  d->qpos[2] = -2.0;
+  mj_forward(m, d);
+  truth.compute(m, d, 0.0, g);
+  EXPECT_EQ(g.dcm_time_constant, config.dcm_time_constant);
 }
 
 TEST(World, HugeForceRaisesBadQaccAsAnError) {

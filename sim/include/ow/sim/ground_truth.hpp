@@ -46,8 +46,12 @@ struct GroundTruth {
   Eigen::Vector3d com_acceleration = Eigen::Vector3d::Zero();
   /// angular momentum about the CoM, in W (kg m²/s), subtree_angmom of the root body
   Eigen::Vector3d angular_momentum = Eigen::Vector3d::Zero();
-  /// DCM ζ = c + b ċ with b = √(Δz/g), Δz the estimator's nominal CoM height (m)
+  /// DCM ζ = c + b ċ (m) with the true b = √(Δz/g): Δz the CoM's height above the floor
+  /// plane, g the model's |gravity| (the configured b if Δz ≤ 0, which a robot on the floor
+  /// cannot reach, or without gravity)
   Eigen::Vector3d dcm = Eigen::Vector3d::Zero();
+  /// the b of `dcm` (s)
+  double dcm_time_constant = 0.0;
   /// centre of pressure on the floor plane from the sole contact forces (m); NaN without contact
   Eigen::Vector3d cop = Eigen::Vector3d::Zero();
   /// total ground reaction force on the robot, in W (N)
@@ -71,7 +75,8 @@ struct GroundTruthConfig {
   const char* left_sole_geom = "l_sole";
   const char* right_sole_geom = "r_sole";
   const char* floor_geom = "floor";
-  /// DCM time constant b = √(Δz/g) (s); the harness sets it from the estimator configuration
+  /// DCM time constant b (s) of a CoM at or below the floor (no height to take b from); the
+  /// harness sets it from the estimator's nominal height
   double dcm_time_constant = 0.3;
 };
 
@@ -101,6 +106,7 @@ class GroundTruthComputer {
   int right_sole_ = -1;
   int floor_ = -1;
   double floor_z_ = 0.0;
+  double gravity_ = 9.81;  // |g| of the model (m/s²)
   double mass_ = 0.0;
 };
 

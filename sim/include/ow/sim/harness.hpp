@@ -91,8 +91,9 @@ struct StepRecord {
   Eigen::Vector3d raw_com = Eigen::Vector3d::Zero();
   Eigen::Vector3d raw_com_velocity = Eigen::Vector3d::Zero();
   Eigen::Vector3d raw_dcm = Eigen::Vector3d::Zero();
-  /// commanded-robot CoMM: CoM, DCM and DCM covariance
+  /// commanded-robot CoMM: CoM, velocity, DCM and DCM covariance
   Eigen::Vector3d cmd_com = Eigen::Vector3d::Zero();
+  Eigen::Vector3d cmd_com_velocity = Eigen::Vector3d::Zero();
   Eigen::Vector3d cmd_dcm = Eigen::Vector3d::Zero();
   Eigen::Matrix3d cmd_dcm_covariance = Eigen::Matrix3d::Zero();
   /// CoMM update status bits (ow::UpdateStatus::bits()) of the real and commanded estimators
@@ -154,7 +155,8 @@ class Harness {
   /// the robot side: leg odometries (real, commanded), fused attitude, both CoMMs
   const ow::RobotPipeline& robotSide() const noexcept { return *pipeline_; }
   const ow::ComModule& comm() const noexcept { return pipeline_->comm(); }
-  /// DCM time constant b (s) shared by truth, estimator and controller
+  /// nominal DCM time constant b = √(nominal_com_height/g) (s): the controller's and the raw
+  /// and low-pass baselines'; the truth and the estimate take theirs from the CoM height
   double dcmTimeConstant() const noexcept { return b_; }
   /// number of hinge joints (= actuators)
   int jointCount() const noexcept { return n_joints_; }
