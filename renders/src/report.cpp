@@ -53,6 +53,7 @@ std::string metricUnit(const std::string& name) {
     return name.size() > s.size() && name.compare(name.size() - s.size(), s.size(), s) == 0;
   };
   if (ends("_ns")) return "N·s";
+  if (ends("_mps")) return "m/s";
   if (ends("_m")) return "m";
   if (ends("_s")) return "s";
   if (ends("_ratio") || ends("_rel")) return "1";
@@ -67,6 +68,9 @@ std::string valueText(const Json& value, const std::string& unit = "") {
     const double v = value.get<double>();
     std::string text = detail::formatDouble(v, 6);
     if (unit == "m" && std::isfinite(v)) text += " (" + detail::formatDouble(v * 1e3, 4) + " mm)";
+    if (unit == "m/s" && std::isfinite(v)) {
+      text += " (" + detail::formatDouble(v * 1e3, 4) + " mm/s)";
+    }
     return text;
   }
   if (value.is_string()) return value.get<std::string>();

@@ -50,6 +50,27 @@ const std::vector<MetricInfo>& metricCatalog() {
        "mean normalized estimation error squared of the estimated DCM in x, error^2 / variance "
        "(about 1 for a right covariance; > 1 overconfident)"},
       {"dcm_est_nees_y", "1", false, "the same for y"},
+      {"com_est_rmse_m", "m", false, "RMS 3-D error of the estimated CoM position after settle_s"},
+      {"com_raw_rmse_m", "m", false, "the same for the raw kinematic CoM"},
+      {"com_lpf_rmse_m", "m", false,
+       "the same for the low-pass baseline's CoM (the kinematic one: it filters the velocity "
+       "only)"},
+      {"com_est_z_rmse_m", "m", false, "RMS vertical error of the estimated CoM position"},
+      {"com_raw_z_rmse_m", "m", false, "the same for the raw kinematic CoM"},
+      {"com_lpf_z_rmse_m", "m", false, "the same for the low-pass baseline's CoM"},
+      {"comvel_est_rmse_mps", "m/s", false,
+       "RMS 3-D error of the estimated CoM velocity after settle_s"},
+      {"comvel_raw_rmse_mps", "m/s", false, "the same for the raw kinematic CoM velocity"},
+      {"comvel_lpf_rmse_mps", "m/s", false,
+       "the same for the low-pass baseline's CoM velocity (5 Hz Butterworth)"},
+      {"comvel_est_z_rmse_mps", "m/s", false, "RMS vertical error of the estimated CoM velocity"},
+      {"comvel_raw_z_rmse_mps", "m/s", false, "the same for the raw kinematic CoM velocity"},
+      {"comvel_lpf_z_rmse_mps", "m/s", false, "the same for the low-pass baseline's CoM velocity"},
+      {"com_est_to_raw_rmse_ratio", "1", false,
+       "com_est_rmse_m / com_raw_rmse_m (< 1: the estimated CoM beats the raw kinematics)"},
+      {"comvel_est_to_lpf_z_rmse_ratio", "1", false,
+       "comvel_est_z_rmse_mps / comvel_lpf_z_rmse_mps (< 1: the estimate's vertical CoM velocity "
+       "beats the low-pass baseline's)"},
       {"lipm_dcm_jump_error_rel", "1", false,
        "mean relative error of the analytic LIPM DCM jump vs the simulated one"},
       {"lipm_pushes_skipped", "1", false,
@@ -85,6 +106,33 @@ double horizontalErrorMax(const std::vector<double>& t, const Vec3Series& signal
     if (t[i] >= settle_s) worst = std::max(worst, horizontal2(signal[i], truth[i]));
   }
   return worst < 0.0 ? kNaN : std::sqrt(worst);
+}
+
+double errorRms(const std::vector<double>& t, const Vec3Series& signal, const Vec3Series& truth,
+                double settle_s) {
+  checkSizes("errorRms", t.size(), signal.size(), truth.size());
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i] < settle_s) continue;
+    sum += (signal[i] - truth[i]).squaredNorm();
+    ++n;
+  }
+  return n == 0 ? kNaN : std::sqrt(sum / static_cast<double>(n));
+}
+
+double verticalErrorRms(const std::vector<double>& t, const Vec3Series& signal,
+                        const Vec3Series& truth, double settle_s) {
+  checkSizes("verticalErrorRms", t.size(), signal.size(), truth.size());
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i] < settle_s) continue;
+    const double e = signal[i].z() - truth[i].z();
+    sum += e * e;
+    ++n;
+  }
+  return n == 0 ? kNaN : std::sqrt(sum / static_cast<double>(n));
 }
 
 LagResult estimateLag(const std::vector<double>& t, const Vec3Series& signal,

@@ -109,4 +109,12 @@ LagResult OnlineHorizontalError::lag(bool subsample) const {
   return lagFromMeanSquares(ms, max_shift_, dt, subsample);
 }
 
+double OnlineErrorRms::rms() const {
+  return n_ == 0 ? kNaN : std::sqrt(sum_ / static_cast<double>(n_));
+}
+
+double OnlineErrorRms::verticalRms() const {
+  return n_ == 0 ? kNaN : std::sqrt(sum_z_ / static_cast<double>(n_));
+}
+
 }  // namespace ow::scenarios

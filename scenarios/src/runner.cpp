@@ -201,6 +201,38 @@ struct DcmErrors {
   std::vector<std::size_t> minute_count;
 };
 
+/// The CoM's position and velocity errors of the estimate, the raw kinematics and the low-pass
+/// baseline (the kinematic position, the filtered velocity) against the truth, 3-D and vertical,
+/// over the samples after settle_s (the DCM metrics' window).
+struct ComErrors {
+  explicit ComErrors(double settle_s)
+      : position{OnlineErrorRms(settle_s), OnlineErrorRms(settle_s), OnlineErrorRms(settle_s)},
+        velocity{OnlineErrorRms(settle_s), OnlineErrorRms(settle_s), OnlineErrorRms(settle_s)} {}
+  void add(const ow::sim::StepRecord& r, const Eigen::Vector3d& v_lpf) {
+    position[0].add(r.t, r.est_com, r.truth.com);
+    position[1].add(r.t, r.raw_com, r.truth.com);
+    position[2].add(r.t, r.raw_com, r.truth.com);
+    velocity[0].add(r.t, r.est_com_velocity, r.truth.com_velocity);
+    velocity[1].add(r.t, r.raw_com_velocity, r.truth.com_velocity);
+    velocity[2].add(r.t, v_lpf, r.truth.com_velocity);
+  }
+  /// com_S_rmse_m, com_S_z_rmse_m, comvel_S_rmse_mps, comvel_S_z_rmse_mps for S = est, raw,
+  /// lpf, and the ratios of the targets (3-D position vs raw, vertical velocity vs lpf)
+  void write(MetricValues& m) const {
+    const char* source[3] = {"est", "raw", "lpf"};
+    for (std::size_t k = 0; k < 3; ++k) {
+      const std::string s = source[k];
+      m["com_" + s + "_rmse_m"] = position[k].rms();
+      m["com_" + s + "_z_rmse_m"] = position[k].verticalRms();
+      m["comvel_" + s + "_rmse_mps"] = velocity[k].rms();
+      m["comvel_" + s + "_z_rmse_mps"] = velocity[k].verticalRms();
+    }
+    m["com_est_to_raw_rmse_ratio"] = m["com_est_rmse_m"] / m["com_raw_rmse_m"];
+    m["comvel_est_to_lpf_z_rmse_ratio"] = m["comvel_est_z_rmse_mps"] / m["comvel_lpf_z_rmse_mps"];
+  }
+  std::array<OnlineErrorRms, 3> position, velocity;  // est, raw, lpf
+};
+
 /// What a run records at every tick: the series for the metrics, the low-pass baseline, the
 /// state before the first push, the LIPM DCM jump of each push, and the timeseries.csv row.
 class TickRecorder {
@@ -223,18 +255,21 @@ class TickRecorder {
              Butterworth2(spec.lpf_cutoff_hz, 1.0 / dt)},
         jumps_(pushes.size()),
         first_push_(pushes.empty() ? kNaN : pushes.front().start),
-        errors_(spec, dt) {}
+        errors_(spec, dt),
+        com_errors_(spec.settle_s) {}
 
   void record(const ow::sim::StepRecord& r) {
     const Eigen::Vector3d v_lpf = lowPassVelocity(r);
     const Eigen::Vector3d xi_lpf = r.raw_com + b_ * v_lpf;
     errors_.add(r.t, r.truth.dcm, r.est_dcm, r.raw_dcm, xi_lpf, r.est_dcm_covariance.diagonal());
+    com_errors_.add(r, v_lpf);
     recordPrePush(r);
     const Eigen::Vector3d xi_lipm = trackJumps(r);
     if (csv_ != nullptr || on_row_) writeRow(r, v_lpf, xi_lpf, xi_lipm);
   }
 
   const DcmErrors& errors() const { return errors_; }
+  const ComErrors& comErrors() const { return com_errors_; }
 
  private:
   /// The low-pass baseline: the kinematic CoM velocity through the Butterworth filter.
@@ -348,6 +383,7 @@ class TickRecorder {
   bool have_pre_push_ = false;
   double first_push_;
   DcmErrors errors_;
+  ComErrors com_errors_;
   TimeseriesRow row_;
 };
 
@@ -406,9 +442,10 @@ void computeRecovery(const ScenarioSpec& spec, const DcmErrors& d, RunResult& re
   result.summary.metrics["recovery_time_s"] = worst;
 }
 
-/// Every metric of the run: three DCMs against the truth, the LIPM jump, the fall; then the
-/// expectations.
-void computeMetrics(const ScenarioSpec& spec, const DcmErrors& d, RunResult& result) {
+/// Every metric of the run: three DCMs and CoMs against the truth, the LIPM jump, the fall; then
+/// the expectations.
+void computeMetrics(const ScenarioSpec& spec, const DcmErrors& d, const ComErrors& com,
+                    RunResult& result) {
   MetricValues& m = result.summary.metrics;
   const auto errors = [&](const std::string& name, const OnlineHorizontalError& signal) {
     m["dcm_" + name + "_rmse_m"] = signal.rms();
@@ -422,6 +459,7 @@ void computeMetrics(const ScenarioSpec& spec, const DcmErrors& d, RunResult& res
   m["dcm_est_to_raw_rmse_ratio"] = m["dcm_est_rmse_m"] / m["dcm_raw_rmse_m"];
   m["dcm_lag_advantage_s"] = m["dcm_lpf_lag_s"] - m["dcm_est_lag_s"];
   d.consistency.write(m);
+  com.write(m);
   m["lipm_dcm_jump_error_rel"] =
       result.simulated_jumps.empty()
           ? kNaN
@@ -547,7 +585,7 @@ RunResult runScenario(const ScenarioSpec& spec, const RunOptions& options) {
   if (options.progress) options.progress(1.0);
 
   // metrics, then the summary (the wall time last)
-  computeMetrics(spec, recorder.errors(), result);
+  computeMetrics(spec, recorder.errors(), recorder.comErrors(), result);
   fillSummary(spec, config, result);
   result.summary.extra["dcm_est_rmse_per_minute_m"] = recorder.errors().perMinuteRms();
   result.wall_time_s =

@@ -108,3 +108,27 @@ def test_covariance_consistency_metrics_match_the_time_series(source_dir):
         assert r.metrics["dcm_est_nees_" + axis] == pytest.approx(nees.mean(), rel=1e-9)
         assert r.metrics["dcm_est_1sigma_fraction_" + axis] == pytest.approx((nees <= 1).mean())
         assert r.metrics["dcm_est_2sigma_fraction_" + axis] == pytest.approx((nees <= 4).mean())
+
+
+def test_com_metrics_match_the_time_series(source_dir):
+    """com_S_rmse_m, com_S_z_rmse_m, comvel_S_rmse_mps and comvel_S_z_rmse_mps (S = est, raw,
+    lpf), computed here again from the data frame after settle_s = 0.5 s; and the true DCM from
+    the true CoM height, ζ = c + √(c_z / g) ċ (the CSV's %.9g: 1e-6 relative)."""
+    r = owcomm.run(scenario(source_dir, "push_forward_small"), overrides=SHORT)
+    ts = r.timeseries[r.timeseries["t"] >= 0.5]
+    for s in ("est", "raw", "lpf"):
+        for quantity, unit in (("com", "m"), ("comvel", "mps")):
+            e = np.stack([ts[f"{quantity}_{s}_{a}"] - ts[f"{quantity}_true_{a}"] for a in "xyz"])
+            rms = np.sqrt((e**2).sum(axis=0).mean())
+            rms_z = np.sqrt((e[2] ** 2).mean())
+            assert r.metrics[f"{quantity}_{s}_rmse_{unit}"] == pytest.approx(rms, rel=1e-4)
+            assert r.metrics[f"{quantity}_{s}_z_rmse_{unit}"] == pytest.approx(rms_z, rel=1e-4)
+    m = r.metrics
+    assert m["com_est_to_raw_rmse_ratio"] == pytest.approx(m["com_est_rmse_m"] / m["com_raw_rmse_m"])
+    assert m["comvel_est_to_lpf_z_rmse_ratio"] == pytest.approx(
+        m["comvel_est_z_rmse_mps"] / m["comvel_lpf_z_rmse_mps"]
+    )
+    b = np.sqrt(ts["com_true_z"] / 9.81)
+    for a in "xyz":
+        dcm = ts[f"com_true_{a}"] + b * ts[f"comvel_true_{a}"]
+        assert np.allclose(ts[f"dcm_true_{a}"], dcm, rtol=0, atol=1e-6)

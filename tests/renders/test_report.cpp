@@ -107,7 +107,7 @@ const char* kSummary = R"({
   "seed": 7,
   "model": "models/owcomm_humanoid.xml",
   "metrics": {"dcm_est_rmse_m": 0.0021, "dcm_est_lag_s": 0.004, "dcm_lpf_rmse_m": null,
-              "fell": false},
+              "comvel_est_z_rmse_mps": 0.0123, "fell": false},
   "expectations": [
     {"metric": "dcm_est_rmse_m", "op": "max", "threshold": 0.003, "value": 0.0021, "pass": true},
     {"metric": "dcm_est_lag_s", "op": "max", "threshold": 0.002, "value": 0.004, "pass": false}
@@ -375,6 +375,10 @@ TEST(RunReport, MetricsTableShowsValuesAndPassFail) {
   // the metrics table: a null metric is n/a, a boolean stays a boolean
   EXPECT_NE(html.find("<td>dcm_lpf_rmse_m</td><td class=\"num\">n/a</td>"), std::string::npos);
   EXPECT_NE(html.find("<td>fell</td><td class=\"num\">false</td>"), std::string::npos);
+  // a velocity metric (suffix _mps) in m/s, also in mm/s
+  EXPECT_NE(html.find("<td>comvel_est_z_rmse_mps</td><td class=\"num\">0.0123 (12.3 mm/s)</td>"
+                      "<td>m/s</td>"),
+            std::string::npos);
   // free-form summary fields are shown
   EXPECT_NE(html.find("&quot;pelvis&quot;"), std::string::npos);
 

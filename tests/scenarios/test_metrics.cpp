@@ -1,7 +1,7 @@
-// Metrics and the Butterworth baseline filter against closed forms: horizontal RMS / max on
-// synthetic errors with known values, lag recovery of known shifts (integer and sub-sample) of
-// sinusoids and a step, the filter's response vs the analytic Butterworth magnitude, the LIPM
-// jump error and expectation evaluation.
+// Metrics and the Butterworth baseline filter against closed forms: horizontal RMS / max and the
+// CoM's 3-D / vertical RMS on synthetic errors with known values, lag recovery of known shifts
+// (integer and sub-sample) of sinusoids and a step, the filter's response vs the analytic
+// Butterworth magnitude, the LIPM jump error and expectation evaluation.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -54,6 +54,65 @@ TEST(Metrics, HorizontalRmsAndMaxAfterSettle) {
   EXPECT_TRUE(std::isnan(ow::scenarios::horizontalErrorRms(t, signal, truth, 10.0)));
   signal.pop_back();
   EXPECT_THROW(ow::scenarios::horizontalErrorRms(t, signal, truth, 0.5), std::invalid_argument);
+}
+
+// The CoM's 3-D and vertical RMS on an error of known size: after settle_s the error is
+// (3, 0, 4) mm on even samples and (0, −12, 5) mm on odd ones, so the 3-D RMS is
+// √((25 + 169)/2) mm and the vertical √((16 + 25)/2) mm; before settle_s a 10 cm error that must
+// not count. A horizontal metric would give √((9 + 144)/2) mm: the z part is really in.
+TEST(Metrics, ThreeDimensionalAndVerticalRmsAfterSettle) {
+  const std::vector<double> t = timeAxis(0.001, 2000);
+  Vec3Series truth, signal;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    truth.push_back(path(t[i]));
+    const Vector3d e = t[i] < 0.5     ? Vector3d(0.1, 0.1, 0.1)
+                       : (i % 2 == 0) ? Vector3d(0.003, 0.0, 0.004)
+                                      : Vector3d(0.0, -0.012, 0.005);
+    signal.push_back(truth.back() + e);
+  }
+  // 1e-12: sums of 1500 squares of millimetres, double rounding only
+  EXPECT_NEAR(ow::scenarios::errorRms(t, signal, truth, 0.5), std::sqrt((25e-6 + 169e-6) / 2.0),
+              1e-12);
+  EXPECT_NEAR(ow::scenarios::verticalErrorRms(t, signal, truth, 0.5),
+              std::sqrt((16e-6 + 25e-6) / 2.0), 1e-12);
+  EXPECT_GT(ow::scenarios::errorRms(t, signal, truth, 0.5),
+            ow::scenarios::horizontalErrorRms(t, signal, truth, 0.5) + 1e-3);
+  // the transient counts once the window includes it
+  EXPECT_GT(ow::scenarios::errorRms(t, signal, truth, 0.0), 0.05);
+  EXPECT_TRUE(std::isnan(ow::scenarios::errorRms(t, signal, truth, 10.0)));
+  EXPECT_TRUE(std::isnan(ow::scenarios::verticalErrorRms(t, signal, truth, 10.0)));
+  signal.pop_back();
+  EXPECT_THROW(ow::scenarios::errorRms(t, signal, truth, 0.5), std::invalid_argument);
+  EXPECT_THROW(ow::scenarios::verticalErrorRms(t, signal, truth, 0.5), std::invalid_argument);
+}
+
+// OnlineErrorRms: the same sums in the same order as the whole-series functions, EXPECT_EQ on
+// doubles (bit for bit), on noisy series with and without settled samples
+TEST(OnlineErrorRms, EqualsTheWholeSeriesMetricsBitForBit) {
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0.0, 0.002);
+  for (const int n : {0, 1, 2, 500, 3001}) {
+    for (const double settle : {0.0, 0.5, 100.0}) {
+      std::vector<double> t;
+      Vec3Series truth, signal;
+      ow::scenarios::OnlineErrorRms online(settle);
+      double time = 0.0;
+      for (int i = 0; i < n; ++i) {
+        t.push_back(time);
+        truth.push_back(path(time));
+        signal.push_back(path(time) + Vector3d(noise(rng), noise(rng), noise(rng)));
+        online.add(t.back(), signal.back(), truth.back());
+        time += 0.001;
+      }
+      SCOPED_TRACE("n " + std::to_string(n) + ", settle " + std::to_string(settle));
+      const auto same = [](double a, double b) {
+        return (std::isnan(a) && std::isnan(b)) || a == b;
+      };
+      EXPECT_PRED2(same, online.rms(), ow::scenarios::errorRms(t, signal, truth, settle));
+      EXPECT_PRED2(same, online.verticalRms(),
+                   ow::scenarios::verticalErrorRms(t, signal, truth, settle));
+    }
+  }
 }
 
 // signal(t) = truth(t − lag) + optional white noise

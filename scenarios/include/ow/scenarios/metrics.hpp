@@ -1,7 +1,8 @@
-// Metrics of a run: pure functions over uniformly sampled time series (no MuJoCo). Errors are
-// horizontal: the distance in the world x-y plane between a signal and the true DCM. RMS, max and
-// lag use the samples with t >= settle_s only, so the estimator's start-up transient is not
-// counted. docs/scenarios.md defines every metric in summary.json.
+// Metrics of a run: pure functions over uniformly sampled time series (no MuJoCo). The DCM's
+// errors are horizontal: the distance in the world x-y plane between a signal and the true DCM;
+// the CoM's are 3-D and vertical. RMS, max and lag use the samples with t >= settle_s only, so
+// the estimator's start-up transient is not counted. docs/scenarios.md defines every metric in
+// summary.json.
 #pragma once
 
 #include <Eigen/Core>
@@ -41,6 +42,17 @@ double horizontalErrorRms(const std::vector<double>& t, const Vec3Series& signal
 /// Maximum over samples with t >= settle_s of ‖(signal − truth)_xy‖ (m); NaN if none qualifies.
 double horizontalErrorMax(const std::vector<double>& t, const Vec3Series& signal,
                           const Vec3Series& truth, double settle_s);
+
+/// RMS over samples with t >= settle_s of the 3-D distance ‖signal − truth‖ (the CoM's position
+/// in m, its velocity in m/s); NaN if no sample qualifies; throws std::invalid_argument if the
+/// sizes differ.
+double errorRms(const std::vector<double>& t, const Vec3Series& signal, const Vec3Series& truth,
+                double settle_s);
+
+/// RMS over samples with t >= settle_s of the vertical error (signal − truth)_z; NaN if no sample
+/// qualifies; throws std::invalid_argument if the sizes differ.
+double verticalErrorRms(const std::vector<double>& t, const Vec3Series& signal,
+                        const Vec3Series& truth, double settle_s);
 
 /// Result of a lag search.
 struct LagResult {

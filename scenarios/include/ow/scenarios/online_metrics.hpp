@@ -1,8 +1,8 @@
-// The horizontal DCM error metrics of metrics.hpp computed while a run goes, in memory bounded by
+// The error metrics of metrics.hpp computed while a run goes, in memory bounded by
 // the configuration (max_lag_s / timestep_s samples), not by the run's duration: RMS, max and lag
 // of one signal against the truth, each bit-for-bit the value horizontalErrorRms,
 // horizontalErrorMax and estimateLag return on the whole series (the same sums in the same order;
-// lag(): the shift range from the nominal step, see there).
+// lag(): the shift range from the nominal step, see there); the CoM's 3-D and vertical RMS.
 #pragma once
 
 #include <Eigen/Core>
@@ -57,6 +57,31 @@ class OnlineHorizontalError {
   // per shift k (index k + K): the sum over the window of ‖(signal[i] − truth[i − k])_xy‖²
   std::vector<double> shift_sums_;
   std::size_t window_count_ = 0;
+};
+
+/// errorRms and verticalErrorRms of a stream of samples, bit-for-bit (the same sums in the same
+/// order), in constant memory.
+class OnlineErrorRms {
+ public:
+  explicit OnlineErrorRms(double settle_s) : settle_s_(settle_s) {}
+
+  /// Adds the sample of time t (s).
+  void add(double t, const Eigen::Vector3d& signal, const Eigen::Vector3d& truth) {
+    if (t < settle_s_) return;
+    sum_ += (signal - truth).squaredNorm();
+    const double e = signal.z() - truth.z();
+    sum_z_ += e * e;
+    ++n_;
+  }
+  /// errorRms of the samples so far (NaN before the first settled one).
+  double rms() const;
+  /// verticalErrorRms of the samples so far.
+  double verticalRms() const;
+
+ private:
+  double settle_s_;
+  double sum_ = 0.0, sum_z_ = 0.0;
+  std::size_t n_ = 0;
 };
 
 }  // namespace ow::scenarios
