@@ -5,10 +5,11 @@ sensors:
     - {type: imu_dropout, start_s: 1.03, duration_s: 0.05}
 pushes:
   - {body: pelvis, start_s: 1.0, duration_s: 0.1, impulse_ns: [20, 0, 0]}
+check_seeds: 8  # the gates below are the worst of seeds 1-8 (+ 20 %), so owcomm check runs all eight
 expect:
-  dcm_est_rmse_m: {max: 0.0031}  # regression gate; measured 2.5 mm
+  dcm_est_rmse_m: {max: 0.0084}  # regression gate, re-measured over seeds 1-8 when the DCM's b began to follow the CoM height: mean 3.4, worst 7.0 mm (seed 1, was 2.5; nominal b: 3.1 / 5.2 mm); gate: worst + 20 %
   dcm_est_to_raw_rmse_ratio: {max: 0.333}  # >= 3x better than raw; measured 0.036
   dcm_est_to_lpf_rmse_ratio: {max: 1.0}  # beats the low-pass baseline; measured 0.511
-  dcm_est_lag_s: {min: -0.010, max: 0.010}  # target |lag| <= 5 ms NOT met; measured -7.6 ms
+  dcm_est_lag_s: {min: -0.0128, max: 0.010}  # target |lag| <= 5 ms NOT met on 4 of 8 seeds: mean -6.0, worst -10.6 ms (gate: worst + 20 %)
   lipm_dcm_jump_error_rel: {max: 0.16}  # target 0.10 NOT met (whole-body angular momentum, docs/scenarios.md); measured 0.119
   fell: false

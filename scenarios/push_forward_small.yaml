@@ -11,3 +11,6 @@ expect:
   dcm_est_lag_s: {min: -0.005, max: 0.005}  # issue target |lag| <= 5 ms; measured 2.2 ms
   lipm_dcm_jump_error_rel: {max: 0.15}  # target 0.10 NOT met (whole-body angular momentum, docs/scenarios.md); measured 0.120
   fell: false
+  # CoM height targets (issue 13 item 3), seeds 1-8 mean / worst
+  com_est_to_raw_rmse_ratio: {max: 1.17}  # target <= 0.77 (1.3x better than raw) NOT met: 0.964 / 0.974 (gate: worst + 20 %)
+  comvel_est_to_lpf_z_rmse_ratio: {max: 1.67}  # target < 1 NOT met on 8 of 8 seeds: 1.344 / 1.391 (gate: worst + 20 %)
