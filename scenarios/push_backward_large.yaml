@@ -12,3 +12,7 @@ expect:
   lipm_dcm_jump_error_rel: {max: 0.15}  # target 0.10 NOT met (whole-body angular momentum, docs/scenarios.md); measured 0.120
   centroidal_dcm_jump_error_rel: {max: 0.05}  # issue 13 target (rigid-body centroidal reference, docs/lipm.md); 8 seeds: mean 0.037, worst 0.043
   fell: false
+  # CoM height targets (issue 13 item 3), seeds 1-8 mean / worst
+  com_est_to_raw_rmse_ratio: {max: 1.20}  # target <= 0.77 (1.3x better than raw) NOT met: 0.981 / 0.996 (gate: worst + 20 %)
+  comvel_est_to_lpf_z_rmse_ratio: {max: 1.0}  # issue target (vertical CoM velocity beats the low-pass); 0.830 / 0.864
+  com_est_z_rmse_m: {max: 0.003}  # issue target (large pushes); 0.57 / 0.59 mm

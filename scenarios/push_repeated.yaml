@@ -15,3 +15,6 @@ expect:
   lipm_dcm_jump_error_rel: {max: 0.15}  # target 0.10 NOT met (whole-body angular momentum, docs/scenarios.md); measured 0.105
   centroidal_dcm_jump_error_rel: {max: 0.084}  # target 0.05 NOT met: sideways the legs are no rigid pivot (docs/scenarios.md); 8 seeds: mean 0.065, worst 0.069 (gate: worst + 20 %)
   fell: false
+  # CoM height targets (issue 13 item 3), seeds 1-8 mean / worst
+  com_est_to_raw_rmse_ratio: {max: 1.20}  # target <= 0.77 (1.3x better than raw) NOT met: 0.992 / 0.995 (gate: worst + 20 %)
+  comvel_est_to_lpf_z_rmse_ratio: {max: 1.71}  # target < 1 NOT met on 8 of 8 seeds: 1.333 / 1.417 (gate: worst + 20 %)

@@ -12,3 +12,6 @@ expect:
   lipm_dcm_jump_error_rel: {max: 0.10}  # issue target; measured 0.096
   centroidal_dcm_jump_error_rel: {max: 0.118}  # target 0.05 NOT met: sideways the legs are no rigid pivot (docs/scenarios.md); 8 seeds: mean 0.090, worst 0.098 (gate: worst + 20 %)
   fell: false
+  # CoM height targets (issue 13 item 3), seeds 1-8 mean / worst
+  com_est_to_raw_rmse_ratio: {max: 1.19}  # target <= 0.77 (1.3x better than raw) NOT met: 0.980 / 0.986 (gate: worst + 20 %)
+  comvel_est_to_lpf_z_rmse_ratio: {max: 1.83}  # target < 1 NOT met on 8 of 8 seeds: 1.466 / 1.524 (gate: worst + 20 %)

@@ -31,7 +31,8 @@ using ImuVector = Eigen::Matrix<double, 10, 1>;
                                           X(gate_probability) X(gate_downweight_factor)         \
                                               X(max_consecutive_rejections)                     \
                                                   X(quaternion_norm_tolerance)                  \
-                                                      X(rotation_orthonormality_tolerance)
+                                                      X(rotation_orthonormality_tolerance)      \
+                                                          X(dcm_height_tolerance)
 
 Eigen::Vector4d wxyz(const Quaternion& q) {
   return q.wxyz();
