@@ -8,7 +8,7 @@ model_mismatch:
 com_offset: {enabled: true}
 expect:
   com_offset_true_m: {min: 0.02, max: 0.03}  # the link masses put the model's CoM 29.2 mm off
-  dcm_est_rmse_m: {max: 0.004}  # issue 13 target (after 2 s); 8 seeds: mean 1.52, worst 1.66 mm
-  com_offset_est_rmse_m: {max: 0.003}  # issue 13 target; worst 1.37 mm
-  dcm_est_to_lpf_rmse_ratio: {max: 1.0}  # worst 0.056
+  dcm_est_rmse_m: {max: 0.004}  # issue 13 target (after 2 s); 8 seeds: mean 1.56, worst 2.25 mm
+  com_offset_est_rmse_m: {max: 0.003}  # issue 13 target; worst 1.71 mm
+  dcm_est_to_lpf_rmse_ratio: {max: 1.0}  # worst 0.077
   fell: false

@@ -9,9 +9,9 @@ com_offset: {enabled: true}
 pushes:
   - {body: pelvis, start_s: 3.0, duration_s: 0.1, impulse_ns: [20, 0, 0]}
 expect:
-  dcm_est_rmse_m: {max: 0.008}  # issue 13 target (pushed, after 2 s); 8 seeds: mean 2.62, worst 4.03 mm
-  com_offset_est_rmse_m: {max: 0.003}  # frozen through the push; worst 0.61 mm
+  dcm_est_rmse_m: {max: 0.008}  # issue 13 target (pushed, after 2 s); 8 seeds: mean 2.76, worst 4.00 mm
+  com_offset_est_rmse_m: {max: 0.003}  # frozen through the push; worst 1.05 mm
   dcm_est_to_raw_rmse_ratio: {max: 0.333}  # worst 0.055
-  dcm_est_to_lpf_rmse_ratio: {max: 1.0}  # worst 0.17
-  dcm_est_lag_s: {min: -0.0065, max: 0.005}  # target |lag| <= 5 ms NOT met on 1 of 8 seeds: mean +0.1, worst -5.4 ms (gate: worst + 20 %)
+  dcm_est_to_lpf_rmse_ratio: {max: 1.0}  # worst 0.18
+  dcm_est_lag_s: {min: -0.005, max: 0.005}  # issue target |lag| <= 5 ms; 8 seeds: mean +0.0, worst -2.1 ms
   fell: false
