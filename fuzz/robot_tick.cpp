@@ -24,6 +24,7 @@ RobotPipelineConfig bipedConfig(BaseOrientationSource source) {
   RobotPipelineConfig c;
   c.base_orientation = source;
   c.comm.estimator.nominal_com_height = 0.85;
+  c.com_offset.enabled = true;  // the CoM offset stage runs too (off by default)
   // 12-bit encoders: LSB²/12, finite differences at 1 kHz (as tests/robot)
   const double lsb = 2.0 * 3.14159265358979323846 / 4096.0;
   c.joint_angle_variance = lsb * lsb / 12.0;
@@ -147,6 +148,12 @@ void checkPipeline(const RobotPipeline& p, int tick) {
           tick, "foot state not finite");
   }
   check(p.attitude().baseOrientation().allFinite(), tick, "base attitude not finite");
+  // the CoM offset: finite, within its bound, its covariance symmetric and positive
+  const Eigen::Matrix2d& P = o.com_offset_covariance;
+  check(o.com_offset.allFinite() && o.zmp.allFinite() && P.allFinite() &&
+            o.com_offset.cwiseAbs().maxCoeff() <= p.model().config().com_offset.max_offset &&
+            P(0, 1) == P(1, 0) && P(0, 0) > 0.0 && P(1, 1) > 0.0 && P.determinant() > 0.0,
+        tick, "CoM offset not finite, beyond its bound or its covariance not PD");
   for (int i = 0; i < 2; ++i) {
     check(p.realOdometry().footPosition(i).allFinite() &&
               p.realOdometry().footOrientation(i).allFinite(),

@@ -80,6 +80,7 @@ TEST(NoAllocation, RobotPipelineUpdateAllocatesNothing) {
   ow::RobotPipelineConfig config;
   config.joint_angle_variance = 1e-7;
   config.joint_velocity_variance = 0.2;
+  config.com_offset.enabled = true;  // its stage too (off by default)
   for (ow::BaseOrientationSource source :
        {ow::BaseOrientationSource::kFused, ow::BaseOrientationSource::kImu,
         ow::BaseOrientationSource::kStanceFoot}) {
@@ -120,7 +121,8 @@ TEST(NoAllocation, RobotPipelineUpdateAllocatesNothing) {
     EXPECT_EQ(ow::test::mallocCount() - mallocs_before, 0);
     // the bad inputs and the landing did run through update()
     for (ow::RobotFlag f : {ow::RobotFlag::kJointPositionRejected, ow::RobotFlag::kWrenchRejected,
-                            ow::RobotFlag::kTimestampRejected, ow::RobotFlag::kNoStanceFoot}) {
+                            ow::RobotFlag::kTimestampRejected, ow::RobotFlag::kNoStanceFoot,
+                            ow::RobotFlag::kComOffsetFrozen}) {
       EXPECT_NE(flags & static_cast<std::uint32_t>(f), 0u) << ow::toString(f);
     }
     if (source == ow::BaseOrientationSource::kFused) {

@@ -502,3 +502,23 @@ TEST(RobotPipeline, ComOffsetFreezesWhileAFootRolls) {
 
 }  // namespace
 }  // namespace ow
+
+namespace ow {
+namespace {
+
+TEST(RobotPipeline, ComOffsetKeepsAFiniteZmpThroughANanJoint) {
+  // a NaN joint leaves the feet's poses NaN for the tick: the ZMP keeps the last finite one
+  // (robot_tick fuzz finding seed-com-offset-nan-joint-zmp)
+  Standing s(BaseOrientationSource::kFused, true);
+  s.run(100);
+  const Eigen::Vector2d zmp = s.pipeline.output().zmp;
+  s.in.q[2] = std::numeric_limits<double>::quiet_NaN();
+  const RobotOutput& o = s.tick();
+  EXPECT_TRUE(o.status.has(RobotFlag::kJointPositionRejected));
+  EXPECT_EQ(o.zmp, zmp);
+  EXPECT_TRUE(o.com_offset.allFinite() && o.com_offset_covariance.allFinite());
+  expectFinite(s.pipeline);
+}
+
+}  // namespace
+}  // namespace ow

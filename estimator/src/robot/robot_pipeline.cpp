@@ -533,7 +533,10 @@ void RobotPipeline::updateZmp() noexcept {
     force += f.load + foot.mass * g;
     moment += f.load * f.W_p_cop.head<2>() + foot.mass * g * W_c_foot.head<2>();
   }
-  if (force > 0.0) out_.zmp = moment / force;
+  // kept from the last tick unless this one's kinematics and wrenches give a finite one (a NaN
+  // joint leaves the feet's poses NaN: the fuzzer's finding)
+  const Eigen::Vector2d zmp = moment / force;
+  if (force > 0.0 && zmp.allFinite()) out_.zmp = zmp;
 }
 
 void RobotPipeline::offsetObservability(ComOffsetObservation& o) const noexcept {
