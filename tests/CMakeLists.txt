@@ -4,6 +4,9 @@
 if(OWCOMM_SANITIZE)
   add_compile_options(-O0)
 endif()
+# the helpers every folder's tests may share (tests/support: scratch folders, MuJoCo models from
+# strings, captured commands, the counting allocator)
+include_directories(${CMAKE_CURRENT_SOURCE_DIR}/support)
 add_subdirectory(estimator)
 if(OWCOMM_WITH_URDF AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/kinematics/CMakeLists.txt)
   add_subdirectory(kinematics)

@@ -9,22 +9,15 @@
 #include <string>
 
 #include "captured_command.hpp"
+#include "scratch_dir.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
 /// A fresh folder under the temp folder, removed at the end of the test.
-struct Scratch {
-  fs::path path = fs::temp_directory_path() / ("owcomm-check-" + std::to_string(getpid()));
-  Scratch() {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~Scratch() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
+struct Scratch : ow::test::ScratchDir {
+  Scratch() : ScratchDir("owcomm-check") {}
   /// A 0.6 s standing scenario on 3 seeds with `expect` as its expect: block.
   fs::path scenario(const std::string& expect) const {
     const fs::path p = path / "tiny.yaml";

@@ -10,6 +10,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 #include "captured_command.hpp"
+#include "scratch_dir.hpp"
 
 #include <cstdint>
 #include <cstdlib>
@@ -25,20 +26,8 @@ namespace fs = std::filesystem;
 using ow::test::readTextFile;
 
 /// A fresh folder under the temp folder, removed at the end of the test.
-struct Scratch {
-  fs::path path = fs::temp_directory_path() / ("owcomm-inputs-" + std::to_string(getpid()));
-  Scratch() {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~Scratch() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  fs::path file(const std::string& name, const std::string& text) const {
-    std::ofstream(path / name, std::ios::binary) << text;
-    return path / name;
-  }
+struct Scratch : ow::test::ScratchDir {
+  Scratch() : ScratchDir("owcomm-inputs") {}
 };
 
 using Result = ow::test::CommandResult;

@@ -12,16 +12,12 @@
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
+#include "mujoco_test_util.hpp"
+
 namespace ow::models::test {
 
-struct ModelDeleter {
-  void operator()(mjModel* m) const { mj_deleteModel(m); }
-};
-struct DataDeleter {
-  void operator()(mjData* d) const { mj_deleteData(d); }
-};
-using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
-using DataPtr = std::unique_ptr<mjData, DataDeleter>;
+using ow::test::DataPtr;
+using ow::test::ModelPtr;
 
 /// Result of loading an MJCF/URDF file: the model (null on error) and the compiler message.
 struct Loaded {

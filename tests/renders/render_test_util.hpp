@@ -14,16 +14,13 @@
 #include <string>
 #include <vector>
 
+#include "mujoco_test_util.hpp"
+
 namespace ow::renders::test {
 
-struct ModelDeleter {
-  void operator()(mjModel* m) const { mj_deleteModel(m); }
-};
-struct DataDeleter {
-  void operator()(mjData* d) const { mj_deleteData(d); }
-};
-using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
-using DataPtr = std::unique_ptr<mjData, DataDeleter>;
+using ow::test::DataPtr;
+using ow::test::loadXmlString;
+using ow::test::ModelPtr;
 
 /// A floor, one light, one grey box resting at the origin: nothing that could be mistaken for a
 /// pure-coloured marker.
@@ -43,19 +40,6 @@ inline constexpr const char* kFloorXml = R"(
     </body>
   </worldbody>
 </mujoco>)";
-
-inline ModelPtr loadXmlString(const char* xml) {
-  char error[1000] = "";
-  auto vfs = std::make_unique<mjVFS>();  // ~2 MB: not on the stack
-  mj_defaultVFS(vfs.get());
-  const std::size_t size = std::strlen(xml);
-  mj_makeEmptyFileVFS(vfs.get(), "model.xml", static_cast<int>(size));
-  std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), "model.xml")], xml, size);
-  ModelPtr m(mj_loadXML("model.xml", vfs.get(), error, sizeof(error)));
-  mj_deleteVFS(vfs.get());
-  EXPECT_TRUE(m) << error;
-  return m;
-}
 
 inline ModelPtr loadHumanoid() {
   char error[1000] = "";

@@ -10,6 +10,7 @@
 #include <memory>
 #include <random>
 
+#include "mujoco_test_util.hpp"
 #include "ow/scenarios/centroidal.hpp"
 #include "ow/scenarios/lipm.hpp"
 
@@ -17,27 +18,9 @@ namespace {
 
 using ow::centroidal::PivotPush;
 
-struct ModelDeleter {
-  void operator()(mjModel* m) const { mj_deleteModel(m); }
-};
-struct DataDeleter {
-  void operator()(mjData* d) const { mj_deleteData(d); }
-};
-using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
-using DataPtr = std::unique_ptr<mjData, DataDeleter>;
-
-ModelPtr loadXmlString(const char* xml) {
-  char error[1000] = "";
-  auto vfs = std::make_unique<mjVFS>();  // ~2 MB: not on the stack
-  mj_defaultVFS(vfs.get());
-  const std::size_t size = std::strlen(xml);
-  mj_makeEmptyFileVFS(vfs.get(), "model.xml", static_cast<int>(size));
-  std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), "model.xml")], xml, size);
-  ModelPtr m(mj_loadXML("model.xml", vfs.get(), error, sizeof(error)));
-  mj_deleteVFS(vfs.get());
-  EXPECT_TRUE(m) << error;
-  return m;
-}
+using ow::test::DataPtr;
+using ow::test::loadXmlString;
+using ow::test::ModelPtr;
 
 /// A body of mass m, inertia diag(ixx, iyy, izz) rotated by `yaw` about z, CoM at height z above
 /// the pivot at the origin.

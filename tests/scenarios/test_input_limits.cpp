@@ -13,6 +13,7 @@
 
 #include "ow/scenarios/capturability.hpp"
 #include "ow/scenarios/scenario_loader.hpp"
+#include "scratch_dir.hpp"
 
 namespace {
 
@@ -31,21 +32,8 @@ std::string loadError(const fs::path& path) {
 }
 
 /// A fresh folder under the temp folder, removed at the end of the test.
-struct Scratch {
-  fs::path path =
-      fs::temp_directory_path() / ("owcomm-scenario-limits-" + std::to_string(getpid()));
-  Scratch() {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~Scratch() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  fs::path file(const std::string& name, const std::string& text) const {
-    std::ofstream(path / name, std::ios::binary) << text;
-    return path / name;
-  }
+struct Scratch : ow::test::ScratchDir {
+  Scratch() : ScratchDir("owcomm-scenario-limits") {}
 };
 
 TEST(ScenarioFileLimits, DeviceDirectoryAndEmptyFilesAreInputErrorsNamingTheFile) {
