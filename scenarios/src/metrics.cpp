@@ -54,8 +54,8 @@ const std::vector<MetricInfo>& metricCatalog() {
        "RMS of the horizontal distance between the robot side's CoM offset estimate and the "
        "true one (the true CoM minus the robot-side model's CoM at the true state)"},
       {"com_offset_true_m", "m", false,
-       "mean horizontal CoM error of the robot-side model at the true state (0 for an exact "
-       "model)"},
+       "mean horizontal CoM error of the robot-side model at the true state (0 without "
+       "model_mismatch: the world's URDF agrees with MuJoCo to rounding)"},
       {"com_est_rmse_m", "m", false, "RMS 3-D error of the estimated CoM position after settle_s"},
       {"com_raw_rmse_m", "m", false, "the same for the raw kinematic CoM"},
       {"com_lpf_rmse_m", "m", false,

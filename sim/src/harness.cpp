@@ -95,9 +95,11 @@ Harness::Harness(const HarnessConfig& config)
 
   // the robot side, the robot-side model at the true state, the controller holding the posture
   buildRobotSide();
-  model_joints_ = std::make_unique<ow::JointIndexMap>(*robot_, joint_names_);
-  model_kinematics_ = std::make_unique<ow::KinematicsData>(*robot_);
-  q_model_ = Eigen::VectorXd::Zero(robot_->nq());
+  if (config_.model_differs) {
+    model_joints_ = std::make_unique<ow::JointIndexMap>(*robot_, joint_names_);
+    model_kinematics_ = std::make_unique<ow::KinematicsData>(*robot_);
+    q_model_ = Eigen::VectorXd::Zero(robot_->nq());
+  }
   ControllerConfig cc = config_.controller;
   cc.dcm_time_constant = b_;
   controller_ = std::make_unique<BalanceController>(cc, joint_names_, posture, limits);
@@ -224,7 +226,7 @@ const StepRecord& Harness::step() {
   // the robot side: contacts, attitude, leg odometry, both CoMMs; the robot-side model's CoM
   // error at the true state
   recordRobotSide(pipeline_->update(input_));
-  recordModelComOffset();
+  if (config_.model_differs) recordModelComOffset();
   // controller: torques for the next tick
   control(dt);
   // fall: pelvis too low or its z axis tilted too far

@@ -59,6 +59,10 @@ struct HarnessConfig {
   std::vector<SensorFault> faults;
   /// the robot-side model; when set it replaces loading urdf_path (e.g. with perturbed masses)
   std::shared_ptr<const ow::RobotModel> robot_model;
+  /// the robot-side model is not the world's (masses or CoMs changed): record its CoM error at the
+  /// true state every tick (StepRecord::model_com_offset; a kinematics pass per tick, so only
+  /// then: the world's own URDF agrees with MuJoCo to rounding, MujocoAgreement)
+  bool model_differs = false;
   /// MJCF keyframe the world starts from, then joint angles (rad) set on top of it by joint name
   std::string keyframe = "stand";
   std::map<std::string, double> initial_joints;
@@ -103,7 +107,8 @@ struct StepRecord {
   std::uint32_t robot_status = 0;
   /// the real robot's CoM offset: estimated by the robot side (δ̂, m) with its variances (m²), and
   /// the true one, what the robot-side model gets wrong at the true state: the true CoM minus the
-  /// robot-side model's CoM at the true joint angles and pelvis pose (x, y in W)
+  /// robot-side model's CoM at the true joint angles and pelvis pose (x, y in W; 0 unless
+  /// HarnessConfig::model_differs)
   Eigen::Vector2d est_com_offset = Eigen::Vector2d::Zero();
   Eigen::Vector2d est_com_offset_variance = Eigen::Vector2d::Zero();
   Eigen::Vector2d model_com_offset = Eigen::Vector2d::Zero();
