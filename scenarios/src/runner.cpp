@@ -196,7 +196,6 @@ struct DcmErrors {
       : est(spec.settle_s, spec.max_lag_s, dt),
         raw(spec.settle_s, spec.max_lag_s, dt),
         lpf(spec.settle_s, spec.max_lag_s, dt),
-        offset{spec.settle_s},
         settle_s(spec.settle_s),
         keep_error_series(!spec.sensors.faults.empty()) {
     const auto minutes = static_cast<std::size_t>(std::ceil(spec.duration_s / 60.0));
@@ -233,7 +232,6 @@ struct DcmErrors {
   }
   OnlineHorizontalError est, raw, lpf;
   DcmConsistency consistency;
-  ComOffsetErrors offset;
   double settle_s;
   /// the estimate's horizontal error per tick, for recovery_time_s: kept only in a run with
   /// sensor faults (16 bytes per tick: 58 MB for an hour)
@@ -245,18 +243,19 @@ struct DcmErrors {
 
 /// The CoM's position and velocity errors of the estimate, the raw kinematics and the low-pass
 /// baseline (the kinematic position, the filtered velocity) against the truth, 3-D and vertical,
-/// over the samples after settle_s (the DCM metrics' window).
+/// over the samples after settle_s (the DCM metrics' window), and the CoM offset estimate's.
 struct ComErrors {
   explicit ComErrors(double settle_s)
-      : position{OnlineErrorRms(settle_s), OnlineErrorRms(settle_s), OnlineErrorRms(settle_s)},
-        velocity{OnlineErrorRms(settle_s), OnlineErrorRms(settle_s), OnlineErrorRms(settle_s)} {}
+      : position{OnlineErrorRms(settle_s), OnlineErrorRms(settle_s)},
+        velocity{OnlineErrorRms(settle_s), OnlineErrorRms(settle_s), OnlineErrorRms(settle_s)},
+        offset{settle_s} {}
   void add(const ow::sim::StepRecord& r, const Eigen::Vector3d& v_lpf) {
     position[0].add(r.t, r.est_com, r.truth.com);
     position[1].add(r.t, r.raw_com, r.truth.com);
-    position[2].add(r.t, r.raw_com, r.truth.com);
     velocity[0].add(r.t, r.est_com_velocity, r.truth.com_velocity);
     velocity[1].add(r.t, r.raw_com_velocity, r.truth.com_velocity);
     velocity[2].add(r.t, v_lpf, r.truth.com_velocity);
+    offset.add(r.t, r.est_com_offset, r.model_com_offset);
   }
   /// com_S_rmse_m, com_S_z_rmse_m, comvel_S_rmse_mps, comvel_S_z_rmse_mps for S = est, raw,
   /// lpf, and the ratios of the targets (3-D position vs raw, vertical velocity vs lpf)
@@ -264,15 +263,19 @@ struct ComErrors {
     const char* source[3] = {"est", "raw", "lpf"};
     for (std::size_t k = 0; k < 3; ++k) {
       const std::string s = source[k];
-      m["com_" + s + "_rmse_m"] = position[k].rms();
-      m["com_" + s + "_z_rmse_m"] = position[k].verticalRms();
+      const OnlineErrorRms& p = position[std::min<std::size_t>(k, 1)];  // lpf: the raw CoM
+      m["com_" + s + "_rmse_m"] = p.rms();
+      m["com_" + s + "_z_rmse_m"] = p.verticalRms();
       m["comvel_" + s + "_rmse_mps"] = velocity[k].rms();
       m["comvel_" + s + "_z_rmse_mps"] = velocity[k].verticalRms();
     }
     m["com_est_to_raw_rmse_ratio"] = m["com_est_rmse_m"] / m["com_raw_rmse_m"];
     m["comvel_est_to_lpf_z_rmse_ratio"] = m["comvel_est_z_rmse_mps"] / m["comvel_lpf_z_rmse_mps"];
+    offset.write(m);
   }
-  std::array<OnlineErrorRms, 3> position, velocity;  // est, raw, lpf
+  std::array<OnlineErrorRms, 2> position;  // est, raw (the low-pass baseline's CoM is the raw one)
+  std::array<OnlineErrorRms, 3> velocity;  // est, raw, lpf
+  ComOffsetErrors offset;
 };
 
 /// What a run records at every tick: the series for the metrics, the low-pass baseline, the
@@ -305,7 +308,6 @@ class TickRecorder {
     const Eigen::Vector3d v_lpf = lowPassVelocity(r);
     const Eigen::Vector3d xi_lpf = r.raw_com + b_ * v_lpf;
     errors_.add(r.t, r.truth.dcm, r.est_dcm, r.raw_dcm, xi_lpf, r.est_dcm_covariance.diagonal());
-    errors_.offset.add(r.t, r.est_com_offset, r.model_com_offset);
     com_errors_.add(r, v_lpf);
     recordPrePush(r);
     const Eigen::Vector3d xi_lipm = trackJumps(r, m, d);
@@ -521,7 +523,6 @@ void computeMetrics(const ScenarioSpec& spec, const DcmErrors& d, const ComError
   errors("est", d.est);
   errors("raw", d.raw);
   errors("lpf", d.lpf);
-  d.offset.write(m);
   m["dcm_est_to_lpf_rmse_ratio"] = m["dcm_est_rmse_m"] / m["dcm_lpf_rmse_m"];
   m["dcm_est_to_raw_rmse_ratio"] = m["dcm_est_rmse_m"] / m["dcm_raw_rmse_m"];
   m["dcm_lag_advantage_s"] = m["dcm_lpf_lag_s"] - m["dcm_est_lag_s"];
