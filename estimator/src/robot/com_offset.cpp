@@ -53,7 +53,6 @@ void ComOffsetEstimator::clear() noexcept {
   kf_.reset(OffsetKf::State::Zero(), OffsetKf::StateMatrix::Identity() * (s * s));
   frozen_for_ = 0.0;
   filter_started_ = false;
-  residual_.setZero();
 }
 
 ComOffsetResult ComOffsetEstimator::update(const ComOffsetObservation& o, double dt) noexcept {
@@ -61,7 +60,6 @@ ComOffsetResult ComOffsetEstimator::update(const ComOffsetObservation& o, double
   // random walk over the tick
   propagate(dt);
   frozen_for_ = std::max(0.0, frozen_for_ - dt);
-  residual_.setZero();
   // the observation's low-passes run on every tick with finite inputs, used or not, so they are
   // settled whenever the observation is usable again
   const double b = o.dcm_time_constant;
@@ -79,7 +77,6 @@ ComOffsetResult ComOffsetEstimator::update(const ComOffsetObservation& o, double
   }
   // a tick whose inputs are not usable is left out on its own (a vibration's load peak)
   if (!o.observable) return ComOffsetResult::kFrozen;
-  residual_ = y - kf_.state();
   // far from δ̂ by its noise: an external force (a push), frozen as well
   if (!gate(y)) {
     frozen_for_ = config_->hold_time;
@@ -118,7 +115,7 @@ void ComOffsetEstimator::propagate(double dt) noexcept {
   for (int i = 0; i < 2; ++i) P(i, i) = std::min(P(i, i) + q, prior);
 }
 
-bool ComOffsetEstimator::gate(const Eigen::Vector2d& y) noexcept {
+bool ComOffsetEstimator::gate(const Eigen::Vector2d& y) const noexcept {
   // normalized residual against δ̂ with the filtered observation's variance σ² + P (not the
   // spectral density's per-tick equivalent, which is made for averaging, not for telling a push
   // from a sway)

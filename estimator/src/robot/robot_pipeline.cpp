@@ -516,7 +516,7 @@ void RobotPipeline::estimateCom(const RobotInput& in) noexcept {
 
 namespace ow {
 
-void RobotPipeline::updateZmp() noexcept {
+double RobotPipeline::updateZmp() noexcept {
   // the ankle sensors do not weigh the feet below them: each loaded foot's CoP under its load,
   // plus the foot link's weight at its CoM (a foot of 1 kg with its CoM 20 mm ahead of the
   // ankle moves the ZMP of a 40 kg robot by 1 mm)
@@ -537,45 +537,35 @@ void RobotPipeline::updateZmp() noexcept {
   // joint leaves the feet's poses NaN: the fuzzer's finding)
   const Eigen::Vector2d zmp = moment / force;
   if (force > 0.0 && zmp.allFinite()) out_.zmp = zmp;
+  return force;
 }
 
-void RobotPipeline::offsetObservability(ComOffsetObservation& o) const noexcept {
+void RobotPipeline::offsetObservability(double supported, ComOffsetObservation& o) const noexcept {
   // standing on flat feet: a rolling foot's CoP is on an edge, not where the weight is
-  bool any_loaded = false;
-  double load = 0.0;
-  o.disturbed = false;
-  for (const FootState& f : out_.feet) {
-    o.disturbed = o.disturbed || (f.loaded && !f.flat);
-    any_loaded = any_loaded || f.loaded;
-    load += f.loaded ? f.load : 0.0;
-  }
-  o.disturbed = o.disturbed || !any_loaded;
+  o.disturbed = !(supported > 0.0);  // no foot loaded
+  for (const FootState& f : out_.feet) o.disturbed = o.disturbed || (f.loaded && !f.flat);
   // this tick's inputs: the CoMM took its kinematics as they were, the joints and the wrenches
   // were read, the feet carry the robot's weight (not in flight, not an impact's peak)
   const UpdateStatus st = out_.real_status;
   const ComEstimatorConfig& e = model_->config().comm.estimator;
   const double weight = model_->robot().total_mass * e.gravity;
-  for (int i = 0; i < 2; ++i) {
-    if (out_.feet[static_cast<std::size_t>(i)].loaded) {
-      load += model_->robot().links[static_cast<std::size_t>(foot_link_[i])].mass * e.gravity;
-    }
-  }
-  o.observable = comm_.real().initialized() && st.accepted() && !st.kinematicsDoubted() &&
-                 !st.has(UpdateFlag::kInitialized) && !st.has(UpdateFlag::kReset) &&
-                 last_odometry_ok_ && !out_.status.has(RobotFlag::kWrenchRejected) &&
-                 std::abs(load - weight) <= model_->config().com_offset.load_tolerance * weight;
+  o.observable =
+      comm_.real().initialized() && st.accepted() && !st.kinematicsDoubted() &&
+      !st.has(UpdateFlag::kInitialized) && !st.has(UpdateFlag::kReset) && last_odometry_ok_ &&
+      !out_.status.has(RobotFlag::kWrenchRejected) &&
+      std::abs(supported - weight) <= model_->config().com_offset.load_tolerance * weight;
 }
 
 void RobotPipeline::estimateComOffset() noexcept {
   // the observation: the ZMP, the CoMM's (uncorrected) CoM and velocity
   const ComEstimate& e = comm_.real().estimate();
   ComOffsetObservation o;
-  updateZmp();
+  const double supported = updateZmp();
   o.zmp = out_.zmp;
   o.com = e.pose.head<2>();
   o.com_velocity = e.twist.head<2>();
   o.dcm_time_constant = e.dcm_time_constant;
-  offsetObservability(o);
+  offsetObservability(supported, o);
   switch (offset_.update(o, dt_)) {
     case ComOffsetResult::kFrozen:
       out_.status.set(RobotFlag::kComOffsetFrozen);

@@ -128,15 +128,13 @@ class ComOffsetEstimator {
   /// estimated offset δ = true CoM − model CoM (W, m) and its covariance (m²)
   Eigen::Vector2d offset() const noexcept { return kf_.state(); }
   const Eigen::Matrix2d& covariance() const noexcept { return kf_.covariance(); }
-  /// the last observation's residual y − δ̂ (m; zero when none was made)
-  const Eigen::Vector2d& residual() const noexcept { return residual_; }
 
  private:
   using OffsetKf = KalmanFilter<2, 1, 2>;
   // stages of update()
   void propagate(double dt) noexcept;
   Eigen::Vector2d filterObservation(const ComOffsetObservation& o, double dt) noexcept;
-  bool gate(const Eigen::Vector2d& y) noexcept;
+  bool gate(const Eigen::Vector2d& y) const noexcept;
   ComOffsetResult correct(const Eigen::Vector2d& y, double dt) noexcept;
 
   const ComOffsetConfig* config_;
@@ -147,7 +145,6 @@ class ComOffsetEstimator {
   bool filter_started_ = false;
   Eigen::Vector2d lp_pc_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d lp_velocity_ = Eigen::Vector2d::Zero();
-  Eigen::Vector2d residual_ = Eigen::Vector2d::Zero();
 };
 
 }  // namespace ow

@@ -324,8 +324,10 @@ class RobotPipeline {
   void correctAttitude(const ImuChannels& imu) noexcept;
   void commandedOdometryStep(const RobotInput& in) noexcept;
   void estimateCom(const RobotInput& in) noexcept;
-  void updateZmp() noexcept;
-  void offsetObservability(ComOffsetObservation& o) const noexcept;
+  // the ZMP of the loaded feet into out_.zmp; returns the weight they carry (N, their sensors'
+  // loads plus the feet's own weight)
+  double updateZmp() noexcept;
+  void offsetObservability(double supported, ComOffsetObservation& o) const noexcept;
   void estimateComOffset() noexcept;
 
   const RobotPipelineModel* model_;
