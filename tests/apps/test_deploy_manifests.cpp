@@ -14,16 +14,13 @@
 #include <string>
 #include <vector>
 
+#include "captured_command.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string readText(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using ow::test::readTextFile;
 
 std::string replaced(std::string text, const std::string& from, const std::string& to) {
   const auto at = text.find(from);
@@ -111,7 +108,7 @@ std::vector<std::string> sbatchProblems(const std::string& script) {
 const fs::path kRoot = OWCOMM_SOURCE_DIR;
 
 TEST(DeployManifests, KubernetesIndexedJobRunsOneShardPerCompletionIndex) {
-  const std::string yaml = readText(kRoot / "deploy" / "k8s" / "sweep-job.yaml");
+  const std::string yaml = readTextFile(kRoot / "deploy" / "k8s" / "sweep-job.yaml");
   ASSERT_FALSE(yaml.empty());
   EXPECT_EQ(k8sJobProblems(yaml), std::vector<std::string>{});
   // the checks bite: a shard count that is not the completions', a non-indexed job, a fixed shard
@@ -125,7 +122,7 @@ TEST(DeployManifests, KubernetesIndexedJobRunsOneShardPerCompletionIndex) {
 
 TEST(DeployManifests, SlurmArrayCoversExactlyTheShardsOfItsCommand) {
   const fs::path path = kRoot / "deploy" / "slurm" / "sweep.sbatch";
-  const std::string script = readText(path);
+  const std::string script = readTextFile(path);
   ASSERT_FALSE(script.empty());
   EXPECT_EQ(sbatchProblems(script), std::vector<std::string>{});
   EXPECT_EQ(std::system(("bash -n '" + path.string() + "'").c_str()), 0) << "bash syntax";

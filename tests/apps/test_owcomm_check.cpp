@@ -20,7 +20,7 @@ struct Scratch : ow::test::ScratchDir {
   Scratch() : ScratchDir("owcomm-check") {}
   /// A 0.6 s standing scenario on 3 seeds with `expect` as its expect: block.
   fs::path scenario(const std::string& expect) const {
-    const fs::path p = path / "tiny.yaml";
+    const fs::path p = path() / "tiny.yaml";
     std::ofstream(p) << "name: tiny\nduration_s: 0.6\nsettle_s: 0.5\ncheck_seeds: 3\nexpect:\n"
                      << expect;
     return p;
@@ -29,7 +29,7 @@ struct Scratch : ow::test::ScratchDir {
 
 ow::test::CommandResult owcomm(const Scratch& s, const std::string& args) {
   return ow::test::runCaptured(
-      "exec timeout 120 '" + ow::test::owcommUnderTest(OWCOMM_BINARY) + "' " + args, s.path);
+      "exec timeout 120 '" + ow::test::owcommUnderTest(OWCOMM_BINARY) + "' " + args, s.path());
 }
 
 TEST(OwcommCheck, AMeanGateFailsOnItsOwnAndSaysSo) {

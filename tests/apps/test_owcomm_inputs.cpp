@@ -36,7 +36,7 @@ using Result = ow::test::CommandResult;
 Result owcomm(const Scratch& scratch, const std::string& args) {
   return ow::test::runCaptured("ulimit -v 3000000; exec timeout 60 '" +
                                    ow::test::owcommUnderTest(OWCOMM_BINARY) + "' " + args,
-                               scratch.path);
+                               scratch.path());
 }
 
 std::string quoted(const fs::path& p) {
@@ -56,7 +56,7 @@ TEST(OwcommInputs, RunRefusesDeviceDirectoryEmptyAndOversizedScenarioFiles) {
   EXPECT_NE(r.err.find("/dev/zero: expected a scenario YAML file, got a character device"),
             std::string::npos)
       << r.err;
-  r = owcomm(s, "run " + quoted(s.path));
+  r = owcomm(s, "run " + quoted(s.path()));
   EXPECT_EQ(r.code, 3) << r.err;
   EXPECT_NE(r.err.find("expected a scenario YAML file, got a directory"), std::string::npos)
       << r.err;
@@ -102,7 +102,7 @@ TEST(OwcommInputs, RenderRefusesAHeaderClaimingMoreSamplesThanTheFileHolds) {
   // 2^22 samples allocated 2.8 GB before "truncated"; 2^32 ended in std::bad_alloc, exit 4
   for (const std::uint64_t samples : {std::uint64_t{1} << 22, std::uint64_t{1} << 32}) {
     s.file("trajectory.bin", lyingTrajectory(samples));
-    const Result r = owcomm(s, "render " + quoted(s.path));
+    const Result r = owcomm(s, "render " + quoted(s.path()));
     EXPECT_EQ(r.code, 3) << samples << ": " << r.err;
     EXPECT_NE(
         r.err.find("trajectory.bin: expected an owcomm trajectory file (docs/rendering.md), " +
@@ -111,9 +111,9 @@ TEST(OwcommInputs, RenderRefusesAHeaderClaimingMoreSamplesThanTheFileHolds) {
         std::string::npos)
         << r.err;
   }
-  fs::remove(s.path / "trajectory.bin");
-  fs::create_directory(s.path / "trajectory.bin");
-  const Result r = owcomm(s, "render " + quoted(s.path));
+  fs::remove(s.path() / "trajectory.bin");
+  fs::create_directory(s.path() / "trajectory.bin");
+  const Result r = owcomm(s, "render " + quoted(s.path()));
   EXPECT_EQ(r.code, 3) << r.err;
   EXPECT_NE(r.err.find("expected an owcomm trajectory file, got a directory"), std::string::npos)
       << r.err;

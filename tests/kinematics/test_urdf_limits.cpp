@@ -12,6 +12,7 @@
 
 #include "ow/estimator/input_limits.hpp"
 #include "ow/estimator/kinematics/urdf_loader.hpp"
+#include "scratch_dir.hpp"
 
 namespace ow {
 namespace {
@@ -19,25 +20,8 @@ namespace {
 namespace fs = std::filesystem;
 
 /// A fresh folder under the temp folder, removed at the end of the test.
-class Scratch {
- public:
-  Scratch()
-      : path_(fs::temp_directory_path() / ("owcomm-urdf-limits-" + std::to_string(getpid()))) {
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~Scratch() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  fs::path file(const std::string& name, const std::string& text) const {
-    std::ofstream(path_ / name, std::ios::binary) << text;
-    return path_ / name;
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
+struct Scratch : ow::test::ScratchDir {
+  Scratch() : ScratchDir("owcomm-urdf-limits") {}
 };
 
 /// what() of the ModelLoadError that loading `path` throws ("" if none)

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "mujoco_test_util.hpp"
+#include "scratch_dir.hpp"
 
 namespace ow::renders::test {
 
@@ -48,23 +49,10 @@ inline ModelPtr loadHumanoid() {
   return m;
 }
 
-/// A fresh folder under the system temp folder, removed when the object dies.
-class ScratchDir {
- public:
-  explicit ScratchDir(const std::string& name)
-      : path_(std::filesystem::temp_directory_path() /
-              ("owcomm-renders-" + name + "-" + std::to_string(::getpid()))) {
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~ScratchDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
+/// A fresh folder owcomm-renders-NAME-<pid> under the system temp folder, removed when the
+/// object dies.
+struct ScratchDir : ow::test::ScratchDir {
+  explicit ScratchDir(const std::string& name) : ow::test::ScratchDir("owcomm-renders-" + name) {}
 };
 
 /// Standard output of a shell command (empty when it cannot run).

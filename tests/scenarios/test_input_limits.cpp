@@ -41,17 +41,17 @@ TEST(ScenarioFileLimits, DeviceDirectoryAndEmptyFilesAreInputErrorsNamingTheFile
   // /dev/zero never ends: it grew the process to 7.4 GB in a minute
   EXPECT_EQ(loadError("/dev/zero"),
             "/dev/zero: expected a scenario YAML file, got a character device");
-  EXPECT_EQ(loadError(scratch.path),
-            scratch.path.string() + ": expected a scenario YAML file, got a directory");
+  EXPECT_EQ(loadError(scratch.path()),
+            scratch.path().string() + ": expected a scenario YAML file, got a directory");
   EXPECT_EQ(loadError(scratch.file("empty.yaml", "")),
-            (scratch.path / "empty.yaml").string() +
+            (scratch.path() / "empty.yaml").string() +
                 ": expected a scenario YAML file, got an empty file (0 bytes)");
   EXPECT_NE(loadError(scratch.file("comments.yaml", "# nothing but a comment\n\n"))
                 .find("comments.yaml:1:1: (document): expected a map of scenario keys, got an "
                       "empty document"),
             std::string::npos);
-  EXPECT_EQ(loadError(scratch.path / "missing.yaml"),
-            (scratch.path / "missing.yaml").string() +
+  EXPECT_EQ(loadError(scratch.path() / "missing.yaml"),
+            (scratch.path() / "missing.yaml").string() +
                 ": expected a scenario YAML file, got no such file");
   // a non-empty one is still a scenario
   EXPECT_EQ(loadError(scratch.file("idle.yaml", "name: idle\n")), "");

@@ -20,30 +20,18 @@
 #include <thread>
 #include <vector>
 
+#include "captured_command.hpp"
+#include "scratch_dir.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using ow::test::readTextFile;
 
-/// A fresh folder under the build's temporary folder, removed at the end.
-struct Scratch {
-  fs::path path;
-  explicit Scratch(const std::string& name)
-      : path(fs::temp_directory_path() /
-             ("owcomm-run-outputs-" + name + "-" + std::to_string(::getpid()))) {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~Scratch() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
+/// A fresh folder under the temporary folder, removed at the end.
+struct Scratch : ow::test::ScratchDir {
+  explicit Scratch(const std::string& name) : ScratchDir("owcomm-run-outputs-" + name) {}
 };
 
 /// Exit code (-1 if killed), stderr and peak RSS (kB) of `owcomm ARGS...`, run without a shell.
@@ -75,7 +63,7 @@ Result owcomm(const fs::path& scratch, const std::vector<std::string>& args) {
   ::wait4(pid, &status, 0, &usage);
   Result r;
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.err = readFile(err);
+  r.err = readTextFile(err);
   r.max_rss_kb = usage.ru_maxrss;
   return r;
 }
@@ -101,20 +89,20 @@ void earlierRun(const fs::path& scratch, const fs::path& dir) {
 
 TEST(RunOutputs, KilledRunLeavesThePreviousRunWholeAndNothingThatLooksComplete) {
   Scratch s("killed");
-  const fs::path dir = s.path / "run";
-  earlierRun(s.path, dir);
+  const fs::path dir = s.path() / "run";
+  earlierRun(s.path(), dir);
   const std::set<std::string> before = filesIn(dir);
-  const std::string summary_before = readFile(dir / "summary.json");
+  const std::string summary_before = readTextFile(dir / "summary.json");
 
   // a long run into the same folder, killed once it has streamed some rows
   const pid_t pid = spawn({"run", scenario("standing"), "--set", "expect={}", "--set",
                            "duration_s=300", "--out", dir.string()},
-                          s.path / "killed.stderr");
+                          s.path() / "killed.stderr");
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
   bool streaming = false;
   while (!streaming && std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    for (const auto& e : fs::recursive_directory_iterator(s.path)) {
+    for (const auto& e : fs::recursive_directory_iterator(s.path())) {
       if (e.path().filename() == "timeseries.csv.partial" && e.file_size() > 100000) {
         streaming = true;
       }
@@ -127,8 +115,8 @@ TEST(RunOutputs, KilledRunLeavesThePreviousRunWholeAndNothingThatLooksComplete) 
 
   // the folder is the earlier run, unchanged; whatever the killed run left is partial
   EXPECT_EQ(filesIn(dir), before);
-  EXPECT_EQ(readFile(dir / "summary.json"), summary_before);
-  for (const auto& e : fs::recursive_directory_iterator(s.path)) {
+  EXPECT_EQ(readTextFile(dir / "summary.json"), summary_before);
+  for (const auto& e : fs::recursive_directory_iterator(s.path())) {
     const std::string path = e.path().string();
     if (!e.is_regular_file() || path.rfind(dir.string() + "/", 0) == 0) continue;  // the old run
     const std::string name = e.path().filename().string();
@@ -137,11 +125,11 @@ TEST(RunOutputs, KilledRunLeavesThePreviousRunWholeAndNothingThatLooksComplete) 
   }
 
   // the next run replaces the folder and clears the dead run's leftovers
-  const Result r = owcomm(s.path, {"run", scenario("standing"), "--set", "expect={}", "--set",
-                                   "duration_s=0.6", "--no-trajectory", "--out", dir.string()});
+  const Result r = owcomm(s.path(), {"run", scenario("standing"), "--set", "expect={}", "--set",
+                                     "duration_s=0.6", "--no-trajectory", "--out", dir.string()});
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(readFile(dir / "summary.json"), summary_before);
-  std::set<std::string> left = filesIn(s.path);
+  EXPECT_NE(readTextFile(dir / "summary.json"), summary_before);
+  std::set<std::string> left = filesIn(s.path());
   left.erase("stderr.txt");
   left.erase("killed.stderr");
   EXPECT_EQ(left, std::set<std::string>{"run"});
@@ -149,40 +137,40 @@ TEST(RunOutputs, KilledRunLeavesThePreviousRunWholeAndNothingThatLooksComplete) 
 
 TEST(RunOutputs, FinishedRunLeavesNoFileOfAnEarlierRun) {
   Scratch s("stale");
-  const fs::path dir = s.path / "run";
-  earlierRun(s.path, dir);
+  const fs::path dir = s.path() / "run";
+  earlierRun(s.path(), dir);
   std::ofstream(dir / "video.mp4") << "an old video";
   std::ofstream(dir / "report.html") << "an old report";
   // neither trajectory nor timeseries: only summary.json belongs to the new run
-  const Result r =
-      owcomm(s.path, {"run", scenario("standing"), "--set", "expect={}", "--set", "duration_s=0.6",
-                      "--no-trajectory", "--no-timeseries", "--out", dir.string()});
+  const Result r = owcomm(
+      s.path(), {"run", scenario("standing"), "--set", "expect={}", "--set", "duration_s=0.6",
+                 "--no-trajectory", "--no-timeseries", "--out", dir.string()});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(filesIn(dir), std::set<std::string>{"summary.json"});
   // and `owcomm render` finds no trajectory instead of rendering the old one
-  EXPECT_EQ(owcomm(s.path, {"render", dir.string()}).code, 3);
+  EXPECT_EQ(owcomm(s.path(), {"render", dir.string()}).code, 3);
 }
 
 TEST(RunOutputs, FolderHoldingOtherFilesIsRefusedBeforeSimulating) {
   Scratch s("foreign");
-  const fs::path dir = s.path / "mine";
+  const fs::path dir = s.path() / "mine";
   fs::create_directories(dir);
   std::ofstream(dir / "notes.txt") << "not a run's";
   const auto start = std::chrono::steady_clock::now();
-  const Result r = owcomm(s.path, {"run", scenario("standing"), "--set", "expect={}", "--set",
-                                   "duration_s=600", "--out", dir.string()});
+  const Result r = owcomm(s.path(), {"run", scenario("standing"), "--set", "expect={}", "--set",
+                                     "duration_s=600", "--out", dir.string()});
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("notes.txt"), std::string::npos) << r.err;
   EXPECT_LT(wall, 5.0) << "simulated before refusing";
   EXPECT_EQ(filesIn(dir), std::set<std::string>{"notes.txt"});
-  EXPECT_EQ(filesIn(s.path), (std::set<std::string>{"mine", "stderr.txt"}));
+  EXPECT_EQ(filesIn(s.path()), (std::set<std::string>{"mine", "stderr.txt"}));
 }
 
 TEST(RunOutputs, UnwritableOutIsAUsageErrorBeforeSimulating) {
   Scratch s("unwritable");
-  const fs::path file = s.path / "a_file";
+  const fs::path file = s.path() / "a_file";
   std::ofstream(file) << "x";
   const std::vector<std::pair<std::string, std::string>> cases{
       {file.string(), "expected an output folder"},
@@ -191,8 +179,8 @@ TEST(RunOutputs, UnwritableOutIsAUsageErrorBeforeSimulating) {
   };
   for (const auto& [out, message] : cases) {
     const auto start = std::chrono::steady_clock::now();
-    const Result r = owcomm(s.path, {"run", scenario("standing"), "--set", "expect={}", "--set",
-                                     "duration_s=600", "--out", out});
+    const Result r = owcomm(s.path(), {"run", scenario("standing"), "--set", "expect={}", "--set",
+                                       "duration_s=600", "--out", out});
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     EXPECT_EQ(r.code, 2) << out << ": " << r.err;
@@ -200,36 +188,36 @@ TEST(RunOutputs, UnwritableOutIsAUsageErrorBeforeSimulating) {
     EXPECT_LT(wall, 5.0) << out << ": simulated before refusing";
   }
   if (::geteuid() != 0) {  // root writes into a read-only folder anyway
-    const fs::path ro = s.path / "read_only";
+    const fs::path ro = s.path() / "read_only";
     fs::create_directories(ro);
     ::chmod(ro.c_str(), 0555);
-    const Result r = owcomm(s.path, {"run", scenario("standing"), "--set", "expect={}", "--set",
-                                     "duration_s=600", "--out", (ro / "run").string()});
+    const Result r = owcomm(s.path(), {"run", scenario("standing"), "--set", "expect={}", "--set",
+                                       "duration_s=600", "--out", (ro / "run").string()});
     EXPECT_EQ(r.code, 2) << r.err;
     ::chmod(ro.c_str(), 0755);
   }
   // a sweep's --out file likewise
-  const Result r = owcomm(s.path, {"sweep", scenario("standing"), "--grid", "seed=1..2", "--out",
-                                   (file / "points.jsonl").string()});
+  const Result r = owcomm(s.path(), {"sweep", scenario("standing"), "--grid", "seed=1..2", "--out",
+                                     (file / "points.jsonl").string()});
   EXPECT_EQ(r.code, 2) << r.err;
-  EXPECT_EQ(readFile(file), "x");
+  EXPECT_EQ(readTextFile(file), "x");
 }
 
 TEST(RunOutputs, ScenarioFileNameNotUtf8GetsItsSummary) {
   Scratch s("utf8");
-  const fs::path yaml = s.path / "caf\xe9-\xff.yaml";  // Latin-1 é and a stray byte
+  const fs::path yaml = s.path() / "caf\xe9-\xff.yaml";  // Latin-1 é and a stray byte
   // standing.yaml without its name: line, so the name is the file's (docs/scenarios.md)
-  std::string text = readFile(scenario("standing"));
+  std::string text = readTextFile(scenario("standing"));
   text.erase(0, text.find('\n') + 1);
   ASSERT_EQ(text.rfind("description:", 0), 0u) << text;
   std::ofstream(yaml) << text;
-  const fs::path dir = s.path / "run";
+  const fs::path dir = s.path() / "run";
   const Result r = owcomm(
-      s.path, {"run", yaml.string(), "--set", "duration_s=0.6", "--set", "expect={}", "--set",
-               "model=" + std::string(OWCOMM_SOURCE_DIR) + "/models/owcomm_humanoid.xml",
-               "--no-trajectory", "--out", dir.string()});
+      s.path(), {"run", yaml.string(), "--set", "duration_s=0.6", "--set", "expect={}", "--set",
+                 "model=" + std::string(OWCOMM_SOURCE_DIR) + "/models/owcomm_humanoid.xml",
+                 "--no-trajectory", "--out", dir.string()});
   ASSERT_EQ(r.code, 0) << r.err;
-  const std::string summary = readFile(dir / "summary.json");
+  const std::string summary = readTextFile(dir / "summary.json");
   // the name, each invalid byte replaced by U+FFFD (EF BF BD)
   EXPECT_NE(summary.find("\"scenario\": \"caf\xef\xbf\xbd-\xef\xbf\xbd\""), std::string::npos)
       << summary;
@@ -242,9 +230,9 @@ TEST(RunOutputs, PeakMemoryDoesNotGrowWithDuration) {
   // trajectory.bin and the metrics, without timeseries.csv and so without the report, whose
   // plot table grows up to its 20 000-row maximum (ReportOptions::max_plot_rows)
   const auto peak = [&](const std::string& duration) {
-    const Result r = owcomm(s.path, {"run", scenario("standing"), "--set", "expect={}", "--set",
-                                     "duration_s=" + duration, "--no-timeseries", "--out",
-                                     (s.path / ("run" + duration)).string()});
+    const Result r = owcomm(s.path(), {"run", scenario("standing"), "--set", "expect={}", "--set",
+                                       "duration_s=" + duration, "--no-timeseries", "--out",
+                                       (s.path() / ("run" + duration)).string()});
     EXPECT_EQ(r.code, 0) << r.err;
     return r.max_rss_kb;
   };

@@ -11,24 +11,28 @@
 namespace ow::test {
 
 /// The folder <temp>/<prefix>-<pid>, created empty; `file` writes one file into it.
-struct ScratchDir {
+class ScratchDir {
+ public:
   explicit ScratchDir(const std::string& prefix)
-      : path(std::filesystem::temp_directory_path() / (prefix + "-" + std::to_string(getpid()))) {
-    std::filesystem::remove_all(path);
-    std::filesystem::create_directories(path);
+      : path_(std::filesystem::temp_directory_path() / (prefix + "-" + std::to_string(getpid()))) {
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
   }
   ~ScratchDir() {
     std::error_code ec;
-    std::filesystem::remove_all(path, ec);
+    std::filesystem::remove_all(path_, ec);
   }
   ScratchDir(const ScratchDir&) = delete;
   ScratchDir& operator=(const ScratchDir&) = delete;
-  /// path / name holding `text` (bytes as given)
+  const std::filesystem::path& path() const { return path_; }
+  /// path() / name holding `text` (bytes as given)
   std::filesystem::path file(const std::string& name, const std::string& text) const {
-    std::ofstream(path / name, std::ios::binary) << text;
-    return path / name;
+    std::ofstream(path_ / name, std::ios::binary) << text;
+    return path_ / name;
   }
-  std::filesystem::path path;
+
+ private:
+  std::filesystem::path path_;
 };
 
 }  // namespace ow::test
