@@ -12,6 +12,7 @@ set(OWCOMM_SIM_SOURCES
   src/ground_truth.cpp
   src/push.cpp
   src/controller.cpp
+  src/robot_spec.cpp
   src/fault_injector.cpp
   src/harness.cpp
 )

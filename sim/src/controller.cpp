@@ -10,9 +10,14 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() &&
-         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+/// Index of the joint `name` in `names`; throws naming the group and the joints.
+int requireJoint(std::span<const std::string> names, const std::string& name, const char* group) {
+  const auto it = std::find(names.begin(), names.end(), name);
+  if (it == names.end()) {
+    throw std::invalid_argument(std::string("BalanceController: joints.") + group +
+                                ": expected a hinge joint of the model, got '" + name + "'");
+  }
+  return static_cast<int>(it - names.begin());
 }
 
 }  // namespace
@@ -31,7 +36,7 @@ const char* toString(DcmSource source) noexcept {
 
 BalanceController::BalanceController(const ControllerConfig& config,
                                      std::span<const std::string> joint_names,
-                                     const Eigen::VectorXd& posture,
+                                     const JointGroups& groups, const Eigen::VectorXd& posture,
                                      const Eigen::VectorXd& effort_limits)
     : config_(config), posture_(posture), limits_(effort_limits) {
   const auto n = static_cast<Eigen::Index>(joint_names.size());
@@ -43,29 +48,23 @@ BalanceController::BalanceController(const ControllerConfig& config,
   kp_.resize(n);
   kd_.resize(n);
   dq_filtered_ = Eigen::VectorXd::Zero(n);
-  // classify joints by name: ankles, torso, arms, the rest are legs
+  // the groups' joints: ankles and torso by name, arms by pattern, the rest are legs
+  for (std::size_t k = 0; k < 2; ++k) {
+    ankle_pitch_[k] = requireJoint(joint_names, groups.ankle_pitch[k], "ankle_pitch");
+    ankle_roll_[k] = requireJoint(joint_names, groups.ankle_roll[k], "ankle_roll");
+  }
+  if (!groups.torso_pitch.empty()) {
+    torso_ = requireJoint(joint_names, groups.torso_pitch, "torso_pitch");
+  }
   for (Eigen::Index i = 0; i < n; ++i) {
     const std::string& name = joint_names[static_cast<std::size_t>(i)];
-    const int side = name.rfind("l_", 0) == 0 ? 0 : 1;
-    if (endsWith(name, "ankle_pitch")) {
-      ankle_pitch_[static_cast<std::size_t>(side)] = static_cast<int>(i);
-    } else if (endsWith(name, "ankle_roll")) {
-      ankle_roll_[static_cast<std::size_t>(side)] = static_cast<int>(i);
-    } else if (name == "torso_pitch") {
-      torso_ = static_cast<int>(i);
-    }
-    const bool arm =
-        name.find("shoulder") != std::string::npos || name.find("elbow") != std::string::npos;
-    const bool ankle = name.find("ankle") != std::string::npos;
+    const bool arm = std::any_of(groups.arms.begin(), groups.arms.end(),
+                                 [&](const std::string& p) { return globMatch(p, name); });
+    const bool ankle =
+        std::find(ankle_pitch_.begin(), ankle_pitch_.end(), i) != ankle_pitch_.end() ||
+        std::find(ankle_roll_.begin(), ankle_roll_.end(), i) != ankle_roll_.end();
     kp_[i] = arm ? config.arm_kp : ankle ? config.ankle_kp : config.leg_kp;
     kd_[i] = arm ? config.arm_kd : ankle ? config.ankle_kd : config.leg_kd;
-  }
-  for (int k = 0; k < 2; ++k) {
-    if (ankle_pitch_[static_cast<std::size_t>(k)] < 0 ||
-        ankle_roll_[static_cast<std::size_t>(k)] < 0) {
-      throw std::invalid_argument(
-          "BalanceController: expected joints named l_/r_ …ankle_pitch and …ankle_roll");
-    }
   }
   out_.torque = Eigen::VectorXd::Zero(n);
   out_.q_command = posture_;

@@ -16,8 +16,8 @@ double cross2(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::V
   return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
 }
 
-int requireId(const mjModel* m, int type, const char* name, const char* what) {
-  const int id = mj_name2id(m, type, name);
+int requireId(const mjModel* m, int type, const std::string& name, const char* what) {
+  const int id = mj_name2id(m, type, name.c_str());
   if (id < 0) {
     throw std::invalid_argument(std::string("GroundTruthComputer: expected a ") + what +
                                 " named '" + name + "' in the model");

@@ -8,25 +8,25 @@ namespace ow::sim {
 
 namespace {
 
-// The robot side's description of the project humanoid's feet from the MJCF: each foot body's
-// box sole geom and its ankle F/T site (axes aligned with the foot), the sensors' range.
-ow::RobotDescription robotDescription(const mjModel* m, const ow::Wrench& wrench_range,
-                                      const std::string& path) {
+// The robot side's description of the robot's feet from the MJCF: each foot body's box sole geom
+// and its ankle F/T site (axes aligned with the foot), the IMU link, the sensors' range.
+ow::RobotDescription robotDescription(const mjModel* m, const RobotSpec& spec,
+                                      const ow::Wrench& wrench_range, const std::string& path) {
   ow::RobotDescription d;
-  const char* body[2] = {"l_foot", "r_foot"};
-  const char* sole[2] = {"l_sole", "r_sole"};
-  const char* sensor[2] = {"l_ankle_ft", "r_ankle_ft"};
   for (std::size_t i = 0; i < 2; ++i) {
-    const int g = mj_name2id(m, mjOBJ_GEOM, sole[i]);
-    const int s = mj_name2id(m, mjOBJ_SITE, sensor[i]);
-    if (g < 0 || s < 0 || m->geom_type[g] != mjGEOM_BOX || m->geom_bodyid[g] != m->site_bodyid[s]) {
-      throw std::invalid_argument(path + ": expected a box geom '" + sole[i] + "' and a site '" +
-                                  sensor[i] + "' on the same foot body");
+    const FootSpec& foot = spec.feet[i];
+    const int g = mj_name2id(m, mjOBJ_GEOM, foot.sole_geom.c_str());
+    const int s = mj_name2id(m, mjOBJ_SITE, foot.ft_site.c_str());
+    if (g < 0 || s < 0 || m->geom_type[g] != mjGEOM_BOX || m->geom_bodyid[g] != m->site_bodyid[s] ||
+        mj_name2id(m, mjOBJ_BODY, foot.body.c_str()) != m->geom_bodyid[g]) {
+      throw std::invalid_argument(path + ": expected a box geom '" + foot.sole_geom +
+                                  "' and a site '" + foot.ft_site + "' on the foot body '" +
+                                  foot.body + "'");
     }
     const mjtNum* gp = m->geom_pos + 3 * g;
     const mjtNum* gs = m->geom_size + 3 * g;
     ow::FootDescription& f = d.feet[i];
-    f.link = body[i];
+    f.link = foot.body;
     f.x_min = gp[0] - gs[0];
     f.x_max = gp[0] + gs[0];
     f.y_min = gp[1] - gs[1];
@@ -34,9 +34,20 @@ ow::RobotDescription robotDescription(const mjModel* m, const ow::Wrench& wrench
     f.z = gp[2] - gs[2];
     f.F_p_S = Eigen::Map<const Eigen::Vector3d>(m->site_pos + 3 * s);
   }
-  d.imu_link = "imu";
+  d.imu_link = spec.imu.site;
   d.wrench_range = wrench_range;
   return d;
+}
+
+// The names the ground truth needs, from the robot's; b for a CoM at or below the floor.
+GroundTruthConfig groundTruthConfig(const RobotSpec& spec, double dcm_time_constant) {
+  GroundTruthConfig c;
+  c.root_body = spec.base_body;
+  c.left_sole_geom = spec.feet[0].sole_geom;
+  c.right_sole_geom = spec.feet[1].sole_geom;
+  c.floor_geom = spec.floor_geom;
+  c.dcm_time_constant = dcm_time_constant;
+  return c;
 }
 
 Eigen::Vector3d bodyPosition(const mjData* d, int b) {
@@ -62,7 +73,7 @@ HarnessConfig defaultHarnessConfig(const std::string& mjcf_path, const std::stri
 Harness::Harness(const HarnessConfig& config)
     : config_(config),
       world_(WorldConfig{config.model_path, config.timestep, config.keyframe}),
-      truth_(world_.model(), GroundTruthConfig{}),
+      truth_(world_.model(), groundTruthConfig(config.robot_spec, 0.3)),
       imu_(config.imu, config.timestep, streamSeed(config.seed, "imu/pelvis")),
       encoders_(config.encoders, static_cast<int>(hingeJointNames(world_.model()).size()),
                 config.timestep, streamSeed(config.seed, "encoders")),
@@ -76,11 +87,14 @@ Harness::Harness(const HarnessConfig& config)
   applyInitialJoints();
   Eigen::VectorXd posture, limits;
   mapJoints(posture, limits);
-  imu_acc_ = world_.sensorAddress("imu_acc");
-  imu_gyro_ = world_.sensorAddress("imu_gyro");
-  imu_quat_ = world_.sensorAddress("imu_quat");
-  ft_force_ = {world_.sensorAddress("l_ankle_force"), world_.sensorAddress("r_ankle_force")};
-  ft_torque_ = {world_.sensorAddress("l_ankle_torque"), world_.sensorAddress("r_ankle_torque")};
+  const RobotSpec& spec = config_.robot_spec;
+  imu_acc_ = world_.sensorAddress(spec.imu.accelerometer);
+  imu_gyro_ = world_.sensorAddress(spec.imu.gyro);
+  imu_quat_ = world_.sensorAddress(spec.imu.orientation);
+  for (std::size_t i = 0; i < 2; ++i) {
+    ft_force_[i] = world_.sensorAddress(spec.feet[i].force_sensor);
+    ft_torque_[i] = world_.sensorAddress(spec.feet[i].torque_sensor);
+  }
   cos_fall_tilt_ = std::cos(config_.fall_tilt);
 
   // the nominal DCM time constant: the controller's, the raw and low-pass baselines', the
@@ -88,9 +102,7 @@ Harness::Harness(const HarnessConfig& config)
   // filtered one by default)
   const ow::ComEstimatorConfig& ec = config_.robot.comm.estimator;
   b_ = std::sqrt(ec.nominal_com_height / ec.gravity);
-  GroundTruthConfig tc;
-  tc.dcm_time_constant = b_;
-  truth_ = GroundTruthComputer(m, tc);
+  truth_ = GroundTruthComputer(m, groundTruthConfig(spec, b_));
   pushes_ = PushSchedule(m, config_.pushes);
 
   // the robot side, the robot-side model at the true state, the controller holding the posture
@@ -102,7 +114,13 @@ Harness::Harness(const HarnessConfig& config)
   }
   ControllerConfig cc = config_.controller;
   cc.dcm_time_constant = b_;
-  controller_ = std::make_unique<BalanceController>(cc, joint_names_, posture, limits);
+  // the feet's rectangle: both soles in their foot frames
+  const auto& feet = robot_model_->description().feet;
+  cc.sole_min = Eigen::Vector2d(std::min(feet[0].x_min, feet[1].x_min),
+                                std::min(feet[0].y_min, feet[1].y_min));
+  cc.sole_max = Eigen::Vector2d(std::max(feet[0].x_max, feet[1].x_max),
+                                std::max(feet[0].y_max, feet[1].y_max));
+  controller_ = std::make_unique<BalanceController>(cc, joint_names_, spec.joints, posture, limits);
   controller_->setStance(ankle_anchor_[0], ankle_anchor_[1], Eigen::Vector2d::Zero());
   mapFaults();
 
@@ -175,13 +193,16 @@ void Harness::buildRobotSide() {
     ec.accel_full_scale = config_.imu.accelerometer.range;
   if (std::isfinite(config_.imu.gyroscope.range)) ec.gyro_full_scale = config_.imu.gyroscope.range;
   robot_model_ = std::make_unique<ow::RobotPipelineModel>(
-      robot_, robotDescription(world_.model(), config_.force_torque.range, config_.model_path),
+      robot_,
+      robotDescription(world_.model(), config_.robot_spec, config_.force_torque.range,
+                       config_.model_path),
       joint_names_, rc);
   pipeline_ = std::make_unique<ow::RobotPipeline>(*robot_model_);
   input_ = robot_model_->makeInput();
   // the feet stand where the world put them at the start (this defines the robot's world frame)
   const mjData* d = world_.data();
-  const int lf = world_.bodyId("l_foot"), rf = world_.bodyId("r_foot");
+  const int lf = world_.bodyId(config_.robot_spec.feet[0].body);
+  const int rf = world_.bodyId(config_.robot_spec.feet[1].body);
   pipeline_->setFootPoses(bodyPosition(d, lf), bodyRotation(d, lf), bodyPosition(d, rf),
                           bodyRotation(d, rf));
   ankle_anchor_ = {bodyPosition(d, lf), bodyPosition(d, rf)};

@@ -25,7 +25,7 @@ TEST(Controller, DesiredCopFollowsTheDcmLawAndAnkleTorquesRealizeIt) {
   Fixture f;
   f.config.dcm_gain = 2.0;
   f.config.dcm_time_constant = 0.3;
-  BalanceController c(f.config, kJoints, f.posture, f.limits);
+  BalanceController c(f.config, kJoints, JointGroups{}, f.posture, f.limits);
   c.setStance({0.0, 0.1, 0.08}, {0.0, -0.1, 0.08}, {0.01, 0.0});
   const Eigen::Vector3d dcm(0.03, 0.0, 0.87);
   const ControllerOutput& u = c.update(f.zero, f.zero, dcm, {300.0, 400.0}, 1e-3);
@@ -43,7 +43,7 @@ TEST(Controller, DesiredCopFollowsTheDcmLawAndAnkleTorquesRealizeIt) {
 TEST(Controller, CopIsClampedToTheFeetAndTheRestGoesToTheHip) {
   Fixture f;
   f.config.hip_gain = 0.5;
-  BalanceController c(f.config, kJoints, f.posture, f.limits);
+  BalanceController c(f.config, kJoints, JointGroups{}, f.posture, f.limits);
   c.setStance({0.0, 0.1, 0.08}, {0.0, -0.1, 0.08}, {0.0, 0.0});
   const ControllerOutput& u =
       c.update(f.zero, f.zero, Eigen::Vector3d(0.3, -0.4, 0.87), {350.0, 350.0}, 1e-3);
@@ -59,7 +59,7 @@ TEST(Controller, PosturePdAndLimits) {
   Fixture f;
   f.config.dcm_gain = 0.0;
   f.limits[0] = 100.0;
-  BalanceController c(f.config, kJoints, f.posture, f.limits);
+  BalanceController c(f.config, kJoints, JointGroups{}, f.posture, f.limits);
   Eigen::VectorXd q = f.zero;
   q[0] = -0.01;  // 3000 · 0.01 = 30 N m
   q[7] = 0.1;    // arm: 100 · (−0.1) = −10 N m
@@ -74,11 +74,41 @@ TEST(Controller, PosturePdAndLimits) {
 TEST(Controller, RejectsModelsWithoutAnkles) {
   ControllerConfig config;
   const std::vector<std::string> names = {"l_hip_pitch", "r_hip_pitch"};
-  EXPECT_THROW(BalanceController(config, names, Eigen::VectorXd::Zero(2), Eigen::VectorXd::Ones(2)),
+  EXPECT_THROW(BalanceController(config, names, JointGroups{}, Eigen::VectorXd::Zero(2),
+                                 Eigen::VectorXd::Ones(2)),
                std::invalid_argument);
-  EXPECT_THROW(
-      BalanceController(config, kJoints, Eigen::VectorXd::Zero(3), Eigen::VectorXd::Ones(8)),
-      std::invalid_argument);
+  EXPECT_THROW(BalanceController(config, kJoints, JointGroups{}, Eigen::VectorXd::Zero(3),
+                                 Eigen::VectorXd::Ones(8)),
+               std::invalid_argument);
+}
+
+// The joint groups come from the robot's description: other names, no torso, arms by pattern.
+TEST(Controller, TakesItsJointGroupsFromTheRobotDescription) {
+  const std::vector<std::string> names = {"LeftAnkleY",  "LeftAnkleX", "RightAnkleY",
+                                          "RightAnkleX", "LeftArm1",   "Waist"};
+  JointGroups groups;
+  groups.ankle_pitch = {"LeftAnkleY", "RightAnkleY"};
+  groups.ankle_roll = {"LeftAnkleX", "RightAnkleX"};
+  groups.torso_pitch = "";
+  groups.arms = {"*Arm?"};
+  ControllerConfig config;
+  config.dcm_gain = 0.0;
+  config.arm_kp = 7.0;
+  config.ankle_kp = 11.0;
+  config.leg_kp = 13.0;
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(6);
+  BalanceController c(config, names, groups, zero, Eigen::VectorXd::Constant(6, 1e3));
+  const Eigen::VectorXd q = Eigen::VectorXd::Constant(6, -1.0);
+  const Eigen::VectorXd tau = c.update(q, zero, Eigen::Vector3d::Zero(), {0.0, 0.0}, 1e-3).torque;
+  EXPECT_EQ(tau, (Eigen::VectorXd(6) << 11.0, 11.0, 11.0, 11.0, 7.0, 13.0).finished());
+  groups.ankle_roll[1] = "RightAnkleZ";
+  try {
+    BalanceController(config, names, groups, zero, zero);
+    ADD_FAILURE() << "a missing ankle joint was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("joints.ankle_roll"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("RightAnkleZ"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

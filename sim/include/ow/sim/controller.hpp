@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "ow/sim/robot_spec.hpp"
+
 namespace ow::sim {
 
 /// Which DCM the balance controller is fed.
@@ -71,11 +73,12 @@ struct ControllerOutput {
 class BalanceController {
  public:
   /// Controller for joints named `joint_names` (its joint order) holding `posture` (rad) with
-  /// torques within ±`effort_limits` (N m); joints are classified by name (…ankle_pitch,
-  /// …ankle_roll, …shoulder…/…elbow… = arm, torso_pitch, the rest legs). Throws
-  /// std::invalid_argument if sizes disagree or an ankle joint is missing.
+  /// torques within ±`effort_limits` (N m); `groups` (the robot description's) names the ankle
+  /// and torso joints and the arms' patterns, the rest are legs. Throws std::invalid_argument if
+  /// sizes disagree or a group's joint is missing.
   BalanceController(const ControllerConfig& config, std::span<const std::string> joint_names,
-                    const Eigen::VectorXd& posture, const Eigen::VectorXd& effort_limits);
+                    const JointGroups& groups, const Eigen::VectorXd& posture,
+                    const Eigen::VectorXd& effort_limits);
 
   /// Sets the stance ankle positions (foot link origins in W, m) and orientations' yaw-free
   /// rectangle, and the DCM reference ζ_ref (x, y in W, m).

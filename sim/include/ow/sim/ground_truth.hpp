@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <string>
 
 namespace ow::sim {
 
@@ -71,10 +72,10 @@ struct GroundTruth {
 
 /// Names the truth computation needs; defaults match models/owcomm_humanoid.xml.
 struct GroundTruthConfig {
-  const char* root_body = "pelvis";
-  const char* left_sole_geom = "l_sole";
-  const char* right_sole_geom = "r_sole";
-  const char* floor_geom = "floor";
+  std::string root_body = "pelvis";
+  std::string left_sole_geom = "l_sole";
+  std::string right_sole_geom = "r_sole";
+  std::string floor_geom = "floor";
   /// DCM time constant b (s) of a CoM at or below the floor (no height to take b from); the
   /// harness sets it from the estimator's nominal height
   double dcm_time_constant = 0.3;

@@ -25,6 +25,7 @@
 #include "ow/sim/fault_injector.hpp"
 #include "ow/sim/ground_truth.hpp"
 #include "ow/sim/push.hpp"
+#include "ow/sim/robot_spec.hpp"
 #include "ow/sim/sensors/sensors.hpp"
 #include "ow/sim/world.hpp"
 
@@ -35,6 +36,8 @@ struct HarnessConfig {
   /// MJCF of the world (OWCOMM_HUMANOID_MJCF) and URDF of the robot side (OWCOMM_HUMANOID_URDF)
   std::string model_path;
   std::string urdf_path;
+  /// which bodies, geoms, sites, sensors and joints of the model play which part
+  RobotSpec robot_spec;
   /// physics and control period (s)
   double timestep = 1e-3;
   /// run length for run() (s)
