@@ -211,12 +211,14 @@ configure_file(${CMAKE_CURRENT_LIST_DIR}/owcomm.pc.in ${CMAKE_CURRENT_BINARY_DIR
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/owcomm.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
 # --- data and documents ------------------------------------------------------------------------
-# the scenarios and the humanoid (MJCF and the generated URDF) that owcomm's scenario
+# the scenarios, the robot descriptions and the humanoid (MJCF and the generated URDF) that owcomm's scenario
 # subcommands read from <prefix>/share/owcomm; the build tree has the same layout as links
 # (apps/owcomm/CMakeLists.txt)
 if(TARGET owcomm_humanoid_urdf)
   file(GLOB _owcomm_scenario_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.yaml)
   install(FILES ${_owcomm_scenario_files} DESTINATION ${OWCOMM_INSTALL_DATADIR}/scenarios)
+  file(GLOB _owcomm_robot_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/robots/*.yaml)
+  install(FILES ${_owcomm_robot_files} DESTINATION ${OWCOMM_INSTALL_DATADIR}/robots)
   install(FILES ${OWCOMM_HUMANOID_MJCF} ${OWCOMM_HUMANOID_URDF}
           DESTINATION ${OWCOMM_INSTALL_DATADIR}/models)
 endif()

@@ -14,6 +14,8 @@ set(OWCOMM_SCENARIOS_SOURCES
   src/scenario_schema.cpp
   src/scenario_loader.cpp
   src/scenario_spec.cpp
+  src/robot_check.cpp
+  src/robot_description.cpp
   src/runner.cpp
   src/sweep.cpp
   src/sweep_merge.cpp

@@ -23,14 +23,15 @@ endif()
 # the executable (OWCOMM_DATA_RELPATH, ../share/owcomm) or in $OWCOMM_DATA_DIR: no absolute path
 # is compiled in, so an installed owcomm runs from any prefix, copied or moved.
 if(TARGET owcomm_scenarios)
-  target_sources(owcomm PRIVATE scenario_cli.cpp run.cpp sweep.cpp merge.cpp check.cpp list.cpp)
+  target_sources(owcomm PRIVATE scenario_cli.cpp run.cpp sweep.cpp merge.cpp check.cpp list.cpp
+                 robot.cpp robot_new.cpp)
   target_link_libraries(owcomm PRIVATE ow::scenarios)
   file(RELATIVE_PATH _owcomm_data_relpath ${CMAKE_INSTALL_FULL_BINDIR}
        ${CMAKE_INSTALL_FULL_DATADIR}/owcomm)
   target_compile_definitions(owcomm PRIVATE OWCOMM_WITH_SCENARIOS=1
                              OWCOMM_DATA_RELPATH="${_owcomm_data_relpath}")
   # the build tree mirrors the installed layout next to this executable: build/apps/share/owcomm
-  # holds links to the sources' scenarios/ and MJCF and to the generated URDF, so
+  # holds links to the sources' scenarios/, robots/ and MJCF and to the generated URDF, so
   # build/apps/owcomm/owcomm finds them exactly as an installed one does (edits to the sources
   # are seen at once; nothing is copied). cmake/Install.cmake installs the same files.
   cmake_path(ABSOLUTE_PATH _owcomm_data_relpath BASE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
@@ -38,6 +39,7 @@ if(TARGET owcomm_scenarios)
   set(OWCOMM_BUILD_DATA_DIR ${OWCOMM_BUILD_DATA_DIR} CACHE INTERNAL "owcomm data (build tree)")
   file(MAKE_DIRECTORY ${OWCOMM_BUILD_DATA_DIR}/models)
   foreach(_link IN ITEMS "scenarios|${PROJECT_SOURCE_DIR}/scenarios"
+                         "robots|${PROJECT_SOURCE_DIR}/robots"
                          "models/owcomm_humanoid.xml|${OWCOMM_HUMANOID_MJCF}"
                          "models/owcomm_humanoid.urdf|${OWCOMM_HUMANOID_URDF}")
     string(REPLACE "|" ";" _link "${_link}")

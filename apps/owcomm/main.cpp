@@ -12,6 +12,7 @@
 #endif
 #ifdef OWCOMM_WITH_SCENARIOS
 #include "render_cli.hpp"
+#include "robot_cli.hpp"
 #include "scenario_cli.hpp"
 #endif
 
@@ -57,6 +58,7 @@ int main(int argc, char** argv) {
   ow::cli::addCheckCommand(app);
   ow::cli::addListCommand(app);
   ow::cli::addRenderCommand(app);
+  ow::cli::addRobotCommand(app);
 #endif
   try {
     app.parse(argc, argv);

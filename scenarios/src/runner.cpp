@@ -38,34 +38,51 @@ std::string sourceOf(const ScenarioSpec& spec) {
   return spec.source_path.empty() ? spec.name : spec.source_path.string();
 }
 
-/// The robot-side model of an MJCF: its URDF conversion (what the build generates), loaded once
-/// per file and shared read-only.
-std::shared_ptr<const ow::RobotModel> robotModelOf(const fs::path& mjcf) {
-  static std::map<std::string, std::shared_ptr<const ow::RobotModel>> cache;
+/// What a robot description gives the harness besides its names: the robot-side model (the
+/// given URDF, or the MJCF's conversion, as the build generates it) and the measured standing CoM
+/// height.
+struct RobotSide {
+  std::shared_ptr<const ow::RobotModel> model;
+  double measured_com_height = 0.0;
+};
+
+/// Every problem of the description as one ScenarioError (one line each).
+void requireValid(const RobotDescriptionFile& robot, const std::vector<RobotProblem>& problems) {
+  if (problems.empty()) return;
+  std::string text = robot.source_path.string() +
+                     ": the robot description does not fit its model (" +
+                     std::to_string(problems.size()) + " problems; owcomm robot check):";
+  for (const RobotProblem& p : problems) text += "\n  " + p.text();
+  throw ScenarioError(text);
+}
+
+/// The robot side of a description, loaded once per (model, URDF, posture) and shared read-only.
+RobotSide robotSideOf(const RobotDescriptionFile& robot) {
+  static std::map<std::string, RobotSide> cache;
   std::lock_guard<std::mutex> lock(modelLoadMutex());
-  const std::string key = fs::weakly_canonical(mjcf).string();
+  const std::string mjcf = fs::weakly_canonical(robot.modelPath()).string();
+  const std::string urdf =
+      robot.urdf.empty() ? "" : fs::weakly_canonical(robot.urdfPath()).string();
+  const std::string key = robot.source_path.string() + "|" + mjcf + "|" + urdf;
   if (auto it = cache.find(key); it != cache.end()) return it->second;
   // size, nesting and root element <mujoco> first: MuJoCo's parser recurses once per level, and
   // it would load a URDF too (then the conversion below has no free joint to start from)
   try {
-    ow::readRobotXmlFile(key, "an MJCF file", "mujoco");
+    ow::readRobotXmlFile(mjcf, "an MJCF file", "mujoco");
   } catch (const ow::InputFileError& e) {
     throw ScenarioError(e.what());
   }
   char error[1000] = "";
-  mjModel* m = mj_loadXML(key.c_str(), nullptr, error, sizeof(error));
-  if (m == nullptr) throw ScenarioError(key + ": model: MuJoCo cannot load it: " + error);
-  std::string urdf;
-  try {
-    urdf = ow::models::mjcfToUrdf(*m);
-  } catch (...) {
-    mj_deleteModel(m);
-    throw;
-  }
-  mj_deleteModel(m);
-  auto model = std::make_shared<const ow::RobotModel>(ow::loadUrdfString(urdf, key + " (URDF)"));
-  cache.emplace(key, model);
-  return model;
+  std::unique_ptr<mjModel, void (*)(mjModel*)> m(
+      mj_loadXML(mjcf.c_str(), nullptr, error, sizeof(error)), mj_deleteModel);
+  if (!m) throw ScenarioError(mjcf + ": model: MuJoCo cannot load it: " + error);
+  requireValid(robot, checkRobotDescription(robot, *m));
+  RobotSide side;
+  side.measured_com_height = standingComHeight(*m, robot.spec);
+  side.model = std::make_shared<const ow::RobotModel>(loadRobotSideModel(robot, *m));
+  requireValid(robot, checkRobotSideModel(robot, *side.model));
+  cache.emplace(key, side);
+  return side;
 }
 
 /// The link of the robot-side model that `what` names, with mass; throws naming the links with
@@ -546,15 +563,23 @@ void computeMetrics(const ScenarioSpec& spec, const DcmErrors& d, const ComError
 }
 
 /// summary.json's fields besides metrics and expectations (wall_time_s last, by the caller).
+/// `path` relative to `root` when it lies under it (models/owcomm_humanoid.xml), else as is.
+std::string underRoot(const fs::path& path, const fs::path& root) {
+  const fs::path rel = fs::absolute(path).lexically_normal().lexically_relative(
+      fs::absolute(root).lexically_normal());
+  return !rel.empty() && *rel.begin() != ".." ? rel.string() : path.string();
+}
+
 void fillSummary(const ScenarioSpec& spec, const ow::sim::HarnessConfig& config,
-                 RunResult& result) {
+                 const fs::path& repo_root, RunResult& result) {
   Summary& s = result.summary;
   s.scenario = spec.name;
   s.seed = spec.seed;
-  s.model = spec.model;
+  s.model = underRoot(config.model_path, repo_root);
   nlohmann::ordered_json& x = s.extra;
   x["description"] = spec.description;
   x["source"] = spec.source_path.string();
+  x["robot"] = config.robot_spec.name;
   x["overrides"] = spec.overrides;
   x["duration_s"] = spec.duration_s;
   x["dcm_source"] = toString(spec.dcm_source);
@@ -600,12 +625,14 @@ void fillSummary(const ScenarioSpec& spec, const ow::sim::HarnessConfig& config,
 }  // namespace
 
 ow::sim::HarnessConfig toHarnessConfig(const ScenarioSpec& spec, const fs::path& repo_root) {
-  const fs::path mjcf = resolveModelPath(spec, repo_root);
-  ow::sim::HarnessConfig c = ow::sim::defaultHarnessConfig(mjcf.string(), "");
+  const RobotDescriptionFile robot = resolveRobot(spec, repo_root);
+  const RobotSide side = robotSideOf(robot);
+  ow::sim::HarnessConfig c = ow::sim::defaultHarnessConfig(robot.modelPath().string(), "");
+  c.robot_spec = robot.spec;
   c.timestep = spec.timestep_s;
   c.duration = spec.duration_s;
   c.seed = spec.seed;
-  c.keyframe = spec.initial.keyframe;
+  c.keyframe = spec.initial.keyframe.empty() ? robot.spec.keyframe : spec.initial.keyframe;
   c.initial_joints = spec.initial.joints;
   c.dcm_source = spec.dcm_source;
   c.controller = spec.controller;
@@ -617,7 +644,11 @@ ow::sim::HarnessConfig toHarnessConfig(const ScenarioSpec& spec, const fs::path&
   // the robot side, its estimators with the control period; the model with its mass errors
   c.robot = spec.robot;
   c.robot.comm.estimator = toEstimatorConfig(spec);
-  const std::shared_ptr<const ow::RobotModel> exact = robotModelOf(mjcf);
+  if (!spec.nominal_com_height_given) {
+    c.robot.comm.estimator.nominal_com_height =
+        std::isnan(robot.spec.com_height) ? side.measured_com_height : robot.spec.com_height;
+  }
+  const std::shared_ptr<const ow::RobotModel>& exact = side.model;
   const std::shared_ptr<const ow::RobotModel> perturbed = mismatchedModel(spec, *exact);
   c.robot_model = perturbed ? perturbed : exact;
   c.model_differs = perturbed != nullptr;
@@ -661,7 +692,7 @@ RunResult runScenario(const ScenarioSpec& spec, const RunOptions& options) {
 
   // metrics, then the summary (the wall time last)
   computeMetrics(spec, recorder.errors(), recorder.comErrors(), result);
-  fillSummary(spec, config, result);
+  fillSummary(spec, config, options.repo_root, result);
   result.summary.extra["dcm_est_rmse_per_minute_m"] = recorder.errors().perMinuteRms();
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

@@ -136,15 +136,6 @@ void applyOverride(Node& root, const Override& o, Context& ctx) {
   }
 }
 
-Node parseYaml(const std::string& text, const std::string& source) {
-  try {
-    return YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw ScenarioError(source + ":" + std::to_string(e.mark.line + 1) + ":" +
-                        std::to_string(e.mark.column + 1) +
-                        ": (document): expected valid YAML, got a syntax error: " + e.msg);
-  }
-}
 
 /// The spec of the parsed document `root` (null: all defaults) with the overrides applied.
 ScenarioSpec load(Node root, const std::string& source, const std::string& default_name,

@@ -41,6 +41,7 @@ const Table<InitialPosture>& initialTable() {
   static const Table<InitialPosture> t = [] {
     Table<InitialPosture> t;
     t.text("keyframe", &InitialPosture::keyframe, "an MJCF keyframe (checked by the harness)")
+        .defaultText("the robot's `keyframe`")
         .custom("joints", "map joint name → number", "rad", "`{}`",
                 Range::closed(-2.0 * std::numbers::pi, 2.0 * std::numbers::pi).interval(),
                 "joint angles set on top of the keyframe (joints checked by the harness)",
@@ -435,7 +436,8 @@ void addEstimatorNumbers(Table<ow::ComModuleConfig>& t) {
               Range::openClosed(0.0, 1e3), "m/s²/√Hz",
               "constant-velocity model during an IMU dropout beyond imu_hold_time")
       .number("nominal_com_height", e(&E::nominal_com_height), Range::openClosed(0.0, 10.0), "m",
-              "Δz of b = √(Δz/g); the default is the project humanoid's (library: 0.85 m)")
+              "Δz of b = √(Δz/g) (library default: 0.85 m)")
+      .defaultText("the robot's `com_height_m`")
       .number("support_height", e(&E::support_height), Range::closed(-100.0, 100.0), "m",
               "support surface height for `filtered_height`")
       .number("dcm_height_tolerance", e(&E::dcm_height_tolerance), Range::openClosed(0.0, 1.0), "1",
@@ -667,6 +669,11 @@ void readDescription(Reader& r, const Node& v, const std::string& p, ScenarioSpe
   s.description = v.Scalar();
 }
 
+void readRobot(Reader& r, const Node& v, const std::string& p, ScenarioSpec& s) {
+  s.robot_file = r.text(v, p);
+  s.robot_location = r.ctx().where(v, p, false);
+}
+
 void readModel(Reader& r, const Node& v, const std::string& p, ScenarioSpec& s) {
   s.model = r.text(v, p);
   s.model_location = r.ctx().where(v, p, false);
@@ -679,8 +686,10 @@ void addRunKeys(Table<ScenarioSpec>& t) {
       .defaultText("file name without extension")
       .custom("description", "string", "", "`\"\"`", "", "one sentence for reports",
               readDescription)
-      .custom("model", "string (path)", "", "`" + S{}.model + "`", "non-empty",
-              "MJCF of the world; see *Model path*", readModel)
+      .custom("robot", "string (path)", "", "`" + S{}.robot_file + "`", "non-empty",
+              "the robot description (docs/robots.md); see *Model path*", readRobot)
+      .custom("model", "string (path)", "", "the robot's `model`", "non-empty",
+              "MJCF of the world, replacing the robot description's; see *Model path*", readModel)
       .number("duration_s", &S::duration_s, Range::openClosed(0.0, 3600.0), "s", "run length")
       .number("timestep_s", &S::timestep_s, Range::closed(1e-4, 0.01), "s", "physics step")
       .number("control_period_s", &S::control_period_s, Range::closed(1e-4, 0.1), "s",
@@ -830,6 +839,8 @@ ScenarioSpec readScenario(Reader& r, const Node& root, const std::string& defaul
   readSection(r, root, "", topTable(), s);
   // defaults that are other keys' values
   if (s.model_location.empty()) s.model_location = r.ctx().file();
+  if (s.robot_location.empty()) s.robot_location = r.ctx().file();
+  s.nominal_com_height_given = r.has("estimator.nominal_com_height");
   if (!r.has("control_period_s")) s.control_period_s = s.timestep_s;
   if (!r.has("model_mismatch.seed")) s.model_mismatch.seed = s.seed;
   // then the checks across keys

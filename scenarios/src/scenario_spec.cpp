@@ -31,25 +31,56 @@ ComEstimatorConfig toCommandedEstimatorConfig(const ScenarioSpec& spec) {
   return c;
 }
 
-std::filesystem::path resolveModelPath(const ScenarioSpec& spec,
-                                       const std::filesystem::path& repo_root) {
+namespace {
+
+/// `written` (a path of the scenario's `key`): as is when absolute, else next to the scenario
+/// file if it exists there, else under `repo_root`; throws ScenarioError at `location`.
+std::filesystem::path resolveFile(const ScenarioSpec& spec, const std::string& written,
+                                  const std::string& key, const std::string& location,
+                                  const char* what, const std::filesystem::path& repo_root) {
   namespace fs = std::filesystem;
-  const fs::path model(spec.model);
+  const fs::path file(written);
   std::vector<fs::path> tried;
-  if (model.is_absolute()) {
-    tried.push_back(model);
+  if (file.is_absolute()) {
+    tried.push_back(file);
   } else {
     // next to the scenario file first, then the repository root
-    if (!spec.source_path.empty()) tried.push_back(spec.source_path.parent_path() / model);
-    tried.push_back(repo_root / model);
+    if (!spec.source_path.empty()) tried.push_back(spec.source_path.parent_path() / file);
+    tried.push_back(repo_root / file);
   }
   for (const fs::path& p : tried) {
     if (fs::is_regular_file(p)) return p;
   }
   std::string list;
   for (const fs::path& p : tried) list += (list.empty() ? "" : ", ") + p.string();
-  throw ScenarioError(spec.model_location + ": model: expected an existing MJCF file, got " +
-                      spec.model + " (tried " + list + ")");
+  throw ScenarioError(location + ": " + key + ": expected an existing " + what + ", got " +
+                      written + " (tried " + list + ")");
+}
+
+}  // namespace
+
+RobotDescriptionFile resolveRobot(const ScenarioSpec& spec,
+                                  const std::filesystem::path& repo_root) {
+  RobotDescriptionFile robot = loadRobotDescriptionFile(resolveFile(
+      spec, spec.robot_file, "robot", spec.robot_location, "robot description file", repo_root));
+  if (!spec.model.empty()) {
+    // the scenario's model replaces the description's: absolute, so modelPath() keeps it
+    robot.model =
+        std::filesystem::absolute(
+            resolveFile(spec, spec.model, "model", spec.model_location, "MJCF file", repo_root))
+            .string();
+    robot.locations["model"] = spec.model_location;
+  }
+  if (!std::filesystem::is_regular_file(robot.modelPath())) {
+    throw ScenarioError(robot.where("model") + ": model: expected an existing MJCF file, got " +
+                        robot.modelPath().string());
+  }
+  return robot;
+}
+
+std::filesystem::path resolveModelPath(const ScenarioSpec& spec,
+                                       const std::filesystem::path& repo_root) {
+  return resolveRobot(spec, repo_root).modelPath();
 }
 
 const std::vector<std::pair<std::string, FaultType>>& faultTypeNames() {

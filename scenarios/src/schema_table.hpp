@@ -103,7 +103,11 @@ class Table {
   template <class At>
   Table& text(std::string name, At at, std::string description) {
     return add({std::move(name), "string", "", "non-empty", std::move(description),
-                [at](const T& d) { return "`" + std::string(std::invoke(at, d)) + "`"; },
+                [at](const T& d) {
+                  // appended, not `"`" + s + "`"`: GCC 12 warns -Wrestrict there (bug 105329)
+                  std::string out = "`";
+                  return out.append(std::invoke(at, d)).append("`");
+                },
                 [at](Reader& r, const YAML::Node& v, const std::string& p, T& t) {
                   std::invoke(at, t) = r.text(v, p);
                 }});

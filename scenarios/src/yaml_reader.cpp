@@ -20,7 +20,8 @@ bool isQuoted(const YAML::Node& node) {
   return node.IsScalar() && node.Tag() == "!";
 }
 
-/// Levenshtein distance, for "did you mean".
+}  // namespace
+
 std::size_t editDistance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> row(b.size() + 1);
   for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
@@ -36,7 +37,15 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
   return row[b.size()];
 }
 
-}  // namespace
+YAML::Node parseYaml(const std::string& text, const std::string& source) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw ScenarioError(source + ":" + std::to_string(e.mark.line + 1) + ":" +
+                        std::to_string(e.mark.column + 1) +
+                        ": (document): expected valid YAML, got a syntax error: " + e.msg);
+  }
+}
 
 // ---------------------------------------------------------------------------------------------
 // where a node came from: the file, or one --set argument

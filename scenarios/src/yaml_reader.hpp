@@ -58,6 +58,10 @@ class Context {
 std::string describe(const YAML::Node& node);
 /// %.6g, the spelling of every number in errors and in the docs' tables.
 std::string formatNumber(double v);
+/// Levenshtein distance, for "did you mean".
+std::size_t editDistance(const std::string& a, const std::string& b);
+/// The YAML document of `text`; a syntax error is a ScenarioError at "SOURCE:LINE:COLUMN".
+YAML::Node parseYaml(const std::string& text, const std::string& source);
 /// "a, b, c"
 std::string joinKeys(const std::vector<std::string>& keys);
 /// "path.key" ("key" at the top level) and "path[i]"

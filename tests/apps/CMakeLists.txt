@@ -9,6 +9,21 @@ if(TARGET owcomm AND TARGET owcomm_scenarios)
   target_include_directories(owcomm-test-cli-inputs PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   gtest_discover_tests(owcomm-test-cli-inputs DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
 
+  # owcomm robot check / new (docs/robots.md)
+  add_executable(owcomm-test-robot-cli test_owcomm_robot.cpp)
+  target_link_libraries(owcomm-test-robot-cli PRIVATE GTest::gtest_main ow::warnings)
+  find_file(OWCOMM_MUJOCO_SAMPLE_HUMANOID humanoid.xml PATHS /usr/share/mujoco/model/humanoid
+            NO_DEFAULT_PATH)
+  if(NOT OWCOMM_MUJOCO_SAMPLE_HUMANOID)
+    set(OWCOMM_MUJOCO_SAMPLE_HUMANOID "")
+  endif()
+  target_compile_definitions(owcomm-test-robot-cli PRIVATE
+    OWCOMM_BINARY="$<TARGET_FILE:owcomm>" OWCOMM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    OWCOMM_MUJOCO_SAMPLE_HUMANOID="${OWCOMM_MUJOCO_SAMPLE_HUMANOID}")
+  add_dependencies(owcomm-test-robot-cli owcomm)
+  target_include_directories(owcomm-test-robot-cli PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+  gtest_discover_tests(owcomm-test-robot-cli DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
+
   # owcomm check's worst-seed and mean gates (docs/scenarios.md, expect)
   add_executable(owcomm-test-check test_owcomm_check.cpp)
   target_link_libraries(owcomm-test-check PRIVATE GTest::gtest_main ow::warnings)

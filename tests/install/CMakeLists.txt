@@ -31,6 +31,7 @@ if(TARGET owcomm_scenarios)
   set(_data ${CMAKE_INSTALL_DATADIR}/owcomm)
   list(APPEND _expected ${_data}/models/owcomm_humanoid.xml ${_data}/models/owcomm_humanoid.urdf
     ${_data}/scenarios/push_forward_small.yaml ${_data}/scenarios/capturability.yaml
+    ${_data}/robots/owcomm_humanoid.yaml
     ${CMAKE_INSTALL_INCLUDEDIR}/ow/sim/harness.hpp ${CMAKE_INSTALL_INCLUDEDIR}/ow/scenarios/runner.hpp
     ${CMAKE_INSTALL_INCLUDEDIR}/ow/renders/video.hpp
     ${CMAKE_INSTALL_INCLUDEDIR}/ow/models/mjcf_to_urdf.hpp)

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "ow/scenarios/scenario_loader.hpp"
+#include "scratch_dir.hpp"
 
 namespace {
 
@@ -168,14 +169,17 @@ TEST(ScenarioLoader, EmptyDocumentGivesTheDocumentedDefaults) {
   const ScenarioSpec s = loadScenarioString("", "scenarios/idle.yaml");
   const ow::ComEstimatorConfig library_defaults;
   EXPECT_EQ(s.name, "idle");
-  EXPECT_EQ(s.model, "models/owcomm_humanoid.xml");
+  EXPECT_EQ(s.robot_file, "robots/owcomm_humanoid.yaml");
+  EXPECT_EQ(s.robot_location, "scenarios/idle.yaml");
+  EXPECT_EQ(s.model, "");  // the robot description's
   EXPECT_EQ(s.model_location, "scenarios/idle.yaml");
+  EXPECT_FALSE(s.nominal_com_height_given);
   EXPECT_DOUBLE_EQ(s.duration_s, 5.0);
   EXPECT_DOUBLE_EQ(s.timestep_s, 0.001);
   EXPECT_DOUBLE_EQ(s.control_period_s, 0.001);
   EXPECT_DOUBLE_EQ(s.settle_s, 0.5);
   EXPECT_DOUBLE_EQ(s.max_lag_s, 0.1);
-  EXPECT_EQ(s.initial.keyframe, "stand");
+  EXPECT_EQ(s.initial.keyframe, "");  // the robot description's
   EXPECT_EQ(s.dcm_source, DcmSource::kEstimated);
   EXPECT_DOUBLE_EQ(s.controller.dcm_gain, 3.0);
   EXPECT_DOUBLE_EQ(s.controller.hip_gain, 0.0);
@@ -450,26 +454,39 @@ TEST(ScenarioLoader, FileLoaderUsesThePathAndStem) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(ScenarioLoader, ModelPathResolvesNextToTheFileThenTheRepoRoot) {
-  const std::filesystem::path root =
-      std::filesystem::temp_directory_path() / "owcomm_test_model_path";
-  std::filesystem::create_directories(root / "models");
-  std::filesystem::create_directories(root / "scenarios");
-  std::ofstream(root / "models" / "robot.xml") << "<mujoco/>";
-  ScenarioSpec s = loadScenarioString("model: models/robot.xml\n", "s.yaml");
-  s.source_path = root / "scenarios" / "s.yaml";
-  EXPECT_EQ(ow::scenarios::resolveModelPath(s, root), root / "models" / "robot.xml");
-  std::ofstream(root / "scenarios" / "local.xml") << "<mujoco/>";
+// The robot description resolves next to the scenario, then under the root; its model relative
+// to the description; a scenario's `model` replaces it, resolved like the description.
+TEST(ScenarioLoader, RobotAndModelPathsResolveNextToTheFileThenTheRepoRoot) {
+  ow::test::ScratchDir root("owcomm_test_model_path");
+  std::filesystem::create_directories(root.path() / "models");
+  std::filesystem::create_directories(root.path() / "robots");
+  std::filesystem::create_directories(root.path() / "scenarios");
+  const std::filesystem::path model = root.file("models/robot.xml", "<mujoco/>");
+  root.file("robots/r.yaml", "name: r\nmodel: ../models/robot.xml\n");
+  ScenarioSpec s = loadScenarioString("robot: robots/r.yaml\n", "s.yaml");
+  s.source_path = root.path() / "scenarios" / "s.yaml";
+  EXPECT_EQ(ow::scenarios::resolveRobot(s, root.path()).spec.name, "r");
+  EXPECT_EQ(ow::scenarios::resolveModelPath(s, root.path()), model);
+  const std::filesystem::path local = root.file("scenarios/local.xml", "<mujoco/>");
   s.model = "local.xml";
-  EXPECT_EQ(ow::scenarios::resolveModelPath(s, root), root / "scenarios" / "local.xml");
+  EXPECT_EQ(ow::scenarios::resolveModelPath(s, root.path()), std::filesystem::absolute(local));
   s.model = "nowhere.xml";
+  s.model_location = "s.yaml:2:8";
   try {
-    ow::scenarios::resolveModelPath(s, root);
+    ow::scenarios::resolveModelPath(s, root.path());
     ADD_FAILURE() << "a missing model must be rejected";
   } catch (const ScenarioError& e) {
-    EXPECT_TRUE(startsWith(e.what(), "s.yaml:1:8: model: expected an existing MJCF file"));
+    EXPECT_TRUE(startsWith(e.what(), "s.yaml:2:8: model: expected an existing MJCF file"))
+        << e.what();
   }
-  std::filesystem::remove_all(root);
+  s.robot_file = "robots/none.yaml";
+  try {
+    ow::scenarios::resolveRobot(s, root.path());
+    ADD_FAILURE() << "a missing robot description must be rejected";
+  } catch (const ScenarioError& e) {
+    EXPECT_TRUE(startsWith(e.what(), "s.yaml:1:8: robot: expected an existing robot description"))
+        << e.what();
+  }
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "ow/scenarios/robot_description.hpp"
 #include "ow/scenarios/scenario_loader.hpp"
 #include "ow/scenarios/scenario_schema.hpp"
 
@@ -82,9 +83,10 @@ std::map<std::string, DocTable> docTables(const std::vector<std::string>& lines,
 }
 
 /// The differences between the documented table `doc` and the loader's `section`.
-void compare(const SectionDoc& section, const DocTable& doc, std::vector<std::string>& errors) {
+void compare(const std::string& name, const SectionDoc& section, const DocTable& doc,
+             std::vector<std::string>& errors) {
   const std::string where =
-      "docs/scenarios.md:" + std::to_string(doc.line) + ": schema '" + section.path + "': ";
+      "docs/" + name + ":" + std::to_string(doc.line) + ": schema '" + section.path + "': ";
   const std::vector<std::string> expected = [&] {
     std::vector<std::string> lines;
     std::istringstream in(ow::scenarios::markdownTable(section));
@@ -135,9 +137,10 @@ void compare(const SectionDoc& section, const DocTable& doc, std::vector<std::st
 }
 
 /// `lines` with every marked table replaced by the loader's.
-std::string regenerated(const std::vector<std::string>& lines) {
+std::string regenerated(const std::vector<std::string>& lines,
+                        const std::vector<SectionDoc>& schema) {
   std::map<std::string, const SectionDoc*> by_path;
-  for (const SectionDoc& s : scenarioSchema()) by_path[s.path] = &s;
+  for (const SectionDoc& s : schema) by_path[s.path] = &s;
   std::string out;
   for (std::size_t i = 0; i < lines.size(); ++i) {
     out += lines[i] + "\n";
@@ -151,39 +154,48 @@ std::string regenerated(const std::vector<std::string>& lines) {
   return out;
 }
 
-TEST(ScenarioSchema, DocsTablesAreTheLoaderTables) {
-  const std::filesystem::path docs = std::filesystem::path(OWCOMM_SOURCE_DIR) / "docs/scenarios.md";
+/// Every marked table of docs/NAME equals its section of `schema`, and every section has one;
+/// else a failure listing the differences, with the docs regenerated into NAME.generated.
+void expectDocsTables(const std::string& name, const std::vector<SectionDoc>& schema) {
+  const std::filesystem::path docs = std::filesystem::path(OWCOMM_SOURCE_DIR) / "docs" / name;
   const std::vector<std::string> lines = readLines(docs);
   ASSERT_FALSE(lines.empty()) << docs;
   std::vector<std::string> errors;
   const std::map<std::string, DocTable> tables = docTables(lines, errors);
   std::set<std::string> sections;
-  for (const SectionDoc& s : scenarioSchema()) {
+  for (const SectionDoc& s : schema) {
     sections.insert(s.path);
     const auto it = tables.find(s.path);
     if (it == tables.end()) {
-      errors.push_back("docs/scenarios.md: no table of section '" + s.path + "' (a line " +
+      errors.push_back("docs/" + name + ": no table of section '" + s.path + "' (a line " +
                        kMarker + s.path + " --> followed by it)");
     } else {
-      compare(s, it->second, errors);
+      compare(name, s, it->second, errors);
     }
   }
   for (const auto& [path, t] : tables) {
     if (sections.count(path) == 0) {
-      errors.push_back("docs/scenarios.md:" + std::to_string(t.line) + ": section '" + path +
+      errors.push_back("docs/" + name + ":" + std::to_string(t.line) + ": section '" + path +
                        "' is documented but the loader has no such table");
     }
   }
   if (!errors.empty()) {
-    const std::string out = "scenarios.md.generated";
-    std::ofstream(out) << regenerated(lines);
+    const std::string out = name + ".generated";
+    std::ofstream(out) << regenerated(lines, schema);
     std::string all;
     for (const std::string& e : errors) all += "\n  " + e;
-    ADD_FAILURE() << errors.size()
-                  << " difference(s) between docs/scenarios.md and the loader:" << all
-                  << "\nthe docs with the loader's tables: "
+    ADD_FAILURE() << errors.size() << " difference(s) between docs/" << name
+                  << " and the loader:" << all << "\nthe docs with the loader's tables: "
                   << std::filesystem::absolute(out).string();
   }
+}
+
+TEST(ScenarioSchema, DocsTablesAreTheLoaderTables) {
+  expectDocsTables("scenarios.md", scenarioSchema());
+}
+
+TEST(ScenarioSchema, RobotDocsTablesAreTheRobotLoaderTables) {
+  expectDocsTables("robots.md", ow::scenarios::robotSchema());
 }
 
 TEST(ScenarioSchema, EveryKeyListOfAnErrorIsATable) {

@@ -20,6 +20,7 @@
 
 #include "ow/estimator/com_estimator_config.hpp"
 #include "ow/robot/robot_pipeline.hpp"
+#include "ow/scenarios/robot_description.hpp"
 #include "ow/sim/controller.hpp"
 #include "ow/sim/harness.hpp"
 #include "ow/sim/push.hpp"
@@ -35,8 +36,8 @@ using DcmSource = ow::sim::DcmSource;
 
 /// Initial state of the robot: a keyframe of the MJCF, then joint overrides.
 struct InitialPosture {
-  /// keyframe name in the MJCF
-  std::string keyframe = "stand";
+  /// keyframe name in the MJCF; "" = the robot description's nominal posture
+  std::string keyframe;
   /// joint name → angle (rad), applied on top of the keyframe
   std::map<std::string, double> joints;
 };
@@ -156,8 +157,11 @@ struct ScenarioSpec {
   std::string name;
   /// one sentence for reports
   std::string description;
-  /// MJCF path as written; see resolveModelPath()
-  std::string model = "models/owcomm_humanoid.xml";
+  /// robot description file as written (robots/*.yaml); see resolveRobot()
+  std::string robot_file = "robots/owcomm_humanoid.yaml";
+  /// MJCF path as written, replacing the robot description's model ("" = the description's);
+  /// see resolveModelPath()
+  std::string model;
   /// run length (s)
   double duration_s = 5.0;
   /// physics step (s)
@@ -197,8 +201,11 @@ struct ScenarioSpec {
   // provenance (filled by the loader)
   /// the scenario file, empty for a string
   std::filesystem::path source_path;
-  /// "FILE:LINE:COLUMN" of the model key (or the source name when the default is used)
+  /// "FILE:LINE:COLUMN" of the robot and model keys (or the source name when the default is used)
+  std::string robot_location;
   std::string model_location;
+  /// the scenario sets estimator.nominal_com_height (else the robot description's CoM height)
+  bool nominal_com_height_given = false;
   /// the --set overrides applied, in order
   std::vector<std::string> overrides;
 };
@@ -212,9 +219,13 @@ ComEstimatorConfig toEstimatorConfig(const ScenarioSpec& spec);
 /// robot.comm.commanded_uses_imu.
 ComEstimatorConfig toCommandedEstimatorConfig(const ScenarioSpec& spec);
 
-/// The MJCF file of `spec`: an absolute model path as is; a relative one next to the scenario file
-/// if that file exists, otherwise under `repo_root`; throws ScenarioError (at the model key) if the
-/// result does not exist.
+/// The robot description of `spec`: the `robot` file (an absolute path as is; a relative one next
+/// to the scenario file if that file exists, otherwise under `repo_root`), loaded, with its model
+/// replaced by the scenario's `model` when set (resolved the same way). Throws ScenarioError at
+/// the robot or model key if a file does not exist, or at the description's malformed key.
+RobotDescriptionFile resolveRobot(const ScenarioSpec& spec, const std::filesystem::path& repo_root);
+
+/// The MJCF file of `spec`: resolveRobot(spec, repo_root).modelPath().
 std::filesystem::path resolveModelPath(const ScenarioSpec& spec,
                                        const std::filesystem::path& repo_root);
 

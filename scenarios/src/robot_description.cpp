@@ -1,0 +1,229 @@
+// Robot description files: the schema (one table per section, as the scenario files'), the
+// loader, and the check of every name against the compiled model.
+#include "ow/scenarios/robot_description.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+#include "ow/estimator/input_limits.hpp"
+#include "ow/scenarios/scenario_loader.hpp"
+#include "schema_table.hpp"
+
+namespace ow::scenarios {
+
+using Node = YAML::Node;
+namespace fs = std::filesystem;
+
+namespace {
+
+using ow::sim::FootSpec;
+using ow::sim::ImuMountSpec;
+using ow::sim::JointGroups;
+using ow::sim::RobotSpec;
+using File = RobotDescriptionFile;
+
+// ---------------------------------------------------------------------------------------------
+// schema
+
+/// A string that may be empty ("" = none).
+std::string optionalText(Reader& r, const Node& v, const std::string& p) {
+  if (!v.IsScalar()) r.ctx().fail(v, p, "a string", describe(v));
+  return v.Scalar();
+}
+
+/// [left, right]: two non-empty strings.
+std::array<std::string, 2> pair(Reader& r, const Node& v, const std::string& p) {
+  if (!v.IsSequence() || v.size() != 2) r.ctx().fail(v, p, "[left, right]", describe(v));
+  return {r.text(v[0], item(p, 0)), r.text(v[1], item(p, 1))};
+}
+
+/// "`TEXT`" (or "`[TEXT]`"), the docs' spelling of a default; appended, not `"`" + s + "`"`:
+/// GCC 12 warns -Wrestrict there (its bug 105329)
+std::string code(const std::string& text, bool list = false) {
+  std::string out = list ? "`[" : "`";
+  out.append(text).append(list ? "]`" : "`");
+  return out;
+}
+
+/// "a, b, c"
+std::string commaList(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out.append(out.empty() ? "" : ", ").append(n);
+  return out;
+}
+
+const Table<FootSpec>& footTable() {
+  static const Table<FootSpec> t = [] {
+    Table<FootSpec> t;
+    t.text("body", &FootSpec::body, "MJCF body of the foot; its frame is the ankle")
+        .text("sole_geom", &FootSpec::sole_geom,
+              "box geom of that body whose bottom face is the sole (the only geom on the floor)")
+        .text("ft_site", &FootSpec::ft_site,
+              "site of that body where the ankle F/T sensor measures, axes along the foot's")
+        .text("force_sensor", &FootSpec::force_sensor, "MJCF `force` sensor at ft_site")
+        .text("torque_sensor", &FootSpec::torque_sensor, "MJCF `torque` sensor at ft_site");
+    return t;
+  }();
+  return t;
+}
+
+const Table<std::array<FootSpec, 2>>& feetTable() {
+  static const Table<std::array<FootSpec, 2>> t = [] {
+    Table<std::array<FootSpec, 2>> t;
+    t.section(
+         "left", [](auto& f) -> auto& { return f[0]; }, footTable(),
+         "the left foot: `feet.left` below")
+        .section(
+            "right", [](auto& f) -> auto& { return f[1]; }, footTable(),
+            "the right foot, the same keys");
+    return t;
+  }();
+  return t;
+}
+
+const Table<ImuMountSpec>& imuTable() {
+  static const Table<ImuMountSpec> t = [] {
+    Table<ImuMountSpec> t;
+    t.text("site", &ImuMountSpec::site,
+           "site of the IMU (the robot-side URDF has a link of that name)")
+        .text("accelerometer", &ImuMountSpec::accelerometer, "MJCF `accelerometer` at the site")
+        .text("gyro", &ImuMountSpec::gyro, "MJCF `gyro` at the site")
+        .text("orientation", &ImuMountSpec::orientation, "MJCF `framequat` of the site");
+    return t;
+  }();
+  return t;
+}
+
+void readArms(Reader& r, const Node& v, const std::string& p, JointGroups& g) {
+  if (!v.IsSequence()) r.ctx().fail(v, p, "a sequence of joint names or patterns", describe(v));
+  g.arms.clear();
+  for (std::size_t i = 0; i < v.size(); ++i) g.arms.push_back(r.text(v[i], item(p, i)));
+}
+
+const Table<JointGroups>& jointsTable() {
+  static const Table<JointGroups> t = [] {
+    const JointGroups d;
+    const auto pairText = [](const std::array<std::string, 2>& a) {
+      return code(commaList({a[0], a[1]}), true);
+    };
+    Table<JointGroups> t;
+    t.custom("ankle_pitch", "[left, right]", "", pairText(d.ankle_pitch), "hinge joints",
+             "ankle joints about y: the ankle strategy's pitch torques",
+             [](Reader& r, const Node& v, const std::string& p, JointGroups& g) {
+               g.ankle_pitch = pair(r, v, p);
+             })
+        .custom("ankle_roll", "[left, right]", "", pairText(d.ankle_roll), "hinge joints",
+                "ankle joints about x: the roll torques",
+                [](Reader& r, const Node& v, const std::string& p, JointGroups& g) {
+                  g.ankle_roll = pair(r, v, p);
+                })
+        .custom("torso_pitch", "string", "", code(d.torso_pitch), "a hinge joint or \"\"",
+                "the hip strategy's torso joint; \"\" = none",
+                [](Reader& r, const Node& v, const std::string& p, JointGroups& g) {
+                  g.torso_pitch = optionalText(r, v, p);
+                })
+        .custom("arms", "sequence of strings", "", code(commaList(d.arms), true),
+                "names or globs (`*`, `?`)",
+                "joints with the arm gains; every other hinge but the ankles has the leg gains",
+                readArms);
+    return t;
+  }();
+  return t;
+}
+
+const Table<File>& topTable() {
+  static const Table<File> t = [] {
+    Table<File> t;
+    t.text("name", member(&File::spec, &RobotSpec::name), "short name for reports")
+        .defaultText("file name without extension")
+        .text("model", &File::model,
+              "the simulation model (MJCF), relative to this file; MuJoCo 2.2 must load it")
+        .defaultText("**required**")
+        .text("urdf", &File::urdf, "the robot-side URDF, relative to this file")
+        .defaultText("converted from `model` (owcomm-mjcf2urdf)")
+        .text("base_body", member(&File::spec, &RobotSpec::base_body),
+              "the floating-base body (free joint): the URDF's root link")
+        .text("floor_geom", member(&File::spec, &RobotSpec::floor_geom), "the floor plane geom")
+        .section("feet", member(&File::spec, &RobotSpec::feet), feetTable(),
+                 "`left` and `right`: `feet.left` below")
+        .section("imu", member(&File::spec, &RobotSpec::imu), imuTable(),
+                 "the IMU's mounting: `imu` below")
+        .section("joints", member(&File::spec, &RobotSpec::joints), jointsTable(),
+                 "the controller's joint groups: `joints` below")
+        .custom("keyframe", "string", "", "`stand`", "a keyframe or \"\"",
+                "the nominal standing posture; \"\" = the model's qpos0",
+                [](Reader& r, const Node& v, const std::string& p, File& f) {
+                  f.spec.keyframe = optionalText(r, v, p);
+                })
+        .number("com_height_m", member(&File::spec, &RobotSpec::com_height),
+                Range::openClosed(0.0, 5.0), "m",
+                "standing CoM height above the soles, the nominal b = √(Δz/g)")
+        .defaultText("measured in the nominal posture");
+    return t;
+  }();
+  return t;
+}
+
+/// Every key the document sets (maps and sequences walked), with its "FILE:LINE:COLUMN".
+void recordLocations(const Context& ctx, const Node& node, const std::string& path, File& f) {
+  if (!path.empty()) f.locations[path] = ctx.where(node, path, false);
+  if (node.IsMap()) {
+    for (const auto& kv : node) {
+      recordLocations(ctx, kv.second, child(path, kv.first.Scalar()), f);
+    }
+  } else if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) recordLocations(ctx, node[i], item(path, i), f);
+  }
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// the file
+
+std::string RobotDescriptionFile::where(const std::string& key) const {
+  const auto it = locations.find(key);
+  return it != locations.end() ? it->second : source_path.string();
+}
+
+fs::path RobotDescriptionFile::modelPath() const {
+  return (source_path.parent_path() / model).lexically_normal();
+}
+
+fs::path RobotDescriptionFile::urdfPath() const {
+  return urdf.empty() ? fs::path() : (source_path.parent_path() / urdf).lexically_normal();
+}
+
+RobotDescriptionFile loadRobotDescriptionFile(const fs::path& path) {
+  std::string text;
+  try {
+    text = ow::readInputFile(path, "a robot description YAML file", kMaxRobotFileBytes);
+  } catch (const ow::InputFileError& e) {
+    throw ScenarioError(e.what());
+  }
+  const Node root = parseYaml(text, path.string());
+  Context ctx(path.string());
+  Reader r(ctx);
+  r.setRoot(root);
+  if (!root.IsMap()) r.ctx().fail(root, "", "a map of robot description keys", describe(root));
+  File f;
+  f.spec.name = path.stem().string();
+  f.source_path = path;
+  readSection(r, root, "", topTable(), f);
+  if (f.model.empty()) r.ctx().fail(root, "model", "a model file (the key is required)", "none");
+  recordLocations(ctx, root, "", f);
+  return f;
+}
+
+std::string RobotProblem::text() const {
+  return where + ": " + key + ": " + message;
+}
+
+std::vector<SectionDoc> robotSchema() {
+  const File d;
+  return {topTable().doc("(document)", d), footTable().doc("feet.left", d.spec.feet[0]),
+          imuTable().doc("imu", d.spec.imu), jointsTable().doc("joints", d.spec.joints)};
+}
+
+}  // namespace ow::scenarios

@@ -1,0 +1,147 @@
+// `owcomm robot check` and `owcomm robot new` end to end through the binary (issue 14): the
+// shipped description passes, a broken one has all of its faults reported in one run, a
+// description written by `robot new` from the project humanoid passes the check and runs, and
+// MuJoCo's sample humanoid gets a description whose check says in plain words what is missing.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "captured_command.hpp"
+#include "scratch_dir.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kSource = OWCOMM_SOURCE_DIR;
+
+ow::test::CommandResult owcomm(const ow::test::ScratchDir& s, const std::string& args) {
+  return ow::test::runCaptured(
+      "exec timeout 120 '" + ow::test::owcommUnderTest(OWCOMM_BINARY) + "' " + args, s.path());
+}
+
+std::string readAll(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+/// The project humanoid's description with `from` replaced by `to` (the model path absolute).
+std::string humanoidWith(const std::vector<std::pair<std::string, std::string>>& edits) {
+  std::string text = readAll(kSource / "robots/owcomm_humanoid.yaml");
+  const std::string model = "../models/owcomm_humanoid.xml";
+  text.replace(text.find(model), model.size(), (kSource / "models/owcomm_humanoid.xml").string());
+  for (const auto& [from, to] : edits) {
+    const std::size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+  }
+  return text;
+}
+
+TEST(OwcommRobot, TheShippedDescriptionPassesAndSaysWhatItFound) {
+  const ow::test::ScratchDir s("owcomm-robot");
+  const auto r =
+      owcomm(s, "robot check '" + (kSource / "robots/owcomm_humanoid.yaml").string() + "'");
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("mass      74.2 kg, 19 hinge joints"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("sole 0.220 × 0.120 m (geom l_sole on l_foot)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("ankle_roll: l_ankle_roll, r_ankle_roll"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("b from 0.8700 m"), std::string::npos) << r.out;
+}
+
+// Three deliberate faults, three lines, each at its key's line with the nearest names.
+TEST(OwcommRobot, EveryFaultOfABrokenDescriptionIsReportedInOneRun) {
+  const ow::test::ScratchDir s("owcomm-robot-broken");
+  const fs::path file =
+      s.file("broken.yaml",
+             humanoidWith({{"sole_geom: l_sole", "sole_geom: l_sol"},
+                           {"gyro: imu_gyro", "gyro: imu_acc"},
+                           {"[l_ankle_roll, r_ankle_roll]", "[l_ankle_roll, r_ankle_rol]"}}));
+  const auto r = owcomm(s, "robot check '" + file.string() + "'");
+  EXPECT_EQ(r.code, 3) << r.out << r.err;
+  const std::string f = file.string();
+  EXPECT_NE(r.err.find(f + ":10:16: feet.left.sole_geom: expected a geom of the foot body, got "
+                           "'l_sol', which the model does not have; it has 'l_sole'"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find(f + ":23:9: imu.gyro: expected a gyro, got 'imu_acc', which is not one; "
+                           "it has 'imu_gyro'"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find(f + ":27:30: joints.ankle_roll[1]: expected a hinge joint, got "
+                           "'r_ankle_rol', which the model does not have; the nearest: "
+                           "'r_ankle_roll'"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("owcomm robot check: 3 problems in"), std::string::npos) << r.err;
+  // owcomm run stops on the same problems before simulating
+  const auto run = owcomm(s, "run '" + (kSource / "scenarios/standing.yaml").string() +
+                                 "' --set robot='" + f + "' --set duration_s=1");
+  EXPECT_EQ(run.code, 3) << run.out << run.err;
+  EXPECT_NE(run.err.find("(3 problems; owcomm robot check)"), std::string::npos) << run.err;
+}
+
+// robot new writes what the check accepts, and a scenario runs on it with the same result as
+// on the shipped description.
+TEST(OwcommRobot, ANewDescriptionOfTheHumanoidPassesTheCheckAndRuns) {
+  const ow::test::ScratchDir s("owcomm-robot-new");
+  const fs::path file = s.path() / "h.yaml";
+  const auto made = owcomm(s, "robot new '" + (kSource / "models/owcomm_humanoid.xml").string() +
+                                  "' -o '" + file.string() + "'");
+  ASSERT_EQ(made.code, 0) << made.out << made.err;
+  EXPECT_NE(readAll(file).find("# guessed: the hinge about x nearest the foot"), std::string::npos);
+  EXPECT_EQ(owcomm(s, "robot new '" + (kSource / "models/owcomm_humanoid.xml").string() + "' -o '" +
+                          file.string() + "'")
+                .code,
+            2);  // never overwritten
+  const auto check = owcomm(s, "robot check '" + file.string() + "'");
+  EXPECT_EQ(check.code, 0) << check.out << check.err;
+  std::string value[2];
+  int i = 0;
+  for (const std::string& robot :
+       {file.string(), (kSource / "robots/owcomm_humanoid.yaml").string()}) {
+    const auto run = owcomm(s, "run '" + (kSource / "scenarios/standing.yaml").string() +
+                                   "' --set duration_s=1 --set estimator.nominal_com_height=0.87 "
+                                   "--set robot='" +
+                                   robot + "' --json");
+    ASSERT_EQ(run.code, 0) << run.out << run.err;
+    const std::size_t at = run.out.find("\"dcm_est_rmse_m\"");
+    ASSERT_NE(at, std::string::npos) << run.out;
+    value[i++] = run.out.substr(at, run.out.find(',', at) - at);
+  }
+  EXPECT_EQ(value[0], value[1]);
+}
+
+// MuJoCo's sample humanoid has capsule feet and no sensors: robot new marks them TODO, and the
+// check says why the harness cannot stand it on capsules.
+TEST(OwcommRobot, MujocosSampleHumanoidIsDescribedAndTheCheckSaysWhatIsMissing) {
+  const fs::path sample = OWCOMM_MUJOCO_SAMPLE_HUMANOID;
+  if (sample.empty() || !fs::exists(sample)) {
+    GTEST_SKIP() << "MuJoCo's sample humanoid.xml is in Debian's libmujoco-samples";
+  }
+  const ow::test::ScratchDir s("owcomm-robot-sample");
+  const fs::path file = s.path() / "humanoid.yaml";
+  ASSERT_EQ(owcomm(s, "robot new '" + sample.string() + "' -o '" + file.string() + "'").code, 0);
+  const std::string text = readAll(file);
+  EXPECT_NE(text.find("base_body: torso"), std::string::npos) << text;
+  EXPECT_NE(text.find("body: left_foot"), std::string::npos) << text;
+  EXPECT_NE(text.find("sole_geom: TODO  # the foot has no box geom"), std::string::npos) << text;
+  // point the soles at the capsules: the check explains
+  std::string edited = text;
+  const std::string todo = "sole_geom: TODO";
+  edited.replace(edited.find(todo), todo.size(), "sole_geom: left_left_foot");
+  const auto r = owcomm(s, "robot check '" + s.file("edited.yaml", edited).string() + "'");
+  EXPECT_EQ(r.code, 3) << r.out << r.err;
+  EXPECT_NE(r.err.find("feet.left.sole_geom: expected a box geom, got a capsule 'left_left_foot': "
+                       "the harness stands the robot on a rectangular sole"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("imu.site: expected a site"), std::string::npos) << r.err;
+}
+
+}  // namespace
