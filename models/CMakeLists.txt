@@ -1,13 +1,17 @@
 # models: the project's humanoid. The MJCF is the single source of truth; the URDF the robot-side
 # software reads is generated from it at build time by owcomm-mjcf2urdf.
 
-# converter library (also linked by the tests, which feed it inline models)
-add_library(owcomm_mjcf_to_urdf STATIC tools/src/mjcf_to_urdf.cpp)
+# converter library (also linked by the tests, which feed it inline models), with the loader of
+# MJCF files written for newer MuJoCo (mjcf_compat: owcomm inspect, the tests' third-party
+# models); tinyxml (v1, urdfdom's parser) rewrites those
+find_library(OWCOMM_TINYXML_LIBRARY tinyxml REQUIRED)
+add_library(owcomm_mjcf_to_urdf STATIC tools/src/mjcf_to_urdf.cpp tools/src/mjcf_compat.cpp)
 add_library(ow::mjcf_to_urdf ALIAS owcomm_mjcf_to_urdf)
 target_include_directories(owcomm_mjcf_to_urdf PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/tools/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(owcomm_mjcf_to_urdf PUBLIC mujoco::mujoco PRIVATE ow::warnings)
+target_link_libraries(owcomm_mjcf_to_urdf PUBLIC mujoco::mujoco PRIVATE ${OWCOMM_TINYXML_LIBRARY}
+                      ow::warnings)
 target_compile_features(owcomm_mjcf_to_urdf PUBLIC cxx_std_20)
 
 add_executable(owcomm-mjcf2urdf tools/mjcf_to_urdf.cpp)

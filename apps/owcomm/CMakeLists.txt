@@ -12,10 +12,9 @@ if(TARGET owcomm_kinematics)
   target_compile_definitions(owcomm PRIVATE OWCOMM_WITH_URDF=1)
 endif()
 if(OWCOMM_WITH_MUJOCO)
-  # MJCF goes through MuJoCo; tinyxml (v1, urdfdom's parser) makes MuJoCo-2.3 files loadable
-  find_library(OWCOMM_TINYXML_LIBRARY tinyxml REQUIRED)
-  target_sources(owcomm PRIVATE inspect_mjcf.cpp mjcf_compat.cpp)
-  target_link_libraries(owcomm PRIVATE mujoco::mujoco ${OWCOMM_TINYXML_LIBRARY})
+  # MJCF goes through MuJoCo; ow::mjcf_to_urdf's loader makes MuJoCo-2.3 files loadable
+  target_sources(owcomm PRIVATE inspect_mjcf.cpp)
+  target_link_libraries(owcomm PRIVATE mujoco::mujoco ow::mjcf_to_urdf)
   target_compile_definitions(owcomm PRIVATE OWCOMM_WITH_MUJOCO=1)
 endif()
 # scenario subcommands (run, sweep, check, list) drive the MuJoCo harness through ow::scenarios.

@@ -1,13 +1,11 @@
 // `owcomm inspect` for MJCF: MuJoCo loads the file and computes subtree masses and CoM.
 #include <mujoco/mujoco.h>
-#include <unistd.h>
 
 #include <filesystem>
-#include <fstream>
 
 #include "inspect.hpp"
-#include "mjcf_compat.hpp"
 #include "ow/estimator/input_limits.hpp"
+#include "ow/models/mjcf_compat.hpp"
 
 namespace ow::cli {
 namespace {
@@ -17,7 +15,7 @@ void collectWarning(const char* msg) {
   if (g_warnings != nullptr) g_warnings->push_back(std::string("MuJoCo warning: ") + msg);
 }
 
-/// mj_loadXML; on failure a MuJoCo-2.2-compatible copy (see mjcf_compat.hpp) is tried once
+/// mj_loadXML; on failure a MuJoCo-2.2-compatible copy (ow/models/mjcf_compat.hpp) is tried once
 mjModel* loadModel(const std::string& path, std::vector<std::string>& notes) {
   // size, nesting and root element before a recursive parser (MuJoCo's, TinyXML) sees the file
   try {
@@ -25,29 +23,11 @@ mjModel* loadModel(const std::string& path, std::vector<std::string>& notes) {
   } catch (const ow::InputFileError& e) {
     throw InputError(e.what());
   }
-  char error[1000] = "";
-  if (mjModel* m = mj_loadXML(path.c_str(), nullptr, error, sizeof(error))) return m;
-  std::string first_error = error;
-  for (char& c : first_error) c = (c == '\n') ? ' ' : c;
-  while (!first_error.empty() && first_error.back() == ' ') first_error.pop_back();
-
-  std::vector<std::string> changes;
-  std::string xml;
   try {
-    xml = mujoco22Compatible(path, changes);
-  } catch (const std::exception& e) {
+    return ow::models::loadMjcfCompatible(path, notes).release();
+  } catch (const ow::models::MjcfLoadError& e) {
     throw InputError(e.what());
   }
-  const std::filesystem::path copy = std::filesystem::temp_directory_path() /
-                                     ("owcomm_inspect_" + std::to_string(::getpid()) + ".xml");
-  std::ofstream(copy) << xml;
-  mjModel* m = mj_loadXML(copy.c_str(), nullptr, error, sizeof(error));
-  std::filesystem::remove(copy);
-  if (m == nullptr) throw InputError(path + ": MuJoCo cannot load it: " + first_error);
-  notes.push_back("MuJoCo 2.2 could not load the file as is (" + first_error +
-                  "); inspected a compatible copy:");
-  for (const std::string& c : changes) notes.push_back("compatible copy: " + c);
-  return m;
 }
 
 const char* jointTypeName(int type) {

@@ -3,10 +3,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include "model_test_util.hpp"
+#include "ow/models/mjcf_compat.hpp"
 #include "ow/models/mjcf_to_urdf.hpp"
 
 namespace ow::models::test {
@@ -155,6 +157,46 @@ TEST(MjcfToUrdf, ToolExitsNonZeroOnBadInput) {
   const auto good = writeTemp("tool_good.xml", kThreeHingeBody);
   EXPECT_EQ(std::system((tool + " " + good.string() + " " + out.string()).c_str()), 0);
   EXPECT_TRUE(std::filesystem::exists(out));
+}
+
+/// MuJoCo 2.3 MJCF: joint actuator force ranges, a mesh whose file is missing.
+constexpr const char* kNewerMjcf = R"(<mujoco model="newer">
+  <compiler angle="radian" meshdir="meshes"/>
+  <asset><mesh name="shell" file="shell.stl"/></asset>
+  <worldbody>
+    <body name="base"><freejoint/><inertial pos="0 0 0" mass="1" diaginertia="1 1 1"/>
+      <geom type="mesh" mesh="shell"/>
+      <body name="link" pos="0 0 -0.5">
+        <joint name="h" range="-1 1" actuatorfrcrange="-30 20"/>
+        <inertial pos="0 0 -0.1" mass="2" diaginertia="0.1 0.1 0.1"/>
+      </body>
+    </body>
+  </worldbody>
+  <actuator><motor name="m" joint="h" gear="2"/></actuator>
+</mujoco>)";
+
+TEST(MjcfCompat, LoadsNewerMjcfThroughACompatibleCopy) {
+  const auto path = writeTemp("newer.xml", kNewerMjcf);
+  std::vector<std::string> notes;
+  MjModelPtr m = loadMjcfCompatible(path, notes);
+  ASSERT_TRUE(m);
+  ASSERT_FALSE(notes.empty());
+  EXPECT_NE(notes.front().find("could not load the file as is"), std::string::npos) << notes[0];
+  EXPECT_EQ(m->nmesh, 0);
+  EXPECT_EQ(m->ngeom, 0);
+  EXPECT_EQ(m->jnt_limited[1], 1) << "autolimits";
+  // the joint's actuatorfrcrange became the motor's forcerange, divided by the gear
+  ASSERT_EQ(m->nu, 1);
+  EXPECT_EQ(m->actuator_forcelimited[0], 1);
+  EXPECT_DOUBLE_EQ(m->actuator_forcerange[0], -15.0);
+  EXPECT_DOUBLE_EQ(m->actuator_forcerange[1], 10.0);
+  // ... so the URDF's effort limit is the joint's: gear 2 times 15
+  EXPECT_NE(mjcfToUrdf(*m).find("effort=\"30\""), std::string::npos) << mjcfToUrdf(*m);
+  // a file MuJoCo 2.2 loads as is gets no notes
+  notes.clear();
+  EXPECT_TRUE(loadMjcfCompatible(writeTemp("plain.xml", kThreeHingeBody), notes));
+  EXPECT_TRUE(notes.empty());
+  EXPECT_THROW(loadMjcfCompatible("/nonexistent/robot.xml", notes), MjcfLoadError);
 }
 
 }  // namespace

@@ -66,8 +66,9 @@ double jointEffort(const mjModel& m, int jnt, const std::string& joint_name) {
     const double gear = std::abs(m.actuator_gear[6 * a]);
     double limit = 0.0;
     if (m.actuator_forcelimited[a]) {
-      limit = std::max(std::abs(m.actuator_forcerange[2 * a]),
-                       std::abs(m.actuator_forcerange[2 * a + 1]));
+      // forcerange bounds the actuator force; the joint torque is gear times it
+      limit = gear * std::max(std::abs(m.actuator_forcerange[2 * a]),
+                              std::abs(m.actuator_forcerange[2 * a + 1]));
     } else if (m.actuator_ctrllimited[a]) {
       limit = gear * std::max(std::abs(m.actuator_ctrlrange[2 * a]),
                               std::abs(m.actuator_ctrlrange[2 * a + 1]));

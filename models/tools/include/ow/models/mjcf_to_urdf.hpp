@@ -38,8 +38,9 @@ struct UrdfWriterOptions {
 /// hinges gets k - 1 massless intermediate links named `<body>__<joint>` joined by zero-offset
 /// joints; a body without joints hangs on a fixed joint `<body>_fixed`. Joint origins come from
 /// body_pos/body_quat (rpy in the URDF Z-Y-X convention, R = Rz(yaw) Ry(pitch) Rx(roll)); inertial
-/// origins and the diagonal inertia from body_ipos/body_iquat/body_inertia. Effort limits come
-/// from the joint's motor forcerange (or ctrlrange times gear). Numbers are printed with 17
+/// origins and the diagonal inertia from body_ipos/body_iquat/body_inertia. Effort limits (joint
+/// torque, N m) are gear times the forcerange of the joint's actuators, or gear times their
+/// ctrlrange for those without one (several actuators add up). Numbers are printed with 17
 /// significant digits so the kinematics agree with MuJoCo to rounding.
 ///
 /// Throws MjcfToUrdfError for slide or ball joints, hinges off the body origin (jnt_pos != 0),
