@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev liburdfdom-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libmujoco-dev libqhull-dev libosmesa6-dev
+  libmujoco-samples  # MuJoCo's sample models: humanoid.xml for the converter's tests
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev libutfcpp-dev
   ffmpeg gnuplot-nox
   parallel  # GNU parallel: the recipe of docs/sweeps.md, run by ctest SweepRecipeGnuParallel

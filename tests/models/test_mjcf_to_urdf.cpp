@@ -115,8 +115,6 @@ std::string robotWith(const std::string& joint, const std::string& extra = "") {
 TEST(MjcfToUrdf, RefusesWhatAUrdfCannotExpress) {
   expectRefused("slide", robotWith(R"(<joint name="s" type="slide"/>)"), "slide");
   expectRefused("ball", robotWith(R"(<joint name="b" type="ball"/>)"), "ball");
-  expectRefused("offset", robotWith(R"(<joint name="h" pos="0 0 0.1"/>)"), "pos=\"0 0 0\"");
-  expectRefused("ref", robotWith(R"(<joint name="h" ref="0.2"/>)"), "ref");
   expectRefused("unlimited_motor",
                 robotWith(R"(<joint name="h"/>)", R"(<actuator><motor joint="h"/></actuator>)"),
                 "effort limit");

@@ -173,7 +173,8 @@ class UrdfBuilder {
     out_ << "  </link>\n";
   }
 
-  /// Writes body b: its joints (with intermediate links for k > 1 hinges), its link and sites.
+  /// Writes body b: its joints (with intermediate links for k > 1 hinges or an off-origin last
+  /// hinge), its link and sites.
   void writeBody(int b) {
     const std::string body = bodyName(b);
     const std::string parent = bodyName(m_.body_parentid[b]);
@@ -189,24 +190,62 @@ class UrdfBuilder {
       return;
     }
 
-    // one URDF joint per hinge; the body offset sits on the first, later ones are zero-offset
+    // MuJoCo (mj_kinematics) moves the body frame F by each hinge in turn:
+    // F <- F T(p) R(axis, qpos - qpos0) T(-p), p = jnt_pos and axis in the current F. So URDF joint
+    // k sits on anchor p_k: its origin is the body offset times T(p_0) for the first hinge,
+    // T(p_k - p_{k-1}) for later ones, times R(axis, -qpos0) (the URDF angle is then qpos); the
+    // link after the last hinge is the body itself when p_last = 0, else a massless link on the
+    // anchor with a fixed joint T(-p_last) back to the body frame.
     std::string previous = parent;
+    const double zero[3] = {0, 0, 0};
+    const double* previous_anchor = zero;
     for (int k = 0; k < count; ++k) {
       const int j = first + k;
       const std::string joint = name(m_, mjOBJ_JOINT, j, "joint");
       checkHinge(j, joint, body);
-      const bool last = k + 1 == count;
-      const std::string child = last ? body : body + "__" + joint;
-      writeLink(child, last ? b : -1);
-      const double zero_pos[3] = {0, 0, 0};
-      const double unit_quat[4] = {1, 0, 0, 0};
-      const std::string joint_origin =
-          k == 0 ? origin(m_.body_pos + 3 * b, m_.body_quat + 4 * b) : origin(zero_pos, unit_quat);
+      const double* anchor = m_.jnt_pos + 3 * j;
+      const bool onto_body = k + 1 == count && isZero(anchor);
+      const std::string child = onto_body ? body : body + "__" + joint;
+      writeLink(child, onto_body ? b : -1);
       writeJoint(joint, m_.jnt_limited[j] ? "revolute" : "continuous", previous, child,
-                 joint_origin, j);
+                 hingeOrigin(b, j, k == 0, previous_anchor), j);
       previous = child;
+      previous_anchor = anchor;
+    }
+    if (previous != body) {
+      const double back[3] = {-previous_anchor[0], -previous_anchor[1], -previous_anchor[2]};
+      const double unit_quat[4] = {1, 0, 0, 0};
+      writeLink(body, b);
+      writeJoint(body + "_fixed", "fixed", previous, body, origin(back, unit_quat), -1);
     }
     writeSites(b);
+  }
+
+  static bool isZero(const double* v) { return v[0] == 0.0 && v[1] == 0.0 && v[2] == 0.0; }
+
+  /// Origin of the URDF joint of hinge j of body b: the body offset (first hinge of the body)
+  /// or nothing, then the step from the previous anchor to this one, then R(axis, -qpos0).
+  std::string hingeOrigin(int b, int j, bool first_of_body, const double* previous_anchor) const {
+    mjtNum step[3];
+    mju_sub3(step, m_.jnt_pos + 3 * j, previous_anchor);
+    mjtNum pos[3] = {0, 0, 0};
+    mjtNum quat[4] = {1, 0, 0, 0};
+    if (first_of_body) {
+      mju_copy3(pos, m_.body_pos + 3 * b);
+      mju_copy4(quat, m_.body_quat + 4 * b);
+    }
+    mjtNum rotated[3];
+    mju_rotVecQuat(rotated, step, quat);
+    mju_addTo3(pos, rotated);
+    const double ref = m_.qpos0[m_.jnt_qposadr[j]];
+    if (ref != 0.0) {
+      mjtNum unref[4];
+      mjtNum composed[4];
+      mju_axisAngle2Quat(unref, m_.jnt_axis + 3 * j, -ref);
+      mju_mulQuat(composed, quat, unref);
+      mju_copy4(quat, composed);
+    }
+    return origin(pos, quat);
   }
 
   void checkHinge(int j, const std::string& joint, const std::string& body) const {
@@ -215,16 +254,6 @@ class UrdfBuilder {
       const char* kind = type == mjJNT_SLIDE ? "slide" : type == mjJNT_BALL ? "ball" : "free";
       throw MjcfToUrdfError("joint '" + joint + "' of body '" + body + "' is a " + kind +
                             " joint; expected hinge joints only below the root");
-    }
-    const double* pos = m_.jnt_pos + 3 * j;
-    if (pos[0] != 0.0 || pos[1] != 0.0 || pos[2] != 0.0) {
-      throw MjcfToUrdfError("hinge '" + joint + "' of body '" + body + "' has pos=\"" + vec3(pos) +
-                            "\"; expected pos=\"0 0 0\" (move the body origin onto the joint)");
-    }
-    if (m_.qpos0[m_.jnt_qposadr[j]] != 0.0) {
-      throw MjcfToUrdfError(
-          "hinge '" + joint + "' has ref=" + num(m_.qpos0[m_.jnt_qposadr[j]]) +
-          "; expected ref=\"0\" (URDF joint angles are measured from the origin)");
     }
   }
 

@@ -34,18 +34,33 @@ struct UrdfWriterOptions {
 /// Returns the URDF text of the robot rooted at the single free-joint body of `m`.
 ///
 /// Mapping: root link = free-joint body (the free joint itself is not written, the URDF is a
-/// floating-base robot); one revolute/continuous URDF joint per MJCF hinge; a body with k > 1
-/// hinges gets k - 1 massless intermediate links named `<body>__<joint>` joined by zero-offset
-/// joints; a body without joints hangs on a fixed joint `<body>_fixed`. Joint origins come from
-/// body_pos/body_quat (rpy in the URDF Z-Y-X convention, R = Rz(yaw) Ry(pitch) Rx(roll)); inertial
-/// origins and the diagonal inertia from body_ipos/body_iquat/body_inertia. Effort limits (joint
-/// torque, N m) are gear times the forcerange of the joint's actuators, or gear times their
-/// ctrlrange for those without one (several actuators add up). Numbers are printed with 17
-/// significant digits so the kinematics agree with MuJoCo to rounding.
+/// floating-base robot); one revolute/continuous URDF joint per MJCF hinge; a body without joints
+/// hangs on a fixed joint `<body>_fixed`. Every URDF link of a body is in that body's frame, so
+/// its inertial, its sites and its children are where MuJoCo puts them.
 ///
-/// Throws MjcfToUrdfError for slide or ball joints, hinges off the body origin (jnt_pos != 0),
-/// hinges with a nonzero reference (qpos0), unlimited actuators, a missing or ambiguous free-joint
-/// root, or name clashes between bodies, sites and generated links.
+/// Hinges follow mj_kinematics: the k hinges of a body act in order, each rotating the body frame
+/// about its anchor (jnt_pos, in the body frame as already rotated by the hinges before it) along
+/// jnt_axis. Hinge i becomes URDF joint i with its origin on its anchor: body_pos/body_quat times
+/// jnt_pos for the first hinge, the step jnt_pos_i - jnt_pos_(i-1) for later ones. The child of
+/// each hinge but the last is a massless link `<body>__<joint>` whose frame sits on the anchor. The
+/// last hinge drives the body link itself when its anchor is the body origin (jnt_pos = 0, the
+/// usual case: no extra link); otherwise it drives a massless `<body>__<joint>` too, and a fixed
+/// joint `<body>_fixed` with origin -jnt_pos carries the body link back to the body frame.
+///
+/// Joint values: a URDF joint angle is MuJoCo's qpos of that hinge, as is, also for a hinge with
+/// a nonzero reference (ref, qpos0): R(axis, -qpos0) is folded into its joint origin, since
+/// MuJoCo rotates by qpos - qpos0. So joint sensors, qpos and URDF limits (jnt_range) share one
+/// meaning; the URDF's zero pose is then the MJCF's qpos = 0 pose, not the pose the MJCF is drawn
+/// in (qpos0).
+///
+/// Origins are written as xyz and rpy in the URDF Z-Y-X convention (R = Rz(yaw) Ry(pitch)
+/// Rx(roll)); inertial origins and the diagonal inertia come from body_ipos/body_iquat/
+/// body_inertia. Effort limits (joint torque, N m) are gear times the forcerange of the joint's
+/// actuators, or gear times their ctrlrange for those without one (several actuators add up).
+/// Numbers are printed with 17 significant digits so the kinematics agree with MuJoCo to rounding.
+///
+/// Throws MjcfToUrdfError for slide or ball joints, unlimited actuators, a missing or ambiguous
+/// free-joint root, or name clashes between bodies, sites and generated links.
 std::string mjcfToUrdf(const mjModel& m, const UrdfWriterOptions& options = {});
 
 /// Loads the MJCF file `mjcf_path`, converts it (mjcfToUrdf) and writes `urdf_path` atomically
