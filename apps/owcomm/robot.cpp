@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "ow/estimator/input_limits.hpp"
+#include "ow/models/mjcf_compat.hpp"
 #include "ow/scenarios/robot_description.hpp"
 #include "ow/scenarios/scenario_loader.hpp"
 #include "robot_cli.hpp"
@@ -25,12 +26,14 @@ ModelPtr loadModelForRobot(const fs::path& mjcf, const std::string& where) {
   } catch (const ow::InputFileError& e) {
     throw sc::ScenarioError(where + ": model: " + e.what());
   }
-  char error[1000] = "";
-  ModelPtr m(mj_loadXML(mjcf.string().c_str(), nullptr, error, sizeof(error)), mj_deleteModel);
-  if (!m) {
-    throw sc::ScenarioError(where + ": model: MuJoCo cannot load " + mjcf.string() + ": " + error);
+  std::vector<std::string> notes;
+  try {
+    ow::models::MjModelPtr m = ow::models::loadMjcfCompatible(mjcf, notes);
+    for (const std::string& n : notes) std::cerr << "note: " << n << "\n";
+    return ModelPtr(m.release(), mj_deleteModel);
+  } catch (const ow::models::MjcfLoadError& e) {
+    throw sc::ScenarioError(where + ": model: MuJoCo cannot load it: " + e.what());
   }
-  return m;
 }
 
 namespace {

@@ -84,9 +84,10 @@ class Guesser {
     }
     if (best_box >= 0) return named(mjOBJ_GEOM, best_box, "the foot's lowest box geom");
     if (best >= 0) {
-      return {"TODO", "the foot has no box geom (its lowest geom is '" +
-                          nameOf(m_, mjOBJ_GEOM, best) +
-                          "', not a box): add a box sole under the foot"};
+      const std::string n = nameOf(m_, mjOBJ_GEOM, best);
+      return {"TODO", "the foot has no box geom (its lowest geom, " +
+                          (n.empty() ? "unnamed geom " + std::to_string(best) : "'" + n + "'") +
+                          ", is not a box): add a box sole under the foot"};
     }
     return {"TODO", "the foot body has no geom: add a box sole"};
   }

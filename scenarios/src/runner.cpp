@@ -13,6 +13,7 @@
 
 #include "ow/estimator/input_limits.hpp"
 #include "ow/estimator/kinematics/urdf_loader.hpp"
+#include "ow/models/mjcf_compat.hpp"
 #include "ow/models/mjcf_to_urdf.hpp"
 #include "ow/scenarios/butterworth.hpp"
 #include "ow/scenarios/centroidal.hpp"
@@ -72,10 +73,13 @@ RobotSide robotSideOf(const RobotDescriptionFile& robot) {
   } catch (const ow::InputFileError& e) {
     throw ScenarioError(e.what());
   }
-  char error[1000] = "";
-  std::unique_ptr<mjModel, void (*)(mjModel*)> m(
-      mj_loadXML(mjcf.c_str(), nullptr, error, sizeof(error)), mj_deleteModel);
-  if (!m) throw ScenarioError(mjcf + ": model: MuJoCo cannot load it: " + error);
+  std::vector<std::string> notes;
+  ow::models::MjModelPtr m;
+  try {
+    m = ow::models::loadMjcfCompatible(mjcf, notes);
+  } catch (const ow::models::MjcfLoadError& e) {
+    throw ScenarioError(robot.where("model") + ": model: MuJoCo cannot load it: " + e.what());
+  }
   requireValid(robot, checkRobotDescription(robot, *m));
   RobotSide side;
   side.measured_com_height = standingComHeight(*m, robot.spec);

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "ow/estimator/input_limits.hpp"
+#include "ow/models/mjcf_compat.hpp"
 
 namespace ow::sim {
 
@@ -31,11 +32,12 @@ World::World(const WorldConfig& config) : config_(config) {
   } catch (const ow::InputFileError& e) {
     throw WorldLoadError(e.what());
   }
-  // load the MJCF; MuJoCo writes its reason into the error buffer
-  char error[1024] = "";
-  model_.reset(mj_loadXML(config_.model_path.c_str(), nullptr, error, sizeof(error)));
-  if (!model_) {
-    throw WorldLoadError(config_.model_path + ": MuJoCo could not load the model: " + error);
+  // load the MJCF; one written for a newer MuJoCo or shipped without its meshes through its
+  // MuJoCo 2.2 copy (every change in load_notes_)
+  try {
+    model_.reset(ow::models::loadMjcfCompatible(config_.model_path, load_notes_).release());
+  } catch (const ow::models::MjcfLoadError& e) {
+    throw WorldLoadError(std::string("MuJoCo could not load the model: ") + e.what());
   }
   if (!(config_.timestep > 0.0)) {
     throw WorldLoadError(config_.model_path + ": WorldConfig.timestep must be > 0, got " +

@@ -144,4 +144,25 @@ TEST(OwcommRobot, MujocosSampleHumanoidIsDescribedAndTheCheckSaysWhatIsMissing) 
   EXPECT_NE(r.err.find("imu.site: expected a site"), std::string::npos) << r.err;
 }
 
+// The Unitree G1's MJCF is written for MuJoCo 2.3 and ships without its meshes: robot new loads
+// its MuJoCo 2.2 copy, says what it changed, and finds the base, the feet, the ankles and the IMU.
+TEST(OwcommRobot, TheG1LoadsThroughItsMujoco22CopyAndItsPartsAreFound) {
+  const fs::path g1 =
+      fs::path(OWCOMM_SHARED_DIR) / "models/third_party/unitree_g1/g1_29dof_rev_1_0.xml";
+  if (!fs::exists(g1)) GTEST_SKIP() << "no " << g1 << " (../shared is not in a plain clone)";
+  const ow::test::ScratchDir s("owcomm-robot-g1");
+  const auto r = owcomm(s, "robot new '" + g1.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_NE(r.err.find("note: compatible copy: moved the actuatorfrcrange of 29 joints"),
+            std::string::npos)
+      << r.err;
+  for (const char* line :
+       {"base_body: pelvis", "body: left_ankle_roll_link", "body: right_ankle_roll_link",
+        "site: imu_in_torso", "ankle_pitch: [left_ankle_pitch_joint, right_ankle_pitch_joint]",
+        "ankle_roll: [left_ankle_roll_joint, right_ankle_roll_joint]",
+        "sole_geom: TODO  # the foot has no box geom"}) {
+    EXPECT_NE(r.out.find(line), std::string::npos) << line << "\n" << r.out;
+  }
+}
+
 }  // namespace

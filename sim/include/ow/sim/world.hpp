@@ -85,6 +85,8 @@ class World {
   const WorldConfig& config() const noexcept { return config_; }
   /// physics time step (s)
   double timestep() const noexcept { return model_->opt.timestep; }
+  /// why the MJCF did not load as is and what its MuJoCo 2.2 copy changed (empty: loaded as is)
+  const std::vector<std::string>& loadNotes() const noexcept { return load_notes_; }
 
   /// Body id of `name`; throws std::invalid_argument naming the model and the missing body.
   int bodyId(const std::string& name) const;
@@ -110,6 +112,7 @@ class World {
   std::unique_ptr<mjData, DataDeleter> data_;
   int keyframe_ = -1;
   int warning_seen_[mjNWARNING] = {};
+  std::vector<std::string> load_notes_;
 };
 
 /// Names of the hinge joints of a MuJoCo model in qpos order (the harness's joint order, in which
