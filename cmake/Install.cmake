@@ -219,6 +219,8 @@ if(TARGET owcomm_humanoid_urdf)
   install(FILES ${_owcomm_scenario_files} DESTINATION ${OWCOMM_INSTALL_DATADIR}/scenarios)
   file(GLOB _owcomm_robot_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/robots/*.yaml)
   install(FILES ${_owcomm_robot_files} DESTINATION ${OWCOMM_INSTALL_DATADIR}/robots)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/models/third_party
+          DESTINATION ${OWCOMM_INSTALL_DATADIR}/models)
   install(FILES ${OWCOMM_HUMANOID_MJCF} ${OWCOMM_HUMANOID_URDF}
           DESTINATION ${OWCOMM_INSTALL_DATADIR}/models)
 endif()

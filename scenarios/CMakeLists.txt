@@ -15,6 +15,7 @@ set(OWCOMM_SCENARIOS_SOURCES
   src/scenario_loader.cpp
   src/scenario_spec.cpp
   src/robot_check.cpp
+  src/robot_compile.cpp
   src/robot_description.cpp
   src/runner.cpp
   src/sweep.cpp
@@ -33,4 +34,4 @@ find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(owcomm_scenarios PUBLIC nlohmann_json::nlohmann_json PRIVATE yaml-cpp)
 target_compile_features(owcomm_scenarios PUBLIC cxx_std_20)
 # the runner drives the MuJoCo harness; the robot side gets the URDF converted from the MJCF
-target_link_libraries(owcomm_scenarios PUBLIC ow::sim PRIVATE ow::mjcf_to_urdf)
+target_link_libraries(owcomm_scenarios PUBLIC ow::sim ow::mjcf_to_urdf)

@@ -26,4 +26,4 @@ target_link_libraries(owcomm_sim PUBLIC Eigen3::Eigen ow::estimator mujoco::mujo
                       PRIVATE ow::warnings)
 target_compile_features(owcomm_sim PUBLIC cxx_std_20)
 # the harness wires the robot side (ow::robot: contacts, attitude, leg odometry, CoMM)
-target_link_libraries(owcomm_sim PUBLIC ow::robot PRIVATE ow::mjcf_to_urdf)
+target_link_libraries(owcomm_sim PUBLIC ow::robot ow::mjcf_to_urdf)

@@ -39,6 +39,7 @@ if(TARGET owcomm_scenarios)
   file(MAKE_DIRECTORY ${OWCOMM_BUILD_DATA_DIR}/models)
   foreach(_link IN ITEMS "scenarios|${PROJECT_SOURCE_DIR}/scenarios"
                          "robots|${PROJECT_SOURCE_DIR}/robots"
+                         "models/third_party|${PROJECT_SOURCE_DIR}/models/third_party"
                          "models/owcomm_humanoid.xml|${OWCOMM_HUMANOID_MJCF}"
                          "models/owcomm_humanoid.urdf|${OWCOMM_HUMANOID_URDF}")
     string(REPLACE "|" ";" _link "${_link}")

@@ -77,8 +77,10 @@ void printFacts(const sc::RobotDescriptionFile& file, const sc::RobotFacts& f) {
 }
 
 int checkMain(const std::string& path) {
-  const sc::RobotDescriptionFile file = sc::loadRobotDescriptionFile(path);
-  const ModelPtr m = loadModelForRobot(file.modelPath(), file.where("model"));
+  const sc::CompiledRobot compiled = sc::compileRobot(sc::loadRobotDescriptionFile(path));
+  for (const std::string& n : compiled.notes) std::cerr << "note: " << n << "\n";
+  const sc::RobotDescriptionFile& file = compiled.file;
+  const mjModel* m = compiled.model.get();
   sc::RobotFacts facts;
   std::vector<sc::RobotProblem> problems = sc::checkRobotDescription(file, *m, &facts);
   if (problems.empty()) {

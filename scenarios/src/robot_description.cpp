@@ -32,6 +32,17 @@ std::string optionalText(Reader& r, const Node& v, const std::string& p) {
   return v.Scalar();
 }
 
+/// A name key that may be "" (= the harness adds the object to the model: `added` says how).
+template <class T, class At>
+Table<T>& addable(Table<T>& t, std::string name, At at, const T& defaults,
+                  const std::string& description, const std::string& added) {
+  return t.custom(std::move(name), "string", "", "`" + std::invoke(at, defaults) + "`",
+                  "a name or \"\"", description + "; \"\" = " + added,
+                  [at](Reader& r, const Node& v, const std::string& p, T& target) {
+                    std::invoke(at, target) = optionalText(r, v, p);
+                  });
+}
+
 /// [left, right]: two non-empty strings.
 std::array<std::string, 2> pair(Reader& r, const Node& v, const std::string& p) {
   if (!v.IsSequence() || v.size() != 2) r.ctx().fail(v, p, "[left, right]", describe(v));
@@ -55,14 +66,19 @@ std::string commaList(const std::vector<std::string>& names) {
 
 const Table<FootSpec>& footTable() {
   static const Table<FootSpec> t = [] {
+    const FootSpec d = ow::sim::RobotSpec{}.feet[0];
     Table<FootSpec> t;
-    t.text("body", &FootSpec::body, "MJCF body of the foot; its frame is the ankle")
-        .text("sole_geom", &FootSpec::sole_geom,
-              "box geom of that body whose bottom face is the sole (the only geom on the floor)")
-        .text("ft_site", &FootSpec::ft_site,
-              "site of that body where the ankle F/T sensor measures, axes along the foot's")
-        .text("force_sensor", &FootSpec::force_sensor, "MJCF `force` sensor at ft_site")
-        .text("torque_sensor", &FootSpec::torque_sensor, "MJCF `torque` sensor at ft_site");
+    t.text("body", &FootSpec::body, "MJCF body of the foot; its frame is the ankle");
+    addable(t, "sole_geom", &FootSpec::sole_geom, d,
+            "box geom of that body whose bottom face is the sole (the only geom on the floor)",
+            "a box around the body's collision geoms, theirs switched off");
+    addable(t, "ft_site", &FootSpec::ft_site, d,
+            "site of that body where the ankle F/T sensor measures, axes along the foot's",
+            "one at the body's origin");
+    addable(t, "force_sensor", &FootSpec::force_sensor, d, "MJCF `force` sensor at ft_site",
+            "one is added");
+    addable(t, "torque_sensor", &FootSpec::torque_sensor, d, "MJCF `torque` sensor at ft_site",
+            "one is added");
     return t;
   }();
   return t;
@@ -84,12 +100,15 @@ const Table<std::array<FootSpec, 2>>& feetTable() {
 
 const Table<ImuMountSpec>& imuTable() {
   static const Table<ImuMountSpec> t = [] {
+    const ImuMountSpec d;
     Table<ImuMountSpec> t;
     t.text("site", &ImuMountSpec::site,
-           "site of the IMU (the robot-side URDF has a link of that name)")
-        .text("accelerometer", &ImuMountSpec::accelerometer, "MJCF `accelerometer` at the site")
-        .text("gyro", &ImuMountSpec::gyro, "MJCF `gyro` at the site")
-        .text("orientation", &ImuMountSpec::orientation, "MJCF `framequat` of the site");
+           "site of the IMU (the robot-side URDF has a link of that name)");
+    addable(t, "accelerometer", &ImuMountSpec::accelerometer, d, "MJCF `accelerometer` at the site",
+            "one is added");
+    addable(t, "gyro", &ImuMountSpec::gyro, d, "MJCF `gyro` at the site", "one is added");
+    addable(t, "orientation", &ImuMountSpec::orientation, d, "MJCF `framequat` of the site",
+            "one is added");
     return t;
   }();
   return t;
@@ -159,7 +178,13 @@ const Table<File>& topTable() {
         .number("com_height_m", member(&File::spec, &RobotSpec::com_height),
                 Range::openClosed(0.0, 5.0), "m",
                 "standing CoM height above the soles, the nominal b = √(Δz/g)")
-        .defaultText("measured in the nominal posture");
+        .defaultText("measured in the nominal posture")
+        .number("gain_scale", member(&File::spec, &RobotSpec::gain_scale),
+                Range::openClosed(0.0, 10.0), "1",
+                "factor on the scenario's PD gains (which are the project humanoid's)")
+        .number("joint_armature", member(&File::spec, &RobotSpec::joint_armature),
+                Range::closed(0.0, 10.0), "kg·m²",
+                "rotor inertia given to every hinge without one; 0 = none");
     return t;
   }();
   return t;

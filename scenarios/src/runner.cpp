@@ -43,6 +43,9 @@ std::string sourceOf(const ScenarioSpec& spec) {
 /// given URDF, or the MJCF's conversion, as the build generates it) and the measured standing CoM
 /// height.
 struct RobotSide {
+  /// the description with the names of what compileRobot added, and those edits
+  RobotDescriptionFile file;
+  std::vector<ow::models::MjcfEdit> edits;
   std::shared_ptr<const ow::RobotModel> model;
   double measured_com_height = 0.0;
 };
@@ -66,25 +69,13 @@ RobotSide robotSideOf(const RobotDescriptionFile& robot) {
       robot.urdf.empty() ? "" : fs::weakly_canonical(robot.urdfPath()).string();
   const std::string key = robot.source_path.string() + "|" + mjcf + "|" + urdf;
   if (auto it = cache.find(key); it != cache.end()) return it->second;
-  // size, nesting and root element <mujoco> first: MuJoCo's parser recurses once per level, and
-  // it would load a URDF too (then the conversion below has no free joint to start from)
-  try {
-    ow::readRobotXmlFile(mjcf, "an MJCF file", "mujoco");
-  } catch (const ow::InputFileError& e) {
-    throw ScenarioError(e.what());
-  }
-  std::vector<std::string> notes;
-  ow::models::MjModelPtr m;
-  try {
-    m = ow::models::loadMjcfCompatible(mjcf, notes);
-  } catch (const ow::models::MjcfLoadError& e) {
-    throw ScenarioError(robot.where("model") + ": model: MuJoCo cannot load it: " + e.what());
-  }
-  requireValid(robot, checkRobotDescription(robot, *m));
-  RobotSide side;
-  side.measured_com_height = standingComHeight(*m, robot.spec);
-  side.model = std::make_shared<const ow::RobotModel>(loadRobotSideModel(robot, *m));
-  requireValid(robot, checkRobotSideModel(robot, *side.model));
+  // the model with what the description adds (size and nesting checked before MuJoCo parses)
+  const CompiledRobot compiled = compileRobot(robot);
+  const mjModel& m = *compiled.model;
+  requireValid(robot, checkRobotDescription(compiled.file, m));
+  RobotSide side{compiled.file, compiled.edits, nullptr, standingComHeight(m, compiled.file.spec)};
+  side.model = std::make_shared<const ow::RobotModel>(loadRobotSideModel(compiled.file, m));
+  requireValid(robot, checkRobotSideModel(compiled.file, *side.model));
   cache.emplace(key, side);
   return side;
 }
@@ -629,10 +620,11 @@ void fillSummary(const ScenarioSpec& spec, const ow::sim::HarnessConfig& config,
 }  // namespace
 
 ow::sim::HarnessConfig toHarnessConfig(const ScenarioSpec& spec, const fs::path& repo_root) {
-  const RobotDescriptionFile robot = resolveRobot(spec, repo_root);
-  const RobotSide side = robotSideOf(robot);
+  const RobotSide side = robotSideOf(resolveRobot(spec, repo_root));
+  const RobotDescriptionFile& robot = side.file;
   ow::sim::HarnessConfig c = ow::sim::defaultHarnessConfig(robot.modelPath().string(), "");
   c.robot_spec = robot.spec;
+  c.model_edits = side.edits;
   c.timestep = spec.timestep_s;
   c.duration = spec.duration_s;
   c.seed = spec.seed;
@@ -640,6 +632,10 @@ ow::sim::HarnessConfig toHarnessConfig(const ScenarioSpec& spec, const fs::path&
   c.initial_joints = spec.initial.joints;
   c.dcm_source = spec.dcm_source;
   c.controller = spec.controller;
+  for (double* gain : {&c.controller.leg_kp, &c.controller.leg_kd, &c.controller.ankle_kp,
+                       &c.controller.ankle_kd, &c.controller.arm_kp, &c.controller.arm_kd}) {
+    *gain *= robot.spec.gain_scale;
+  }
   c.pushes = spec.pushes;
   c.imu = spec.sensors.imu.config;
   c.encoders = spec.sensors.encoders.config;

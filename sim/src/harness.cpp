@@ -39,6 +39,27 @@ ow::RobotDescription robotDescription(const mjModel* m, const RobotSpec& spec,
   return d;
 }
 
+// The torque limit (N m) of motor `act`: its force range when limited, else its control range
+// times its gear (MuJoCo clamps ctrl to ctrlrange, then the force to forcerange).
+double motorLimit(const mjModel* m, int act, const std::string& path, const std::string& joint) {
+  const double gear = std::abs(m->actuator_gear[6 * act]);
+  double limit = std::numeric_limits<double>::infinity();
+  if (m->actuator_forcelimited[act]) {
+    limit = std::min(std::abs(m->actuator_forcerange[2 * act]),
+                     std::abs(m->actuator_forcerange[2 * act + 1]));
+  }
+  if (m->actuator_ctrllimited[act]) {
+    limit = std::min(limit, gear * std::min(std::abs(m->actuator_ctrlrange[2 * act]),
+                                            std::abs(m->actuator_ctrlrange[2 * act + 1])));
+  }
+  if (!std::isfinite(limit) || !(gear > 0.0)) {
+    throw std::invalid_argument(path + ": expected the motor on joint '" + joint +
+                                "' to have a forcerange or ctrlrange and a positive gear (the "
+                                "controller clamps its torques to the motor's limit)");
+  }
+  return limit;
+}
+
 // The names the ground truth needs, from the robot's; b for a CoM at or below the floor.
 GroundTruthConfig groundTruthConfig(const RobotSpec& spec, double dcm_time_constant) {
   GroundTruthConfig c;
@@ -72,7 +93,7 @@ HarnessConfig defaultHarnessConfig(const std::string& mjcf_path, const std::stri
 
 Harness::Harness(const HarnessConfig& config)
     : config_(config),
-      world_(WorldConfig{config.model_path, config.timestep, config.keyframe}),
+      world_(WorldConfig{config.model_path, config.timestep, config.keyframe, config.model_edits}),
       truth_(world_.model(), groundTruthConfig(config.robot_spec, 0.3)),
       imu_(config.imu, config.timestep, streamSeed(config.seed, "imu/pelvis")),
       encoders_(config.encoders, static_cast<int>(hingeJointNames(world_.model()).size()),
@@ -170,8 +191,8 @@ void Harness::mapJoints(Eigen::VectorXd& posture, Eigen::VectorXd& limits) {
     }
     actuator_of_.push_back(act);
     posture[i] = d->qpos[m->jnt_qposadr[j]];
-    limits[i] = std::min(std::abs(m->actuator_ctrlrange[2 * act]),
-                         std::abs(m->actuator_ctrlrange[2 * act + 1]));
+    limits[i] = motorLimit(m, act, config_.model_path, joint_names_[static_cast<std::size_t>(i)]);
+    gear_.push_back(m->actuator_gear[6 * act]);
     ++i;
   }
 }
@@ -377,7 +398,8 @@ void Harness::control(double dt) {
       controller_->update(q_control_, dq_control_, record_.controller_dcm, load, dt);
   mjData* d = world_.data();
   for (int i = 0; i < n_joints_; ++i) {
-    d->ctrl[actuator_of_[static_cast<std::size_t>(i)]] = u.torque[i];
+    const auto k = static_cast<std::size_t>(i);
+    d->ctrl[actuator_of_[k]] = u.torque[i] / gear_[k];
   }
   q_cmd_prev_ = q_cmd_;
   q_cmd_ = u.q_command;

@@ -35,7 +35,15 @@ World::World(const WorldConfig& config) : config_(config) {
   // load the MJCF; one written for a newer MuJoCo or shipped without its meshes through its
   // MuJoCo 2.2 copy (every change in load_notes_)
   try {
-    model_.reset(ow::models::loadMjcfCompatible(config_.model_path, load_notes_).release());
+    if (config_.edits.empty()) {
+      model_.reset(ow::models::loadMjcfCompatible(config_.model_path, load_notes_).release());
+    } else {
+      const std::string text = ow::models::loadableMjcfText(config_.model_path, load_notes_);
+      model_.reset(
+          ow::models::loadMjcfText(config_.model_path,
+                                   ow::models::editedMjcf(config_.model_path, text, config_.edits))
+              .release());
+    }
   } catch (const ow::models::MjcfLoadError& e) {
     throw WorldLoadError(std::string("MuJoCo could not load the model: ") + e.what());
   }

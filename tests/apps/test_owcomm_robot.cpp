@@ -54,6 +54,21 @@ TEST(OwcommRobot, TheShippedDescriptionPassesAndSaysWhatItFound) {
   EXPECT_NE(r.out.find("b from 0.8700 m"), std::string::npos) << r.out;
 }
 
+// The G1's MJCF lacks soles, ankle F/T and an orientation sensor: its description has them added
+// (a box around the four contact spheres of each foot: x -0.055..0.125, y ±0.035 m).
+TEST(OwcommRobot, TheG1DescriptionPassesWithWhatTheHarnessAdds) {
+  const ow::test::ScratchDir s("owcomm-robot-g1-check");
+  const auto r = owcomm(s, "robot check '" + (kSource / "robots/unitree_g1.yaml").string() + "'");
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("mass      33.3411 kg, 29 hinge joints"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("sole 0.180 × 0.070 m (geom owcomm_left_sole on left_ankle_roll_link)"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.err.find("note: added the sensor <framequat name=\"owcomm_imu_quat\""),
+            std::string::npos)
+      << r.err;
+}
+
 // Three deliberate faults, three lines, each at its key's line with the nearest names.
 TEST(OwcommRobot, EveryFaultOfABrokenDescriptionIsReportedInOneRun) {
   const ow::test::ScratchDir s("owcomm-robot-broken");

@@ -18,12 +18,12 @@ namespace ow::sim {
 namespace {
 
 WorldConfig humanoid() {
-  return WorldConfig{OWCOMM_HUMANOID_MJCF, 1e-3, "stand"};
+  return WorldConfig{OWCOMM_HUMANOID_MJCF, 1e-3, "stand", {}};
 }
 
 TEST(World, LoadErrorNamesTheFileAndMujocosReason) {
   try {
-    World w(WorldConfig{"/nonexistent/robot.xml", 1e-3, "stand"});
+    World w(WorldConfig{"/nonexistent/robot.xml", 1e-3, "stand", {}});
     FAIL() << "expected WorldLoadError";
   } catch (const WorldLoadError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/robot.xml"), std::string::npos) << e.what();

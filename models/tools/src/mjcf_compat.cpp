@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
@@ -212,6 +213,110 @@ MjModelPtr loadFromMemory(const std::filesystem::path& path, const std::string& 
 }
 
 }  // namespace
+
+namespace {
+
+/// The element named `name` (attribute) below `root` with tag `tag`, or null.
+TiXmlElement* findNamed(TiXmlElement* root, const char* tag, const std::string& name) {
+  TiXmlElement* found = nullptr;
+  forEachElement(root, [&](TiXmlElement*, TiXmlElement* c) {
+    if (found == nullptr && std::string(c->Value()) == tag && c->Attribute("name") != nullptr &&
+        name == c->Attribute("name")) {
+      found = c;
+    }
+    return found == nullptr;
+  });
+  return found;
+}
+
+/// `xml` parsed as one element; throws naming `path` and the text.
+TiXmlElement parsedElement(const std::filesystem::path& path, const std::string& xml) {
+  TiXmlDocument doc;
+  doc.Parse(xml.c_str());
+  if (doc.Error() || doc.RootElement() == nullptr) {
+    throw MjcfLoadError(path.string() +
+                        ": an edit of the robot description does not parse: " + xml);
+  }
+  return *doc.RootElement();
+}
+
+void applyEdit(const std::filesystem::path& path, TiXmlElement* root, const MjcfEdit& edit) {
+  using Kind = MjcfEdit::Kind;
+  if (edit.kind == Kind::kAddSensor) {
+    TiXmlElement* sensor = root->FirstChildElement("sensor");
+    if (sensor == nullptr) sensor = root->InsertEndChild(TiXmlElement("sensor"))->ToElement();
+    sensor->InsertEndChild(parsedElement(path, edit.xml));
+    return;
+  }
+  if (edit.kind == Kind::kJointArmature) {
+    forEachElement(root, [&](TiXmlElement*, TiXmlElement* c) {
+      const char* type = c->Attribute("type");
+      if (std::string(c->Value()) == "joint" && (type == nullptr || std::string(type) == "hinge") &&
+          c->Attribute("armature") == nullptr) {
+        c->SetAttribute("armature", formatNumber(edit.value).c_str());
+      }
+      return std::string(c->Value()) != "default";
+    });
+    return;
+  }
+  TiXmlElement* body = findNamed(root, "body", edit.body);
+  if (body == nullptr) {
+    throw MjcfLoadError(path.string() + ": the robot description edits body '" + edit.body +
+                        "', which the model does not have");
+  }
+  if (edit.kind == Kind::kAddToBody) {
+    body->InsertEndChild(parsedElement(path, edit.xml));
+    return;
+  }
+  for (TiXmlElement* g = body->FirstChildElement("geom"); g != nullptr;
+       g = g->NextSiblingElement("geom")) {
+    g->SetAttribute("contype", "0");
+    g->SetAttribute("conaffinity", "0");
+  }
+}
+
+}  // namespace
+
+std::string loadableMjcfText(const std::filesystem::path& path, std::vector<std::string>& notes) {
+  if (!fs::is_regular_file(path)) throw MjcfLoadError(path.string() + ": no such file");
+  std::array<char, 1000> error{};
+  MjModelPtr model(mj_loadXML(path.c_str(), nullptr, error.data(), static_cast<int>(error.size())));
+  if (model) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+  }
+  std::vector<std::string> changes;
+  std::string xml = mujoco22Compatible(path.string(), changes);
+  notes.push_back("MuJoCo 2.2 could not load the file as is (" + oneLine(error.data()) +
+                  "); loaded a compatible copy:");
+  for (const std::string& c : changes) notes.push_back("compatible copy: " + c);
+  return xml;
+}
+
+std::string editedMjcf(const std::filesystem::path& path, const std::string& text,
+                       const std::vector<MjcfEdit>& edits) {
+  TiXmlDocument doc;
+  doc.Parse(text.c_str());
+  if (doc.Error() || doc.RootElement() == nullptr) {
+    throw MjcfLoadError(path.string() + ":" + std::to_string(doc.ErrorRow()) +
+                        ": XML syntax error: " + doc.ErrorDesc());
+  }
+  for (const MjcfEdit& e : edits) applyEdit(path, doc.RootElement(), e);
+  TiXmlPrinter printer;
+  doc.Accept(&printer);
+  return printer.CStr();
+}
+
+MjModelPtr loadMjcfText(const std::filesystem::path& path, const std::string& text) {
+  std::array<char, 1000> error{};
+  MjModelPtr model = loadFromMemory(path, text, error);
+  if (!model) {
+    throw MjcfLoadError(path.string() + ": MuJoCo cannot load it: " + oneLine(error.data()));
+  }
+  return model;
+}
 
 MjModelPtr loadMjcfCompatible(const std::filesystem::path& path, std::vector<std::string>& notes) {
   if (!fs::is_regular_file(path)) throw MjcfLoadError(path.string() + ": no such file");

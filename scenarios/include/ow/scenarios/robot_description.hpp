@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "ow/estimator/kinematics/robot_model.hpp"
+#include "ow/models/mjcf_compat.hpp"
 #include "ow/scenarios/scenario_schema.hpp"
 #include "ow/sim/robot_spec.hpp"
 
@@ -49,6 +50,24 @@ struct RobotDescriptionFile {
 /// Reads the description at `path` (size-checked before reading); throws ScenarioError at the
 /// first malformed key.
 RobotDescriptionFile loadRobotDescriptionFile(const std::filesystem::path& path);
+
+/// A description's model as the harness runs it.
+struct CompiledRobot {
+  /// the description with every name it left empty filled with what was added
+  RobotDescriptionFile file;
+  /// what was added to the model (the harness's World applies the same edits)
+  std::vector<ow::models::MjcfEdit> edits;
+  /// the model with the edits
+  ow::models::MjModelPtr model;
+  /// how the model was loaded (its MuJoCo 2.2 copy) and what was added, one sentence each
+  std::vector<std::string> notes;
+};
+
+/// Loads the description's model (through its MuJoCo 2.2 copy if it needs one) and adds what the
+/// description leaves to the harness: a box sole around a foot's collision geoms where
+/// `sole_geom` is "", an F/T site at the foot's origin where `ft_site` is "", each sensor whose
+/// name is "", rotor inertia when `joint_armature` > 0. Throws ScenarioError at the model key.
+CompiledRobot compileRobot(const RobotDescriptionFile& file);
 
 /// One problem of a description against its model.
 struct RobotProblem {

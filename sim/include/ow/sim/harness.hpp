@@ -38,6 +38,8 @@ struct HarnessConfig {
   std::string urdf_path;
   /// which bodies, geoms, sites, sensors and joints of the model play which part
   RobotSpec robot_spec;
+  /// what the robot description adds to the model before it is compiled
+  std::vector<ow::models::MjcfEdit> model_edits;
   /// physics and control period (s)
   double timestep = 1e-3;
   /// run length for run() (s)
@@ -200,6 +202,7 @@ class Harness {
   std::vector<std::string> joint_names_;
   std::vector<int> qpos_adr_;     // hinge i → qpos address
   std::vector<int> actuator_of_;  // hinge i → actuator id
+  std::vector<double> gear_;      // hinge i → its motor's gear (ctrl = torque / gear)
   int imu_acc_ = -1, imu_gyro_ = -1, imu_quat_ = -1;
   std::array<int, 2> ft_force_{-1, -1}, ft_torque_{-1, -1};
   GroundTruthComputer truth_;

@@ -11,7 +11,9 @@
 
 namespace ow::sim {
 
-/// One foot: its body, the box geom that is its sole, and its ankle force/torque mounting.
+/// One foot: its body, the box geom that is its sole, and its ankle force/torque mounting. A
+/// robot description leaves a geom, site or sensor name empty to have the harness add it to the
+/// model (ow::scenarios::compileRobot); the harness itself sees every name filled.
 struct FootSpec {
   /// MJCF body of the foot (its frame is the ankle the controller pivots about)
   std::string body;
@@ -64,6 +66,12 @@ struct RobotSpec {
   /// standing CoM height above the soles (m) that sets the nominal b = √(Δz/g); NaN = measured
   /// from the model in the nominal posture (standingComHeight)
   double com_height = std::numeric_limits<double>::quiet_NaN();
+  /// factor on every PD gain of the scenario's controller (whose gains are the project
+  /// humanoid's): a lighter, smaller robot wants softer joints
+  double gain_scale = 1.0;
+  /// reflected rotor inertia (kg m²) the harness gives every hinge without one (0 = none): a
+  /// model without armature is too stiff for 1 kHz explicit PD on its light distal links
+  double joint_armature = 0.0;
 };
 
 /// true if `name` matches the glob `pattern` ('*' any run, '?' one character).

@@ -5,6 +5,8 @@
 
 #include <mujoco/mujoco.h>
 
+#include "ow/models/mjcf_compat.hpp"
+
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -48,6 +50,8 @@ struct WorldConfig {
   double timestep = 1e-3;
   /// keyframe reset() starts from; "" = qpos0
   std::string keyframe = "stand";
+  /// what the robot description adds to the model (ow::scenarios::compileRobot)
+  std::vector<ow::models::MjcfEdit> edits;
 };
 
 /// Owns one mjModel and one mjData (RAII). Deterministic: the same calls give bit-identical data.

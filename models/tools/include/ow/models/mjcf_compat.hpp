@@ -43,4 +43,33 @@ std::string mujoco22Compatible(const std::string& path, std::vector<std::string>
 /// first error if neither loads.
 MjModelPtr loadMjcfCompatible(const std::filesystem::path& path, std::vector<std::string>& notes);
 
+/// The MJCF text MuJoCo 2.2 loads for `path`: the file's own when it loads as is, else its
+/// mujoco22Compatible copy (the reasons and changes appended to `notes`, as loadMjcfCompatible).
+/// Throws MjcfLoadError as loadMjcfCompatible.
+std::string loadableMjcfText(const std::filesystem::path& path, std::vector<std::string>& notes);
+
+/// One change a robot description makes to its model (what the model lacks and the harness
+/// needs: a box sole, an F/T site and its sensors, an IMU's sensors, reflected rotor inertia).
+struct MjcfEdit {
+  enum class Kind {
+    kAddToBody,         ///< `xml` (one element) appended to the body named `body`
+    kAddSensor,         ///< `xml` (one sensor element) appended to <sensor> (made if missing)
+    kNoBodyCollisions,  ///< every geom of `body` gets contype = conaffinity = 0
+    kJointArmature,     ///< every hinge without an armature attribute gets armature = `value`
+  };
+  Kind kind = Kind::kAddToBody;
+  std::string body;
+  std::string xml;
+  double value = 0.0;
+};
+
+/// `text` (an MJCF document) with `edits` applied, in order. Throws MjcfLoadError naming `path`
+/// and the edit if a body does not exist or an element does not parse.
+std::string editedMjcf(const std::filesystem::path& path, const std::string& text,
+                       const std::vector<MjcfEdit>& edits);
+
+/// Compiles the MJCF `text` standing for the file `path` (meshdir and includes resolve from the
+/// file's folder; nothing is written to disk). Throws MjcfLoadError with MuJoCo's reason.
+MjModelPtr loadMjcfText(const std::filesystem::path& path, const std::string& text);
+
 }  // namespace ow::models

@@ -1,0 +1,14 @@
+name: g1_push_forward
+description: The Unitree G1, 7 N s forward push on the pelvis at 1 s (0.1 s; the humanoid's 15 N s scaled by mass)
+robot: robots/unitree_g1.yaml
+duration_s: 4.0
+check_seeds: 8
+pushes:
+  - {body: pelvis, start_s: 1.0, duration_s: 0.1, impulse_ns: [7, 0, 0]}
+expect:
+  # issue 14 targets, 8 seeds: DCM <= 8 mm met (mean 2.08, worst 2.22 mm); est < low-pass met
+  # (est/lpf mean 0.545, worst 0.583); lag mean -5.3 ms, worst -6.3 ms (no issue 14 target)
+  dcm_est_rmse_m: {max: 0.008}
+  dcm_est_to_lpf_rmse_ratio: {max: 1.0}
+  dcm_est_to_raw_rmse_ratio: {max: 0.333}
+  fell: false

@@ -1,0 +1,145 @@
+// compileRobot(): a robot description's model as the harness runs it: loaded (through its
+// MuJoCo 2.2 copy when needed), with what the description asks the harness to add (box soles,
+// ankle F/T sites and sensors, IMU sensors, rotor inertia), every added name written back into
+// the description's names.
+#include <array>
+#include <cmath>
+
+#include "ow/estimator/input_limits.hpp"
+#include "ow/scenarios/robot_description.hpp"
+#include "ow/scenarios/scenario_loader.hpp"
+
+namespace ow::scenarios {
+namespace {
+
+using Edit = ow::models::MjcfEdit;
+
+std::string num(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.9g", v);
+  return buffer;
+}
+
+/// Half extents (body frame, axis-aligned) of geom g: exact for spheres and boxes, the bounding
+/// sphere otherwise.
+std::array<double, 3> halfExtents(const mjModel& m, int g) {
+  const mjtNum* s = m.geom_size + 3 * g;
+  if (m.geom_type[g] == mjGEOM_SPHERE) return {s[0], s[0], s[0]};
+  if (m.geom_type[g] != mjGEOM_BOX) return {m.geom_rbound[g], m.geom_rbound[g], m.geom_rbound[g]};
+  mjtNum R[9];
+  mju_quat2Mat(R, m.geom_quat + 4 * g);
+  std::array<double, 3> h{};
+  for (int i = 0; i < 3; ++i) {
+    for (int k = 0; k < 3; ++k) h[i] += std::abs(R[3 * i + k]) * s[k];
+  }
+  return h;
+}
+
+/// A box sole around the collision geoms of `body` (their lowest points its bottom face, 1 cm
+/// thick, no mass), theirs switched off; false when the body has none.
+bool addSole(const mjModel& m, int body, const std::string& name, std::vector<Edit>& edits,
+             std::string& note) {
+  std::array<double, 3> lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
+  int count = 0;
+  for (int g = 0; g < m.ngeom; ++g) {
+    if (m.geom_bodyid[g] != body || (m.geom_contype[g] == 0 && m.geom_conaffinity[g] == 0))
+      continue;
+    const std::array<double, 3> h = halfExtents(m, g);
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], m.geom_pos[3 * g + k] - h[k]);
+      hi[k] = std::max(hi[k], m.geom_pos[3 * g + k] + h[k]);
+    }
+    ++count;
+  }
+  if (count == 0) return false;
+  const double thickness = 0.01;
+  const std::string body_name = mj_id2name(&m, mjOBJ_BODY, body);
+  edits.push_back({Edit::Kind::kNoBodyCollisions, body_name, "", 0.0});
+  edits.push_back({Edit::Kind::kAddToBody, body_name,
+                   "<geom name=\"" + name + "\" type=\"box\" density=\"0\" pos=\"" +
+                       num(0.5 * (lo[0] + hi[0])) + " " + num(0.5 * (lo[1] + hi[1])) + " " +
+                       num(lo[2] + 0.5 * thickness) + "\" size=\"" + num(0.5 * (hi[0] - lo[0])) +
+                       " " + num(0.5 * (hi[1] - lo[1])) + " " + num(0.5 * thickness) +
+                       "\" rgba=\"0.25 0.25 0.25 1\"/>",
+                   0.0});
+  note = "added the box sole '" + name + "' (" + num(hi[0] - lo[0]) + " × " + num(hi[1] - lo[1]) +
+         " m) around the " + std::to_string(count) + " collision geoms of '" + body_name +
+         "', theirs switched off";
+  return true;
+}
+
+/// `name` = the added sensor's name when empty, with its edit.
+void addSensor(std::string& name, const std::string& added, const std::string& element,
+               std::vector<Edit>& edits, std::vector<std::string>& notes) {
+  if (!name.empty()) return;
+  name = added;
+  edits.push_back({Edit::Kind::kAddSensor, "", element, 0.0});
+  notes.push_back("added the sensor " + element);
+}
+
+void addFoot(const mjModel& m, ow::sim::FootSpec& foot, const std::string& side,
+             std::vector<Edit>& edits, std::vector<std::string>& notes) {
+  const int body = mj_name2id(&m, mjOBJ_BODY, foot.body.c_str());
+  if (body < 0) return;  // the check names it
+  std::string note;
+  if (foot.sole_geom.empty() && addSole(m, body, "owcomm_" + side + "_sole", edits, note)) {
+    foot.sole_geom = "owcomm_" + side + "_sole";
+    notes.push_back(note);
+  }
+  if (foot.ft_site.empty()) {
+    foot.ft_site = "owcomm_" + side + "_ft";
+    edits.push_back({Edit::Kind::kAddToBody, foot.body,
+                     "<site name=\"" + foot.ft_site + "\" pos=\"0 0 0\" size=\"0.01\"/>", 0.0});
+    notes.push_back("added the F/T site '" + foot.ft_site + "' at the origin of '" + foot.body +
+                    "'");
+  }
+  const std::string at = "site=\"" + foot.ft_site + "\"/>";
+  addSensor(foot.force_sensor, "owcomm_" + side + "_force",
+            "<force name=\"owcomm_" + side + "_force\" " + at, edits, notes);
+  addSensor(foot.torque_sensor, "owcomm_" + side + "_torque",
+            "<torque name=\"owcomm_" + side + "_torque\" " + at, edits, notes);
+}
+
+/// The edits of `spec` against the model as loaded; fills the added names into `spec`.
+std::vector<Edit> addedParts(const mjModel& m, ow::sim::RobotSpec& spec,
+                             std::vector<std::string>& notes) {
+  std::vector<Edit> edits;
+  addFoot(m, spec.feet[0], "left", edits, notes);
+  addFoot(m, spec.feet[1], "right", edits, notes);
+  ow::sim::ImuMountSpec& imu = spec.imu;
+  const std::string at = "site=\"" + imu.site + "\"/>";
+  addSensor(imu.accelerometer, "owcomm_imu_acc", "<accelerometer name=\"owcomm_imu_acc\" " + at,
+            edits, notes);
+  addSensor(imu.gyro, "owcomm_imu_gyro", "<gyro name=\"owcomm_imu_gyro\" " + at, edits, notes);
+  addSensor(imu.orientation, "owcomm_imu_quat",
+            "<framequat name=\"owcomm_imu_quat\" objtype=\"site\" objname=\"" + imu.site + "\"/>",
+            edits, notes);
+  if (spec.joint_armature > 0.0) {
+    edits.push_back({Edit::Kind::kJointArmature, "", "", spec.joint_armature});
+    notes.push_back("gave every hinge without an armature " + num(spec.joint_armature) +
+                    " kg m² of rotor inertia");
+  }
+  return edits;
+}
+
+}  // namespace
+
+CompiledRobot compileRobot(const RobotDescriptionFile& file) {
+  CompiledRobot c;
+  c.file = file;
+  const std::filesystem::path path = file.modelPath();
+  try {
+    ow::readRobotXmlFile(path, "an MJCF file", "mujoco");  // size and nesting first
+    const std::string text = ow::models::loadableMjcfText(path, c.notes);
+    c.model = ow::models::loadMjcfText(path, text);
+    c.edits = addedParts(*c.model, c.file.spec, c.notes);
+    if (!c.edits.empty()) {
+      c.model = ow::models::loadMjcfText(path, ow::models::editedMjcf(path, text, c.edits));
+    }
+  } catch (const std::exception& e) {
+    throw ScenarioError(file.where("model") + ": model: " + e.what());
+  }
+  return c;
+}
+
+}  // namespace ow::scenarios
