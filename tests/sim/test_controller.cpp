@@ -111,5 +111,17 @@ TEST(Controller, TakesItsJointGroupsFromTheRobotDescription) {
   }
 }
 
+TEST(RobotSpec, GlobsMatchWholeNames) {
+  EXPECT_TRUE(globMatch("*shoulder*", "l_shoulder_pitch"));
+  EXPECT_TRUE(globMatch("*Arm?", "LeftArm1"));
+  EXPECT_TRUE(globMatch("knee", "knee"));
+  EXPECT_TRUE(globMatch("*", ""));
+  EXPECT_FALSE(globMatch("*Arm?", "LeftArm12"));
+  EXPECT_FALSE(globMatch("knee", "l_knee"));
+  EXPECT_FALSE(globMatch("?", ""));
+  EXPECT_TRUE(globMatch("a*b*c", "aXbYbZc"));
+  EXPECT_FALSE(globMatch("a*b*c", "aXbYbZ"));
+}
+
 }  // namespace
 }  // namespace ow::sim
