@@ -20,6 +20,8 @@ option(OWCOMM_BUILD_BENCH "Build owcomm-bench (needs Google Benchmark)" ON)
 option(OWCOMM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(OWCOMM_WITH_PYTHON "Build the Python package owcomm (pybind11; needs MuJoCo and urdfdom)" ON)
 option(OWCOMM_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; implies OWCOMM_SANITIZE)" OFF)
+option(OWCOMM_FUZZ_ASAN "With OWCOMM_FUZZ: AddressSanitizer too (OFF: UBSan only, 1.5x the \
+executions per second, for long runs: scripts/fuzz.sh --long-fast)" ON)
 
 # warnings live on an interface target, not in global flags (ruckig style)
 add_library(owcomm_warnings INTERFACE)
@@ -31,7 +33,16 @@ if(OWCOMM_FUZZ)
     message(FATAL_ERROR "OWCOMM_FUZZ needs clang (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}: "
                         "configure with -DCMAKE_CXX_COMPILER=clang++")
   endif()
-  set(OWCOMM_SANITIZE ON CACHE BOOL "" FORCE)
+  if(OWCOMM_FUZZ_ASAN)
+    set(OWCOMM_SANITIZE ON CACHE BOOL "" FORCE)
+  else()
+    # UBSan alone (with the same exclusions as below): the long runs' build
+    set(OWCOMM_SANITIZE OFF CACHE BOOL "" FORCE)
+    add_compile_options(-fsanitize=undefined
+                        -fno-sanitize=alignment,null,pointer-overflow,object-size
+                        -fno-omit-frame-pointer -fno-sanitize-recover=all)
+    add_link_options(-fsanitize=undefined)
+  endif()
   # every library gets libFuzzer's coverage counters; the fuzz targets link its runtime
   # (fuzz/CMakeLists.txt), the tests of the same build run without it under ASan + UBSan
   # without trace-cmp: on the numerical code it instruments every index comparison of Eigen's

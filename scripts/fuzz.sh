@@ -12,6 +12,8 @@
 #                                    says whether it still fails (exit 0 either way)
 #   scripts/fuzz.sh --long [TARGET]  TARGET (default robot_tick) for $OWCOMM_FUZZ_RUNS executions
 #                                    (default 1e7), its mode as listed, prints exec/s
+#   scripts/fuzz.sh --long-fast [TARGET]  the same without ASan (UBSan and libFuzzer only,
+#                                    OWCOMM_FUZZ_ASAN=OFF, in build-fuzz-ubsan/): com_tick 1.5x
 #   scripts/fuzz.sh --build-only
 #   scripts/fuzz.sh --configure      only configures build-fuzz/ (scripts/test-sanitized.sh)
 # $OWCOMM_FUZZ_BUILD_DIR (default build-fuzz), $OWCOMM_JOBS (default nproc), $OWCOMM_FUZZ_NO_BUILD
@@ -19,7 +21,9 @@
 # log of a failing run go to $OWCOMM_FUZZ_OUT (default build-fuzz/fuzz-out).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-build_dir="${OWCOMM_FUZZ_BUILD_DIR:-$here/build-fuzz}"
+asan=ON
+[ "${1:-}" = --long-fast ] && asan=OFF
+build_dir="${OWCOMM_FUZZ_BUILD_DIR:-$here/build-fuzz$([ "$asan" = ON ] || echo -ubsan)}"
 jobs="${OWCOMM_JOBS:-$(nproc)}"
 seconds="${OWCOMM_FUZZ_SECONDS:-10}"
 out_dir="${OWCOMM_FUZZ_OUT:-$build_dir/fuzz-out}"
@@ -57,7 +61,8 @@ deep_inputs=(
 configure() {
   cmake -S "$here" -B "$build_dir" -DCMAKE_BUILD_TYPE=Debug \
     "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -gline-tables-only" -DCMAKE_CXX_COMPILER=clang++ \
-    -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DOWCOMM_FUZZ=ON -DOWCOMM_BUILD_BENCH=OFF -DOWCOMM_WITH_PYTHON=OFF >/dev/null
+    -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DOWCOMM_FUZZ=ON -DOWCOMM_FUZZ_ASAN="$asan" \
+    -DOWCOMM_BUILD_BENCH=OFF -DOWCOMM_WITH_PYTHON=OFF >/dev/null
 }
 
 build() {
@@ -140,7 +145,7 @@ case "${1:-}" in
   --configure) configure; exit 0 ;;
   --build-only) all=1; build; exit 0 ;;
   --findings) all=1; build; findings; exit 0 ;;
-  --long)
+  --long | --long-fast)
     build
     long="${2:-robot_tick}"
     for entry in "${targets[@]}"; do
@@ -155,7 +160,7 @@ case "${1:-}" in
     ;;
   --all) all=1 ;;
   "") ;;
-  *) echo "usage: $me [--all | --findings | --long [TARGET] | --build-only | --configure]" >&2; exit 2 ;;
+  *) echo "usage: $me [--all | --findings | --long [TARGET] | --long-fast [TARGET] | --build-only | --configure]" >&2; exit 2 ;;
 esac
 
 build

@@ -557,7 +557,6 @@ void computeMetrics(const ScenarioSpec& spec, const DcmErrors& d, const ComError
   result.summary.expectations = evaluateExpectations(perRunExpectations(spec.expect), m);
 }
 
-/// summary.json's fields besides metrics and expectations (wall_time_s last, by the caller).
 /// `path` relative to `root` when it lies under it (models/owcomm_humanoid.xml), else as is.
 std::string underRoot(const fs::path& path, const fs::path& root) {
   const fs::path rel = fs::absolute(path).lexically_normal().lexically_relative(
@@ -565,6 +564,7 @@ std::string underRoot(const fs::path& path, const fs::path& root) {
   return !rel.empty() && *rel.begin() != ".." ? rel.string() : path.string();
 }
 
+/// summary.json's fields besides metrics and expectations (wall_time_s last, by the caller).
 void fillSummary(const ScenarioSpec& spec, const ow::sim::HarnessConfig& config,
                  const fs::path& repo_root, RunResult& result) {
   Summary& s = result.summary;

@@ -87,9 +87,10 @@ struct SensorsSpec {
   std::vector<ow::sim::SensorFault> faults;
 };
 
-/// The project humanoid's standing CoM height (m, models/README.md): the scenario default of
-/// estimator.nominal_com_height, so b = √(Δz/g) matches the default model (the library's 0.85 m
-/// default is a generic humanoid's).
+/// The project humanoid's standing CoM height (m, models/README.md): what a ScenarioSpec holds
+/// in estimator.nominal_com_height before toHarnessConfig() replaces it with the robot
+/// description's (unless the scenario sets it); the library's 0.85 m default is a generic
+/// humanoid's.
 inline constexpr double kHumanoidComHeight = 0.870;
 
 /// Where the real robot's leg odometry takes the base orientation from (YAML: stance_foot, imu,
