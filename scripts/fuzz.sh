@@ -46,7 +46,7 @@ targets=(
   "robot_tick nonfinite off 641"
   "com_tick plausible off 641"
   "robot_tick plausible off 641"
-  "com_tick full off 641"  # off while finding-full-init-from-spoiled-sample-* is open
+  "com_tick full on 641"
   "robot_tick full on 641"
 )
 # generated inputs (fuzz/make_seeds.py --deep): target | file | CI

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace ow {
 
@@ -138,6 +139,7 @@ void OrientationFilter::trackRun(const Eigen::Quaterniond* q, const Eigen::Vecto
   run_.sum_tt += run_.t * run_.t;
   run_.sum_z += z;
   run_.sum_tz += run_.t * z;
+  run_.sum_zz += z.squaredNorm();
   run_.last = *q;
 }
 
@@ -153,6 +155,12 @@ bool OrientationFilter::driftRate(Eigen::Vector3d& slope, double& variance) cons
   const Eigen::Vector3d s = (n * run_.sum_tz - run_.sum_t * run_.sum_z) / den;
   const double var = sigma * sigma * n / den;
   if (!(s.squaredNorm() > 9.0 * 3.0 * var)) return false;
+  // a drift, not a step: the residuals about the line (sum of squares over the three axes, n − 2
+  // degrees of freedom each) within 3σ RMS, and no wrap of the rotation vectors over the run
+  const double rss =
+      run_.sum_zz - run_.sum_z.squaredNorm() / n - s.dot(run_.sum_tz - run_.sum_t * run_.sum_z / n);
+  if (n > 2.0 && !(rss <= 9.0 * sigma * sigma * 3.0 * (n - 2.0))) return false;
+  if (!(s.norm() * run_.t < 0.5 * std::numbers::pi)) return false;
   slope = s;
   variance = var;
   return true;

@@ -242,6 +242,39 @@ TEST(ComEstimatorPlausibility, PoseCovarianceIsFiniteAtNinetyDegreesPitch) {
   EXPECT_GT(est.estimate().pose_covariance(5, 5), 0.0);
 }
 
+// Found by the long com_tick run (fuzz/corpus/com_tick/seed-first-samples-pitched-90deg-*):
+// started from samples of the robot pitched by about 90°, then by other angles for a few ticks
+// each (IMU and kinematics agree), then upright. Before, the restart of the gated attitude took
+// the steps of its gated run for a drift and learnt a "gyro bias" from them (37 rad/s, then 92):
+// the attitude spun and stayed gated for ever, with and without the IMU.
+TEST(ComEstimatorPlausibility, StartedFarOffTheAttitudeRestartsWithoutInventingABias) {
+  for (const bool use_imu : {true, false}) {
+    ComEstimatorConfig c;
+    c.use_imu = use_imu;
+    ComEstimatorModel model{c};
+    ComEstimator est{model};
+    int tick = 0;
+    // the reproducer's pitches (the first a huge angle: a rotation by its remainder mod 2π)
+    for (const double pitch :
+         {-2.7209498586170615e306, 1.6020463267948966, 1.5707963267948966, 1.5657348376883065}) {
+      const Eigen::Matrix3d R =
+          Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()).toRotationMatrix();
+      for (int k = 0; k < 8; ++k, ++tick) {
+        ComInput in = standing(tick * 1e-3);
+        in.W_T_M.topLeftCorner<3, 3>() = R;
+        in.imu.orientation = ow::Quaternion::fromEigen(Eigen::Quaterniond(R));
+        est.update(in);
+      }
+    }
+    UpdateStatus last;
+    for (int k = 0; k < 2000; ++k, ++tick) last = est.update(standing(tick * 1e-3));
+    EXPECT_FALSE(last.has(UpdateFlag::kOrientationGated)) << "use_imu " << use_imu;
+    EXPECT_LT(attitudeError(est), 1e-3) << "use_imu " << use_imu;
+    EXPECT_LT(est.estimate().gyro_bias.norm(), 0.05) << "use_imu " << use_imu;
+    EXPECT_TRUE(outputsFinite(est));
+  }
+}
+
 TEST_F(Standing, LeverArmFarTooLongIsNotUsed) {
   for (int k = 0; k < 50; ++k) {
     ComInput in = standing(t());

@@ -94,6 +94,7 @@ class OrientationFilter {
     double t = 0.0;  ///< time since the run's first measurement (s)
     double sum_t = 0.0, sum_tt = 0.0;
     Eigen::Vector3d sum_z = Eigen::Vector3d::Zero(), sum_tz = Eigen::Vector3d::Zero();
+    double sum_zz = 0.0;  ///< Σ|z|², for how well the line fits
     Eigen::Quaterniond last = Eigen::Quaterniond::Identity();
     Eigen::Vector3d bias_at_start = Eigen::Vector3d::Zero();  ///< before the first was gated
   };
@@ -102,8 +103,11 @@ class OrientationFilter {
 
   /// The current gated run's drift rate (dz/dt, rad/s, W: the least-squares slope of its
   /// residuals) into `slope` and its per-axis variance into `variance`; true if the rate is
-  /// significant (beyond three of its standard deviations, at least three measurements), false
-  /// (outputs untouched) otherwise.
+  /// significant (beyond three of its standard deviations, at least three measurements) and the
+  /// run is a drift: the line explains the residuals (their RMS about it within three of the
+  /// source's standard deviations: a step, a spike integrated or a filter started far away, is
+  /// no line) and the drift over the run stays below π/2 (beyond, the rotation vectors wrap and
+  /// the slope means nothing); false (outputs untouched) otherwise.
   bool driftRate(Eigen::Vector3d& slope, double& variance) const noexcept;
 
   /// Restarts from the restart source's last gated measurement, with per-axis orientation
