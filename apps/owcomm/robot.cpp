@@ -20,7 +20,7 @@ namespace ow::cli {
 namespace sc = ow::scenarios;
 namespace fs = std::filesystem;
 
-ModelPtr loadModelForRobot(const fs::path& mjcf, const std::string& where) {
+ow::models::MjModelPtr loadModelForRobot(const fs::path& mjcf, const std::string& where) {
   try {
     ow::readRobotXmlFile(mjcf, "an MJCF file", "mujoco");
   } catch (const ow::InputFileError& e) {
@@ -30,7 +30,7 @@ ModelPtr loadModelForRobot(const fs::path& mjcf, const std::string& where) {
   try {
     ow::models::MjModelPtr m = ow::models::loadMjcfCompatible(mjcf, notes);
     for (const std::string& n : notes) std::cerr << "note: " << n << "\n";
-    return ModelPtr(m.release(), mj_deleteModel);
+    return m;
   } catch (const ow::models::MjcfLoadError& e) {
     throw sc::ScenarioError(where + ": model: MuJoCo cannot load it: " + e.what());
   }

@@ -278,7 +278,7 @@ std::string describe(const mjModel* m, const fs::path& model_path) {
 
 int newMain(const std::string& model_arg, const std::string& out_arg) {
   const fs::path model(model_arg);
-  const ModelPtr m = loadModelForRobot(model, model_arg);
+  const ow::models::MjModelPtr m = loadModelForRobot(model, model_arg);
   // the model path as the description will read it: relative to the file's folder
   const fs::path folder =
       out_arg.empty() ? fs::current_path() : fs::absolute(out_arg).parent_path();

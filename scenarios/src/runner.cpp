@@ -72,8 +72,9 @@ RobotSide robotSideOf(const RobotDescriptionFile& robot) {
   // the model with what the description adds (size and nesting checked before MuJoCo parses)
   const CompiledRobot compiled = compileRobot(robot);
   const mjModel& m = *compiled.model;
-  requireValid(robot, checkRobotDescription(compiled.file, m));
-  RobotSide side{compiled.file, compiled.edits, nullptr, standingComHeight(m, compiled.file.spec)};
+  RobotFacts facts;
+  requireValid(robot, checkRobotDescription(compiled.file, m, &facts));
+  RobotSide side{compiled.file, compiled.edits, nullptr, facts.measured_com_height};
   side.model = std::make_shared<const ow::RobotModel>(loadRobotSideModel(compiled.file, m));
   requireValid(robot, checkRobotSideModel(compiled.file, *side.model));
   cache.emplace(key, side);

@@ -19,8 +19,7 @@ if(TARGET owcomm AND TARGET owcomm_scenarios)
   endif()
   target_compile_definitions(owcomm-test-robot-cli PRIVATE
     OWCOMM_BINARY="$<TARGET_FILE:owcomm>" OWCOMM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    OWCOMM_MUJOCO_SAMPLE_HUMANOID="${OWCOMM_MUJOCO_SAMPLE_HUMANOID}"
-    OWCOMM_SHARED_DIR="${OWCOMM_SHARED_DIR}")
+    OWCOMM_MUJOCO_SAMPLE_HUMANOID="${OWCOMM_MUJOCO_SAMPLE_HUMANOID}")
   add_dependencies(owcomm-test-robot-cli owcomm)
   target_include_directories(owcomm-test-robot-cli PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   gtest_discover_tests(owcomm-test-robot-cli DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)

@@ -162,9 +162,8 @@ TEST(OwcommRobot, MujocosSampleHumanoidIsDescribedAndTheCheckSaysWhatIsMissing) 
 // The Unitree G1's MJCF is written for MuJoCo 2.3 and ships without its meshes: robot new loads
 // its MuJoCo 2.2 copy, says what it changed, and finds the base, the feet, the ankles and the IMU.
 TEST(OwcommRobot, TheG1LoadsThroughItsMujoco22CopyAndItsPartsAreFound) {
-  const fs::path g1 =
-      fs::path(OWCOMM_SHARED_DIR) / "models/third_party/unitree_g1/g1_29dof_rev_1_0.xml";
-  if (!fs::exists(g1)) GTEST_SKIP() << "no " << g1 << " (../shared is not in a plain clone)";
+  // the project's copy (models/third_party), so the test never skips
+  const fs::path g1 = kSource / "models/third_party/unitree_g1/g1_29dof_rev_1_0.xml";
   const ow::test::ScratchDir s("owcomm-robot-g1");
   const auto r = owcomm(s, "robot new '" + g1.string() + "'");
   ASSERT_EQ(r.code, 0) << r.out << r.err;
