@@ -5,7 +5,8 @@
 # MJCF files written for newer MuJoCo (mjcf_compat: owcomm inspect, the tests' third-party
 # models); tinyxml (v1, urdfdom's parser) rewrites those
 find_library(OWCOMM_TINYXML_LIBRARY tinyxml REQUIRED)
-add_library(owcomm_mjcf_to_urdf STATIC tools/src/mjcf_to_urdf.cpp tools/src/mjcf_compat.cpp)
+add_library(owcomm_mjcf_to_urdf STATIC tools/src/mjcf_to_urdf.cpp tools/src/mjcf_compat.cpp
+            tools/src/urdf_import.cpp)
 add_library(ow::mjcf_to_urdf ALIAS owcomm_mjcf_to_urdf)
 target_include_directories(owcomm_mjcf_to_urdf PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/tools/include>

@@ -6,16 +6,15 @@ set(OWCOMM_KIN_TEST_SOURCES
   test_stance_anchor.cpp
 )
 if(OWCOMM_WITH_MUJOCO)
-  list(APPEND OWCOMM_KIN_TEST_SOURCES mujoco_urdf.cpp test_mujoco_agreement.cpp)
+  list(APPEND OWCOMM_KIN_TEST_SOURCES test_mujoco_agreement.cpp)
 endif()
 add_executable(owcomm-test-kinematics ${OWCOMM_KIN_TEST_SOURCES})
 target_link_libraries(owcomm-test-kinematics PRIVATE ow::kinematics GTest::gtest_main ow::warnings)
 target_compile_definitions(owcomm-test-kinematics PRIVATE
-  OWCOMM_SHARED_DIR="${OWCOMM_SHARED_DIR}")
+  OWCOMM_SHARED_DIR="${OWCOMM_SHARED_DIR}" OWCOMM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(OWCOMM_WITH_MUJOCO)
-  # tinyxml (v1, urdfdom's XML parser) strips meshes from URDFs before MuJoCo imports them
-  find_library(OWCOMM_TINYXML_LIBRARY tinyxml REQUIRED)
-  target_link_libraries(owcomm-test-kinematics PRIVATE mujoco::mujoco ${OWCOMM_TINYXML_LIBRARY})
+  # the harness's loaders (ow::models): URDF import, MuJoCo 2.2 copies of newer MJCF
+  target_link_libraries(owcomm-test-kinematics PRIVATE mujoco::mujoco ow::mjcf_to_urdf)
   target_compile_definitions(owcomm-test-kinematics PRIVATE OWCOMM_WITH_MUJOCO=1)
   if(DEFINED OWCOMM_HUMANOID_MJCF AND DEFINED OWCOMM_HUMANOID_URDF)
     target_compile_definitions(owcomm-test-kinematics PRIVATE

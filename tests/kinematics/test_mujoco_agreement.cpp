@@ -10,6 +10,8 @@
 
 #include "mujoco_urdf.hpp"
 #include "ow/estimator/kinematics/kinematics.hpp"
+#include "ow/models/mjcf_compat.hpp"
+#include "ow/models/urdf_import.hpp"
 #include "test_models.hpp"
 
 namespace ow {
@@ -17,6 +19,8 @@ namespace {
 
 namespace fs = std::filesystem;
 const fs::path kThirdParty = fs::path(OWCOMM_SHARED_DIR) / "models/third_party";
+/// the copies the project ships (models/third_party): these tests never skip for them
+const fs::path kShipped = fs::path(OWCOMM_SOURCE_DIR) / "models/third_party";
 
 /// fails the running test on any MuJoCo warning (MuJoCo's own test-fixture habit)
 std::vector<std::string> g_mujoco_warnings;
@@ -27,7 +31,7 @@ void recordWarning(const char* msg) {
 /// one robot seen by both libraries, with the index maps between their coordinates
 struct Pair {
   RobotModel model;
-  test::MjModelPtr m;
+  models::MjModelPtr m;
   int root_body = -1;
   int free_qpos = -1;
   int free_dof = -1;
@@ -35,7 +39,7 @@ struct Pair {
   std::vector<int> dof_adr;   ///< MuJoCo dof address of our q[i]
 };
 
-Pair makePair(RobotModel model, test::MjModelPtr m) {
+Pair makePair(RobotModel model, models::MjModelPtr m) {
   Pair p;
   p.model = std::move(model);
   p.m = std::move(m);
@@ -54,13 +58,14 @@ Pair makePair(RobotModel model, test::MjModelPtr m) {
   return p;
 }
 
-/// loads a URDF both ways; empty optional-like pair (m == nullptr) never happens: errors throw
+/// loads a URDF both ways: our loader, and the simulation model the harness builds from it
+/// (MuJoCo's URDF importer, ow::models::simulationMjcfFromUrdf); errors throw
 Pair loadUrdfPair(const fs::path& urdf) {
   g_mujoco_warnings.clear();
   mju_user_warning = recordWarning;
-  Pair p = makePair(loadUrdfFile(urdf.string()),
-                    test::loadMujoco(test::urdfForMujoco(urdf.string()), ".urdf"));
-  return p;
+  std::vector<std::string> notes;
+  return makePair(loadUrdfFile(urdf.string()),
+                  models::loadMjcfText(urdf, models::simulationMjcfFromUrdf(urdf, notes)));
 }
 
 /// checks that every joint and the root exist on both sides
@@ -148,8 +153,7 @@ void expectReadmeFacts(const Pair& p, double mass, const Eigen::Vector3d& com) {
   EXPECT_LT((theirs - com).cwiseAbs().maxCoeff(), 5e-10) << theirs.transpose();
 }
 
-void runThirdParty(const char* file, double mass, const Eigen::Vector3d& com) {
-  const fs::path urdf = kThirdParty / file;
+void runThirdParty(const fs::path& urdf, double mass, const Eigen::Vector3d& com) {
   if (!fs::exists(urdf)) GTEST_SKIP() << urdf << " is absent (a plain clone has no ../shared)";
   const Pair p = loadUrdfPair(urdf);
   expectSameStructure(p);
@@ -159,20 +163,20 @@ void runThirdParty(const char* file, double mass, const Eigen::Vector3d& com) {
   const MaxErrors e = compareRandomStates(p, 200, 17);
   std::printf("[ %s ] 200 random states: max |Δc| = %.2e m, |Δċ| = %.2e m/s, |ΔJ| = %.2e m\n",
               p.model.name.c_str(), e.com, e.velocity, e.jacobian);
-  // the bar for robots nobody here wrote; both sides are double and differ only in
-  // summation order (observed ~1e-16)
-  EXPECT_LT(e.com, 1e-8);
-  EXPECT_LT(e.velocity, 1e-8);
-  EXPECT_LT(e.jacobian, 1e-8);
+  // the bar (1e-9 m); both sides are double and differ only in summation order
+  // (observed ~1e-16): the simulation model keeps every number of MuJoCo's import
+  EXPECT_LT(e.com, 1e-9);
+  EXPECT_LT(e.velocity, 1e-9);
+  EXPECT_LT(e.jacobian, 1e-9);
 }
 
 TEST(MujocoAgreement, UnitreeG1Urdf) {
-  runThirdParty("unitree_g1/g1_29dof_rev_1_0.urdf", 33.341142,
+  runThirdParty(kThirdParty / "unitree_g1/g1_29dof_rev_1_0.urdf", 33.341142,
                 {0.020332084, 0.000082261, -0.088665939});
 }
 
 TEST(MujocoAgreement, Jvrc1Urdf) {
-  runThirdParty("jvrc1/jvrc1.urdf", 62.4, {0.006554487, 0.0, 0.027365385});
+  runThirdParty(kShipped / "jvrc1/jvrc1.urdf", 62.4, {0.006554487, 0.0, 0.027365385});
 }
 
 TEST(MujocoAgreement, UnitreeG1UrdfAgainstItsMjcf) {
@@ -183,8 +187,8 @@ TEST(MujocoAgreement, UnitreeG1UrdfAgainstItsMjcf) {
   if (!fs::exists(urdf) || !fs::exists(mjcf)) GTEST_SKIP() << "G1 files absent";
   g_mujoco_warnings.clear();
   mju_user_warning = recordWarning;
-  const Pair p = makePair(loadUrdfFile(urdf.string()),
-                          test::loadMujoco(test::mjcfWithoutMeshes(mjcf.string()), ".xml"));
+  std::vector<std::string> notes;
+  const Pair p = makePair(loadUrdfFile(urdf.string()), models::loadMjcfCompatible(mjcf, notes));
   expectSameStructure(p);
   const double dm = p.model.total_mass - p.m->body_subtreemass[p.root_body];
   const MaxErrors e = compareRandomStates(p, 100, 23);
@@ -206,7 +210,7 @@ TEST(MujocoAgreement, ProjectHumanoid) {
   g_mujoco_warnings.clear();
   mju_user_warning = recordWarning;
   char error[1000] = "";
-  test::MjModelPtr m(mj_loadXML(OWCOMM_HUMANOID_MJCF, nullptr, error, sizeof(error)));
+  models::MjModelPtr m(mj_loadXML(OWCOMM_HUMANOID_MJCF, nullptr, error, sizeof(error)));
   ASSERT_TRUE(m) << error;
   const Pair p = makePair(loadUrdfFile(OWCOMM_HUMANOID_URDF), std::move(m));
   expectSameStructure(p);

@@ -7,7 +7,8 @@ add_executable(owcomm-test-models
   test_humanoid_model.cpp
   test_mjcf_to_urdf.cpp
   test_generated_urdf.cpp
-  test_mjcf_edits.cpp)
+  test_mjcf_edits.cpp
+  test_urdf_import.cpp)
 target_link_libraries(owcomm-test-models PRIVATE
   owcomm_mjcf_to_urdf mujoco::mujoco GTest::gtest_main ow::warnings)
 target_compile_definitions(owcomm-test-models PRIVATE

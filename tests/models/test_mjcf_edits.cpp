@@ -36,6 +36,7 @@ TEST(MjcfEdits, EachEditKindReachesTheCompiledModel) {
       {Kind::kAddToBody, "foot", "<site name=\"ft\"/>", 0.0},
       {Kind::kAddSensor, "", "<force name=\"f\" site=\"ft\"/>", 0.0},
       {Kind::kJointArmature, "", "", 0.05},
+      {Kind::kAddKeyframe, "", "<key name=\"k\" qpos=\"0 0 0.3 1 0 0 0 0.25 -0.5\"/>", 0.0},
   };
   const MjModelPtr m = loadMjcfText("foot.xml", editedMjcf("foot.xml", kFoot, edits));
   const int ball = mj_name2id(m.get(), mjOBJ_GEOM, "ball");
@@ -54,6 +55,10 @@ TEST(MjcfEdits, EachEditKindReachesTheCompiledModel) {
   // the armature goes only where the model has none
   EXPECT_DOUBLE_EQ(m->dof_armature[m->jnt_dofadr[mj_name2id(m.get(), mjOBJ_JOINT, "ankle")]], 0.3);
   EXPECT_DOUBLE_EQ(m->dof_armature[m->jnt_dofadr[mj_name2id(m.get(), mjOBJ_JOINT, "toe")]], 0.05);
+  const int k = mj_name2id(m.get(), mjOBJ_KEY, "k");
+  ASSERT_GE(k, 0);
+  EXPECT_DOUBLE_EQ(m->key_qpos[k * m->nq + 2], 0.3);
+  EXPECT_DOUBLE_EQ(m->key_qpos[k * m->nq + 8], -0.5);
 }
 
 TEST(MjcfEdits, AnEditOfAMissingBodyOrABadElementIsNamed) {

@@ -1,6 +1,9 @@
 // MuJoCo-2.2-loadable copies of MJCF files written for newer MuJoCo or shipped without meshes.
 #include "ow/models/mjcf_compat.hpp"
 
+#include "mujoco_xml.hpp"
+#include "ow/models/urdf_import.hpp"
+
 #include <tinyxml.h>
 
 #include <array>
@@ -10,6 +13,7 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <mutex>
 #include <set>
 #include <sstream>
 
@@ -186,18 +190,21 @@ std::string mujoco22Compatible(const std::string& path, std::vector<std::string>
   return printer.CStr();
 }
 
-namespace {
+namespace detail {
 
-/// MuJoCo's error text on one line, without trailing blanks
+std::mutex& mujocoXmlMutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
 std::string oneLine(std::string text) {
   for (char& c : text) c = (c == '\n') ? ' ' : c;
   while (!text.empty() && text.back() == ' ') text.pop_back();
   return text;
 }
 
-/// mj_loadXML of `xml` standing for the file `path` (a VFS holding it under its own name)
-MjModelPtr loadFromMemory(const std::filesystem::path& path, const std::string& xml,
-                          std::array<char, 1000>& error) {
+MjModelPtr loadFromMemoryLocked(const std::filesystem::path& path, const std::string& xml,
+                                std::array<char, 1000>& error) {
   auto vfs = std::make_unique<mjVFS>();  // ~2 MB of names: not on the stack
   mj_defaultVFS(vfs.get());
   if (xml.empty() || mj_makeEmptyFileVFS(vfs.get(), path.c_str(), static_cast<int>(xml.size()))) {
@@ -210,6 +217,32 @@ MjModelPtr loadFromMemory(const std::filesystem::path& path, const std::string& 
       mj_loadXML(path.c_str(), vfs.get(), error.data(), static_cast<int>(error.size())));
   mj_deleteVFS(vfs.get());
   return model;
+}
+
+std::string rootElement(const std::filesystem::path& path) {
+  TiXmlDocument doc;
+  if (!doc.LoadFile(path.c_str()) || doc.RootElement() == nullptr) return "";
+  return doc.RootElement()->Value();
+}
+
+}  // namespace detail
+
+namespace {
+
+using detail::oneLine;
+
+/// mj_loadXML of `xml` standing for the file `path`, holding the library's MuJoCo XML lock
+MjModelPtr loadFromMemory(const std::filesystem::path& path, const std::string& xml,
+                          std::array<char, 1000>& error) {
+  const std::lock_guard<std::mutex> lock(detail::mujocoXmlMutex());
+  return detail::loadFromMemoryLocked(path, xml, error);
+}
+
+/// mj_loadXML of the file `path`, holding the library's MuJoCo XML lock
+MjModelPtr loadFile(const std::filesystem::path& path, std::array<char, 1000>& error) {
+  const std::lock_guard<std::mutex> lock(detail::mujocoXmlMutex());
+  return MjModelPtr(
+      mj_loadXML(path.c_str(), nullptr, error.data(), static_cast<int>(error.size())));
 }
 
 }  // namespace
@@ -242,10 +275,11 @@ TiXmlElement parsedElement(const std::filesystem::path& path, const std::string&
 
 void applyEdit(const std::filesystem::path& path, TiXmlElement* root, const MjcfEdit& edit) {
   using Kind = MjcfEdit::Kind;
-  if (edit.kind == Kind::kAddSensor) {
-    TiXmlElement* sensor = root->FirstChildElement("sensor");
-    if (sensor == nullptr) sensor = root->InsertEndChild(TiXmlElement("sensor"))->ToElement();
-    sensor->InsertEndChild(parsedElement(path, edit.xml));
+  if (edit.kind == Kind::kAddSensor || edit.kind == Kind::kAddKeyframe) {
+    const char* tag = edit.kind == Kind::kAddSensor ? "sensor" : "keyframe";
+    TiXmlElement* section = root->FirstChildElement(tag);
+    if (section == nullptr) section = root->InsertEndChild(TiXmlElement(tag))->ToElement();
+    section->InsertEndChild(parsedElement(path, edit.xml));
     return;
   }
   if (edit.kind == Kind::kJointArmature) {
@@ -279,8 +313,9 @@ void applyEdit(const std::filesystem::path& path, TiXmlElement* root, const Mjcf
 
 std::string loadableMjcfText(const std::filesystem::path& path, std::vector<std::string>& notes) {
   if (!fs::is_regular_file(path)) throw MjcfLoadError(path.string() + ": no such file");
+  if (isUrdfFile(path)) return simulationMjcfFromUrdf(path, notes);
   std::array<char, 1000> error{};
-  MjModelPtr model(mj_loadXML(path.c_str(), nullptr, error.data(), static_cast<int>(error.size())));
+  MjModelPtr model = loadFile(path, error);
   if (model) {
     std::ifstream in(path, std::ios::binary);
     std::stringstream text;
@@ -309,6 +344,12 @@ std::string editedMjcf(const std::filesystem::path& path, const std::string& tex
   return printer.CStr();
 }
 
+std::string simulationText(const std::filesystem::path& path, const std::vector<MjcfEdit>& edits,
+                           std::vector<std::string>& notes) {
+  const std::string text = loadableMjcfText(path, notes);
+  return edits.empty() ? text : editedMjcf(path, text, edits);
+}
+
 MjModelPtr loadMjcfText(const std::filesystem::path& path, const std::string& text) {
   std::array<char, 1000> error{};
   MjModelPtr model = loadFromMemory(path, text, error);
@@ -320,8 +361,11 @@ MjModelPtr loadMjcfText(const std::filesystem::path& path, const std::string& te
 
 MjModelPtr loadMjcfCompatible(const std::filesystem::path& path, std::vector<std::string>& notes) {
   if (!fs::is_regular_file(path)) throw MjcfLoadError(path.string() + ": no such file");
+  if (isUrdfFile(path)) {
+    return loadMjcfText(path, simulationMjcfFromUrdf(path, notes));
+  }
   std::array<char, 1000> error{};
-  MjModelPtr model(mj_loadXML(path.c_str(), nullptr, error.data(), static_cast<int>(error.size())));
+  MjModelPtr model = loadFile(path, error);
   if (model) return model;
   const std::string first_error = oneLine(error.data());
 

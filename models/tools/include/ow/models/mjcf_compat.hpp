@@ -54,6 +54,7 @@ struct MjcfEdit {
   enum class Kind {
     kAddToBody,         ///< `xml` (one element) appended to the body named `body`
     kAddSensor,         ///< `xml` (one sensor element) appended to <sensor> (made if missing)
+    kAddKeyframe,       ///< `xml` (one <key>) appended to <keyframe> (made if missing)
     kNoBodyCollisions,  ///< every geom of `body` gets contype = conaffinity = 0
     kJointArmature,     ///< every hinge without an armature attribute gets armature = `value`
   };
@@ -67,6 +68,12 @@ struct MjcfEdit {
 /// and the edit if a body does not exist or an element does not parse.
 std::string editedMjcf(const std::filesystem::path& path, const std::string& text,
                        const std::vector<MjcfEdit>& edits);
+
+/// The MJCF text the harness simulates for the model file `path` (an MJCF, or a URDF through
+/// simulationMjcfFromUrdf) with a robot description's `edits`: loadableMjcfText, edited. Throws
+/// MjcfLoadError as loadableMjcfText and editedMjcf.
+std::string simulationText(const std::filesystem::path& path, const std::vector<MjcfEdit>& edits,
+                           std::vector<std::string>& notes);
 
 /// Compiles the MJCF `text` standing for the file `path` (meshdir and includes resolve from the
 /// file's folder; nothing is written to disk). Throws MjcfLoadError with MuJoCo's reason.

@@ -1,0 +1,30 @@
+// Internal to ow::models: MuJoCo's XML loader keeps one global "last loaded model" (the one
+// mj_saveLastXML writes), so every load in this library holds one lock, and the URDF import holds
+// it across its load and save.
+#pragma once
+
+#include <array>
+#include <filesystem>
+#include <mutex>
+#include <string>
+
+#include "ow/models/mjcf_compat.hpp"
+
+namespace ow::models::detail {
+
+/// the lock every mj_loadXML of this library holds
+std::mutex& mujocoXmlMutex();
+
+/// mj_loadXML of `xml` standing for the file `path` (a VFS holding it under its own name, so
+/// relative files resolve from its folder); null with MuJoCo's reason in `error` on failure. The
+/// caller holds mujocoXmlMutex().
+MjModelPtr loadFromMemoryLocked(const std::filesystem::path& path, const std::string& xml,
+                                std::array<char, 1000>& error);
+
+/// MuJoCo's error text on one line, without trailing blanks
+std::string oneLine(std::string text);
+
+/// the root element's tag of the XML file `path` ("" if it does not parse)
+std::string rootElement(const std::filesystem::path& path);
+
+}  // namespace ow::models::detail
