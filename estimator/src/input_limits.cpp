@@ -214,16 +214,25 @@ XmlOutline scanXmlNesting(std::string_view xml, const std::string& file, int max
   return out;
 }
 
-std::string readRobotXmlFile(const fs::path& path, std::string_view kind, std::string_view root) {
+std::string readRobotXmlFile(const fs::path& path, std::string_view kind,
+                             std::initializer_list<std::string_view> roots) {
   std::string text = readInputFile(path, kind, kMaxRobotFileBytes);
   const XmlOutline outline = scanXmlNesting(text, path.string());
-  if (outline.root != root) {
+  if (std::find(roots.begin(), roots.end(), outline.root) == roots.end()) {
+    std::string expected;
+    for (const std::string_view r : roots) {
+      expected.append(expected.empty() ? "<" : " or <").append(r).append(">");
+    }
     throw InputFileError(path.string(), outline.root_line,
-                         "expected the root element <" + std::string(root) + "> of " +
-                             std::string(kind) + ", found " +
+                         "expected the root element " + expected + " of " + std::string(kind) +
+                             ", found " +
                              (outline.root.empty() ? "no element" : "<" + outline.root + ">"));
   }
   return text;
+}
+
+std::string readRobotXmlFile(const fs::path& path, std::string_view kind, std::string_view root) {
+  return readRobotXmlFile(path, kind, {root});
 }
 
 }  // namespace ow

@@ -17,6 +17,10 @@ const char* warningName(int warning) noexcept {
   return kNames[static_cast<std::size_t>(warning)];
 }
 
+std::string readSimulationModelFile(const std::filesystem::path& path) {
+  return ow::readRobotXmlFile(path, "an MJCF or URDF file", {"mujoco", "robot"});
+}
+
 std::vector<std::string> hingeJointNames(const mjModel* m) {
   std::vector<std::string> names;
   for (int j = 0; j < m->njnt; ++j) {
@@ -28,22 +32,16 @@ std::vector<std::string> hingeJointNames(const mjModel* m) {
 World::World(const WorldConfig& config) : config_(config) {
   // size, nesting and root element first (MuJoCo's parser recurses once per level)
   try {
-    ow::readRobotXmlFile(config_.model_path, "an MJCF file", "mujoco");
+    readSimulationModelFile(config_.model_path);
   } catch (const ow::InputFileError& e) {
     throw WorldLoadError(e.what());
   }
-  // load the MJCF; one written for a newer MuJoCo or shipped without its meshes through its
-  // MuJoCo 2.2 copy (every change in load_notes_)
+  // load the MJCF (one written for a newer MuJoCo or shipped without its meshes through its
+  // MuJoCo 2.2 copy) or the URDF (through MuJoCo's importer), with the description's edits;
+  // every change in load_notes_
   try {
-    if (config_.edits.empty()) {
-      model_.reset(ow::models::loadMjcfCompatible(config_.model_path, load_notes_).release());
-    } else {
-      const std::string text = ow::models::loadableMjcfText(config_.model_path, load_notes_);
-      model_.reset(
-          ow::models::loadMjcfText(config_.model_path,
-                                   ow::models::editedMjcf(config_.model_path, text, config_.edits))
-              .release());
-    }
+    model_text_ = ow::models::simulationText(config_.model_path, config_.edits, load_notes_);
+    model_.reset(ow::models::loadMjcfText(config_.model_path, model_text_).release());
   } catch (const ow::models::MjcfLoadError& e) {
     throw WorldLoadError(std::string("MuJoCo could not load the model: ") + e.what());
   }

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <initializer_list>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -82,5 +83,10 @@ XmlOutline scanXmlNesting(std::string_view xml, const std::string& file,
 /// the text.
 std::string readRobotXmlFile(const std::filesystem::path& path, std::string_view kind,
                              std::string_view root);
+
+/// readRobotXmlFile() accepting any of the root elements `roots` (the first alternative named
+/// first in the error). Returns the text.
+std::string readRobotXmlFile(const std::filesystem::path& path, std::string_view kind,
+                             std::initializer_list<std::string_view> roots);
 
 }  // namespace ow

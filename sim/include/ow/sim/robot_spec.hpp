@@ -7,6 +7,7 @@
 #include <array>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace ow::sim {
@@ -24,6 +25,11 @@ struct FootSpec {
   /// MJCF force and torque sensors at that site
   std::string force_sensor;
   std::string torque_sensor;
+  /// (for a description whose foot has no collision geoms, e.g. a URDF without meshes) the box
+  /// sole to add when sole_geom is "": centre (m, foot body frame) and half sizes (m); zero
+  /// half sizes = a box around the body's collision geoms
+  std::array<double, 3> sole_center{0.0, 0.0, 0.0};
+  std::array<double, 3> sole_half_size{0.0, 0.0, 0.0};
 };
 
 /// The IMU: the site it sits at and the MJCF sensors the synthetic IMU reads as its truth.
@@ -34,6 +40,10 @@ struct ImuMountSpec {
   std::string accelerometer = "imu_acc";
   std::string gyro = "imu_gyro";
   std::string orientation = "imu_quat";
+  /// (for a model without the site) the body the harness adds `site` to, at `site_pos` (m, body
+  /// frame; axes the body's); "" = the model has the site
+  std::string body;
+  std::array<double, 3> site_pos{0.0, 0.0, 0.0};
 };
 
 /// The joints the balance controller treats apart from the legs' posture PD.
@@ -46,6 +56,9 @@ struct JointGroups {
   /// arm joints (arm gains): exact names or glob patterns with '*' and '?'
   std::vector<std::string> arms{"*shoulder*", "*elbow*"};
 };
+
+/// the keyframe the harness adds for RobotSpec::posture
+inline constexpr const char* kPostureKeyframe = "owcomm_posture";
 
 /// A robot as the harness sees it.
 struct RobotSpec {
@@ -63,6 +76,11 @@ struct RobotSpec {
   JointGroups joints;
   /// the keyframe of the nominal standing posture ("" = qpos0)
   std::string keyframe = "stand";
+  /// (for a model without a standing keyframe) the nominal posture as joint angles (rad); when
+  /// given, the harness adds the keyframe kPostureKeyframe: qpos0 with these joint angles and
+  /// the base moved up or down until the lowest sole corner is on the floor
+  std::vector<std::pair<std::string, double>> posture;
+  bool posture_given = false;
   /// standing CoM height above the soles (m) that sets the nominal b = √(Δz/g); NaN = measured
   /// from the model in the nominal posture (standingComHeight)
   double com_height = std::numeric_limits<double>::quiet_NaN();

@@ -7,6 +7,7 @@
 
 #include "ow/models/mjcf_compat.hpp"
 
+#include <filesystem>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -38,6 +39,11 @@ class MujocoWarningError : public std::runtime_error {
   double time_;
   int info_;
 };
+
+/// The text of the simulation model file `path`, size and nesting checked before parsing
+/// (ow::readRobotXmlFile): an MJCF (<mujoco>) or a URDF (<robot>, compiled through MuJoCo's URDF
+/// importer, ow::models::simulationMjcfFromUrdf). Throws ow::InputFileError.
+std::string readSimulationModelFile(const std::filesystem::path& path);
 
 /// Name of a MuJoCo warning index, "mjWARN_BADQACC" etc.; "mjWARN_?" when out of range.
 const char* warningName(int warning) noexcept;
@@ -91,6 +97,9 @@ class World {
   double timestep() const noexcept { return model_->opt.timestep; }
   /// why the MJCF did not load as is and what its MuJoCo 2.2 copy changed (empty: loaded as is)
   const std::vector<std::string>& loadNotes() const noexcept { return load_notes_; }
+  /// The MJCF text the model was compiled from (ow::models::simulationText of the config): what
+  /// a renderer of the run loads, standing for model_path.
+  const std::string& modelText() const noexcept { return model_text_; }
 
   /// Body id of `name`; throws std::invalid_argument naming the model and the missing body.
   int bodyId(const std::string& name) const;
@@ -117,6 +126,7 @@ class World {
   int keyframe_ = -1;
   int warning_seen_[mjNWARNING] = {};
   std::vector<std::string> load_notes_;
+  std::string model_text_;
 };
 
 /// Names of the hinge joints of a MuJoCo model in qpos order (the harness's joint order, in which
