@@ -12,6 +12,7 @@
 #include "ow/models/mjcf_compat.hpp"
 #include "ow/scenarios/robot_description.hpp"
 #include "ow/scenarios/scenario_loader.hpp"
+#include "ow/sim/world.hpp"
 #include "robot_cli.hpp"
 #include "scenario_cli.hpp"
 
@@ -22,7 +23,7 @@ namespace fs = std::filesystem;
 
 ow::models::MjModelPtr loadModelForRobot(const fs::path& mjcf, const std::string& where) {
   try {
-    ow::readRobotXmlFile(mjcf, "an MJCF file", "mujoco");
+    ow::sim::readSimulationModelFile(mjcf);
   } catch (const ow::InputFileError& e) {
     throw sc::ScenarioError(where + ": model: " + e.what());
   }

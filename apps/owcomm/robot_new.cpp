@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "inspect.hpp"
+#include "ow/models/urdf_import.hpp"
 #include "ow/scenarios/atomic_file.hpp"
 #include "ow/sim/robot_spec.hpp"
 #include "robot_cli.hpp"
@@ -78,6 +79,7 @@ class Guesser {
     double z = INFINITY, z_box = INFINITY;
     for (int g = 0; g < m_->ngeom; ++g) {
       if (m_->geom_bodyid[g] != foot) continue;
+      if (m_->geom_contype[g] == 0 && m_->geom_conaffinity[g] == 0) continue;  // drawn only
       const double bottom = d_->geom_xpos[3 * g + 2] - m_->geom_rbound[g];
       if (bottom < z) best = g, z = bottom;
       if (m_->geom_type[g] == mjGEOM_BOX && bottom < z_box) best_box = g, z_box = bottom;
@@ -89,7 +91,9 @@ class Guesser {
                           (n.empty() ? "unnamed geom " + std::to_string(best) : "'" + n + "'") +
                           ", is not a box): add a box sole under the foot"};
     }
-    return {"TODO", "the foot body has no geom: add a box sole"};
+    return {"TODO",
+            "the foot body has no collision geom: set \"\" and give the box sole with "
+            "sole_center and sole_half_size"};
   }
 
   /// The sensor of `type` at a site of `body` (or at `site` when ≥ 0; anywhere when both < 0).
@@ -128,14 +132,19 @@ class Guesser {
                  "the hinge about " + std::string(axis == 0 ? "x" : "y") + " nearest the foot");
   }
 
-  /// A hinge about y on a child of the base that is neither on a leg nor an arm joint.
+  /// A hinge about y within three bodies below the base, on no leg, that is not an arm joint.
   Guess torso(int base, const std::set<int>& legs, const std::vector<std::string>& arms) const {
     const auto arm = [&](const std::string& n) {
       return std::any_of(arms.begin(), arms.end(),
                          [&](const std::string& p) { return ow::sim::globMatch(p, n); });
     };
+    const auto depth = [&](int b) {
+      int levels = 0;
+      for (; b > 0 && b != base; b = m_->body_parentid[b]) ++levels;
+      return b == base ? levels : 0;
+    };
     for (int b = base + 1; b < m_->nbody; ++b) {
-      if (m_->body_parentid[b] != base || legs.count(b) != 0) continue;
+      if (depth(b) < 1 || depth(b) > 3 || legs.count(legRoot(base, b)) != 0) continue;
       for (int j = m_->body_jntadr[b]; j < m_->body_jntadr[b] + m_->body_jntnum[b]; ++j) {
         if (m_->jnt_type[j] == mjJNT_HINGE && std::abs(d_->xaxis[3 * j + 1]) > 0.7 &&
             !arm(nameOf(m_, mjOBJ_JOINT, j))) {
@@ -154,11 +163,17 @@ class Guesser {
 
   std::vector<std::string> armPatterns() const {
     std::vector<std::string> out;
-    for (const char* word : {"shoulder", "elbow", "wrist", "arm", "hand"}) {
+    const auto lower = [](std::string t) {
+      for (char& c : t) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      return t;
+    };
+    // the word as the model spells it (SHOULDER, Shoulder, shoulder)
+    for (const std::string word : {"shoulder", "elbow", "wrist", "arm", "hand"}) {
       for (int j = 0; j < m_->njnt; ++j) {
-        if (m_->jnt_type[j] == mjJNT_HINGE &&
-            nameOf(m_, mjOBJ_JOINT, j).find(word) != std::string::npos) {
-          out.push_back(std::string("*") + word + "*");
+        const std::string name = nameOf(m_, mjOBJ_JOINT, j);
+        const std::size_t at = lower(name).find(word);
+        if (m_->jnt_type[j] == mjJNT_HINGE && at != std::string::npos) {
+          out.push_back("*" + name.substr(at, word.size()) + "*");
           break;
         }
       }
@@ -168,7 +183,7 @@ class Guesser {
 
   Guess named(int type, int id, const std::string& why) const {
     const std::string n = nameOf(m_, type, id);
-    if (n.empty()) return {"TODO", "the " + why + " (id " + std::to_string(id) + ") has no name"};
+    if (n.empty()) return {"TODO", why + " (id " + std::to_string(id) + ") has no name"};
     return {n, why.empty() ? "" : "guessed: " + why};
   }
 
@@ -215,16 +230,19 @@ void writeFoot(std::ostream& out, const Guesser& g, int foot, const char* side) 
   line(out, "    ", "sole_geom", g.sole(foot));
   const int force = g.sensor(mjSENS_FORCE, foot, -1);
   const int site = force >= 0 ? m->sensor_objid[force] : -1;
-  line(out, "    ", "ft_site",
-       site >= 0 ? g.named(mjOBJ_SITE, site, "the force sensor's site")
-                 : Guess{"TODO",
-                         "the foot has no force sensor: add a site and force/torque "
-                         "sensors at the ankle"});
+  if (site < 0) {
+    // the harness adds what a foot without an F/T sensor lacks (docs/robots.md)
+    line(out, "    ", "ft_site", {"", "the foot has no force sensor: one is added at its origin"});
+    line(out, "    ", "force_sensor", {"", "added at ft_site"});
+    line(out, "    ", "torque_sensor", {"", "added at ft_site"});
+    return;
+  }
+  line(out, "    ", "ft_site", g.named(mjOBJ_SITE, site, "the force sensor's site"));
   line(out, "    ", "force_sensor", g.sensorGuess(mjSENS_FORCE, foot, site, "force sensor"));
   line(out, "    ", "torque_sensor", g.sensorGuess(mjSENS_TORQUE, foot, site, "torque sensor"));
 }
 
-std::string describe(const mjModel* m, const fs::path& model_path) {
+std::string describe(const mjModel* m, const fs::path& model_path, bool urdf) {
   const Guesser g(m);
   std::ostringstream out;
   const int base = g.base();
@@ -234,6 +252,7 @@ std::string describe(const mjModel* m, const fs::path& model_path) {
       << "# `owcomm robot check` on this file (docs/robots.md explains each key).\n"
       << "name: " << model_path.stem().string() << "\n"
       << "model: " << model_path.string() << "\n";
+  if (urdf) out << "urdf: " << model_path.string() << "  # the robot side reads the same URDF\n";
   line(out, "", "base_body",
        base >= 0 ? g.named(mjOBJ_BODY, base, "the body with the free joint")
                  : Guess{"TODO", "the model has no free joint: the robot must float"});
@@ -246,8 +265,11 @@ std::string describe(const mjModel* m, const fs::path& model_path) {
   const int acc = g.sensor(mjSENS_ACCELEROMETER, -1, -1);
   out << "imu:\n";
   if (acc < 0) {
-    out << "  site: TODO  # the model has no accelerometer: add a site with accelerometer, gyro "
-           "and framequat sensors\n";
+    out << "  site: TODO  # the model has no accelerometer: name the IMU site (and imu.body to "
+           "have it added)\n"
+        << "  accelerometer: \"\"  # added at the site\n"
+        << "  gyro: \"\"  # added at the site\n"
+        << "  orientation: \"\"  # added at the site\n";
   } else {
     const int site = m->sensor_objid[acc];
     line(out, "  ", "site", g.named(mjOBJ_SITE, site, "the accelerometer's site"));
@@ -269,9 +291,14 @@ std::string describe(const mjModel* m, const fs::path& model_path) {
   out << "  arms: [";
   for (std::size_t i = 0; i < arms.size(); ++i) out << (i ? ", " : "") << '"' << arms[i] << '"';
   out << "]  # guessed: joint names with shoulder, elbow, wrist, arm or hand\n";
-  line(out, "", "keyframe",
-       m->nkey > 0 ? g.named(mjOBJ_KEY, 0, "the model's first keyframe")
-                   : Guess{"", "no keyframe: qpos0 is the nominal posture"});
+  if (urdf) {
+    out << "posture: {}  # a URDF has no keyframe: qpos0's joint angles (set some here), the "
+           "base moved onto the floor\n";
+  } else {
+    line(out, "", "keyframe",
+         m->nkey > 0 ? g.named(mjOBJ_KEY, 0, "the model's first keyframe")
+                     : Guess{"", "no keyframe: qpos0 is the nominal posture"});
+  }
   out << "# com_height_m: measured in the nominal posture when not given\n";
   return out.str();
 }
@@ -285,7 +312,8 @@ int newMain(const std::string& model_arg, const std::string& out_arg) {
   const fs::path absolute = fs::absolute(model).lexically_normal();
   const fs::path relative = absolute.lexically_relative(folder);
   const bool shorter = !relative.empty() && relative.string().size() < absolute.string().size();
-  const std::string text = describe(m.get(), shorter ? relative : absolute);
+  const bool urdf = ow::models::isUrdfFile(model);
+  const std::string text = describe(m.get(), shorter ? relative : absolute, urdf);
   if (out_arg.empty()) {
     std::cout << text;
     return kScenarioOk;
@@ -303,9 +331,10 @@ void addRobotNewCommand(CLI::App& robot) {
   auto out = std::make_shared<std::string>();
   CLI::App* cmd = robot.add_subcommand(
       "new",
-      "Write a first robot description of an MJCF: every key guessed from the model in "
-      "its first keyframe, each guess commented, what cannot be guessed marked TODO.");
-  cmd->add_option("model", *model, "MJCF file")->required();
+      "Write a first robot description of an MJCF or a URDF: every key guessed from the model "
+      "in its first keyframe (a URDF: qpos0), each guess commented, what cannot be guessed "
+      "marked TODO.");
+  cmd->add_option("model", *model, "MJCF or URDF file")->required();
   cmd->add_option("-o,--out", *out, "the description to write (never overwritten); default stdout");
   cmd->footer("Exit codes: 0 ok, 2 usage error (--out exists), 3 the model cannot be loaded.");
   cmd->callback([model, out]() { runCommand("robot new", [&] { return newMain(*model, *out); }); });

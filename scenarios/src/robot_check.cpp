@@ -118,7 +118,9 @@ class Checker {
 
   void imu() {
     const ow::sim::ImuMountSpec& imu = f_.spec.imu;
+    if (!imu.body.empty()) require("imu.body", imu.body, mjOBJ_BODY, "a body");
     const int site = require("imu.site", imu.site, mjOBJ_SITE, "a site");
+    if (site < 0) return;  // its sensors "" were not added: the site is the problem
     sensorAt("imu.accelerometer", imu.accelerometer, mjSENS_ACCELEROMETER, "an accelerometer",
              site);
     sensorAt("imu.gyro", imu.gyro, mjSENS_GYRO, "a gyro", site);
@@ -189,6 +191,14 @@ class Checker {
     require("keyframe", f_.spec.keyframe, mjOBJ_KEY, "a keyframe");
   }
 
+  /// every joint of the posture a hinge of the model
+  void posture() {
+    for (const auto& [joint, angle] : f_.spec.posture) {
+      require("posture." + joint, joint, mjOBJ_JOINT, "a hinge joint",
+              [&](int id) { return m_.jnt_type[id] == mjJNT_HINGE; });
+    }
+  }
+
  private:
   void sensorAt(const std::string& key, const std::string& name, int type, const char* what,
                 int site) {
@@ -233,15 +243,14 @@ struct PostureData {
   mjData* d;
 };
 
-/// Height (W z) of the bottom face of the box geom `g` (its lowest corner).
+}  // namespace
+
 double soleBottom(const mjModel& m, const mjData* d, int g) {
   const mjtNum* R = d->geom_xmat + 9 * g;
   const mjtNum* s = m.geom_size + 3 * g;
   return d->geom_xpos[3 * g + 2] -
          (std::abs(R[6]) * s[0] + std::abs(R[7]) * s[1] + std::abs(R[8]) * s[2]);
 }
-
-}  // namespace
 
 double standingComHeight(const mjModel& model, const RobotSpec& spec) {
   const PostureData p(model, spec.keyframe);
@@ -303,6 +312,7 @@ std::vector<RobotProblem> checkRobotDescription(const RobotDescriptionFile& file
   c.imu();
   c.joints(found);
   c.keyframe();
+  c.posture();
   if (!c.problems.empty() || facts == nullptr) return c.problems;
   const RobotSpec& spec = file.spec;
   found.mass = model.body_subtreemass[mj_name2id(&model, mjOBJ_BODY, spec.base_body.c_str())];

@@ -2,12 +2,15 @@
 // MuJoCo 2.2 copy when needed), with what the description asks the harness to add (box soles,
 // ankle F/T sites and sensors, IMU sensors, rotor inertia), every added name written back into
 // the description's names.
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <memory>
 
 #include "ow/estimator/input_limits.hpp"
 #include "ow/scenarios/robot_description.hpp"
 #include "ow/scenarios/scenario_loader.hpp"
+#include "ow/sim/world.hpp"
 
 namespace ow::scenarios {
 namespace {
@@ -35,6 +38,24 @@ std::array<double, 3> halfExtents(const mjModel& m, int g) {
   return h;
 }
 
+/// The box sole element: centre and half sizes (m, body frame), no mass.
+std::string soleBox(const std::string& name, const std::array<double, 3>& c,
+                    const std::array<double, 3>& h) {
+  return "<geom name=\"" + name + "\" type=\"box\" density=\"0\" pos=\"" + num(c[0]) + " " +
+         num(c[1]) + " " + num(c[2]) + "\" size=\"" + num(h[0]) + " " + num(h[1]) + " " +
+         num(h[2]) + "\" rgba=\"0.25 0.25 0.25 1\"/>";
+}
+
+/// The box sole the description gives for `foot` (sole_half_size non-zero).
+void addGivenSole(const ow::sim::FootSpec& foot, const std::string& name, std::vector<Edit>& edits,
+                  std::string& note) {
+  const std::array<double, 3>& h = foot.sole_half_size;
+  edits.push_back({Edit::Kind::kNoBodyCollisions, foot.body, "", 0.0});
+  edits.push_back({Edit::Kind::kAddToBody, foot.body, soleBox(name, foot.sole_center, h), 0.0});
+  note = "added the box sole '" + name + "' (" + num(2 * h[0]) + " × " + num(2 * h[1]) +
+         " m) the description gives to '" + foot.body + "'";
+}
+
 /// A box sole around the collision geoms of `body` (their lowest points its bottom face, 1 cm
 /// thick, no mass), theirs switched off; false when the body has none.
 bool addSole(const mjModel& m, int body, const std::string& name, std::vector<Edit>& edits,
@@ -55,13 +76,11 @@ bool addSole(const mjModel& m, int body, const std::string& name, std::vector<Ed
   const double thickness = 0.01;
   const std::string body_name = mj_id2name(&m, mjOBJ_BODY, body);
   edits.push_back({Edit::Kind::kNoBodyCollisions, body_name, "", 0.0});
-  edits.push_back({Edit::Kind::kAddToBody, body_name,
-                   "<geom name=\"" + name + "\" type=\"box\" density=\"0\" pos=\"" +
-                       num(0.5 * (lo[0] + hi[0])) + " " + num(0.5 * (lo[1] + hi[1])) + " " +
-                       num(lo[2] + 0.5 * thickness) + "\" size=\"" + num(0.5 * (hi[0] - lo[0])) +
-                       " " + num(0.5 * (hi[1] - lo[1])) + " " + num(0.5 * thickness) +
-                       "\" rgba=\"0.25 0.25 0.25 1\"/>",
-                   0.0});
+  edits.push_back(
+      {Edit::Kind::kAddToBody, body_name,
+       soleBox(name, {0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), lo[2] + 0.5 * thickness},
+               {0.5 * (hi[0] - lo[0]), 0.5 * (hi[1] - lo[1]), 0.5 * thickness}),
+       0.0});
   note = "added the box sole '" + name + "' (" + num(hi[0] - lo[0]) + " × " + num(hi[1] - lo[1]) +
          " m) around the " + std::to_string(count) + " collision geoms of '" + body_name +
          "', theirs switched off";
@@ -82,8 +101,11 @@ void addFoot(const mjModel& m, ow::sim::FootSpec& foot, const std::string& side,
   const int body = mj_name2id(&m, mjOBJ_BODY, foot.body.c_str());
   if (body < 0) return;  // the check names it
   std::string note;
-  if (foot.sole_geom.empty() && addSole(m, body, "owcomm_" + side + "_sole", edits, note)) {
-    foot.sole_geom = "owcomm_" + side + "_sole";
+  const std::string sole = "owcomm_" + side + "_sole";
+  const bool given = foot.sole_half_size != std::array<double, 3>{0.0, 0.0, 0.0};
+  if (foot.sole_geom.empty() && given) addGivenSole(foot, sole, edits, note);
+  if (foot.sole_geom.empty() && (given || addSole(m, body, sole, edits, note))) {
+    foot.sole_geom = sole;
     notes.push_back(note);
   }
   if (foot.ft_site.empty()) {
@@ -93,11 +115,26 @@ void addFoot(const mjModel& m, ow::sim::FootSpec& foot, const std::string& side,
     notes.push_back("added the F/T site '" + foot.ft_site + "' at the origin of '" + foot.body +
                     "'");
   }
+  // sensors only at a site there is (else the check names the site, not MuJoCo the sensor)
+  const bool site = foot.ft_site.rfind("owcomm_", 0) == 0 ||
+                    mj_name2id(&m, mjOBJ_SITE, foot.ft_site.c_str()) >= 0;
+  if (!site) return;
   const std::string at = "site=\"" + foot.ft_site + "\"/>";
   addSensor(foot.force_sensor, "owcomm_" + side + "_force",
             "<force name=\"owcomm_" + side + "_force\" " + at, edits, notes);
   addSensor(foot.torque_sensor, "owcomm_" + side + "_torque",
             "<torque name=\"owcomm_" + side + "_torque\" " + at, edits, notes);
+}
+
+/// The IMU's sensors the description leaves "" at the site named by `at`.
+void addImuSensors(ow::sim::ImuMountSpec& imu, const std::string& at, std::vector<Edit>& edits,
+                   std::vector<std::string>& notes) {
+  addSensor(imu.accelerometer, "owcomm_imu_acc", "<accelerometer name=\"owcomm_imu_acc\" " + at,
+            edits, notes);
+  addSensor(imu.gyro, "owcomm_imu_gyro", "<gyro name=\"owcomm_imu_gyro\" " + at, edits, notes);
+  addSensor(imu.orientation, "owcomm_imu_quat",
+            "<framequat name=\"owcomm_imu_quat\" objtype=\"site\" objname=\"" + imu.site + "\"/>",
+            edits, notes);
 }
 
 /// The edits of `spec` against the model as loaded; fills the added names into `spec`.
@@ -107,19 +144,62 @@ std::vector<Edit> addedParts(const mjModel& m, ow::sim::RobotSpec& spec,
   addFoot(m, spec.feet[0], "left", edits, notes);
   addFoot(m, spec.feet[1], "right", edits, notes);
   ow::sim::ImuMountSpec& imu = spec.imu;
+  const bool on_body = mj_name2id(&m, mjOBJ_BODY, imu.body.c_str()) >= 0;  // else the check says
+  const bool add_site = on_body && mj_name2id(&m, mjOBJ_SITE, imu.site.c_str()) < 0;
+  if (add_site) {
+    const std::array<double, 3>& p = imu.site_pos;
+    edits.push_back({Edit::Kind::kAddToBody, imu.body,
+                     "<site name=\"" + imu.site + "\" pos=\"" + num(p[0]) + " " + num(p[1]) + " " +
+                         num(p[2]) + "\" size=\"0.01\" rgba=\"1 0.5 0 1\"/>",
+                     0.0});
+    notes.push_back("added the IMU site '" + imu.site + "' to '" + imu.body + "'");
+  }
+  // sensors only at a site there is (else the check names the site, not MuJoCo the sensor)
+  const bool site = add_site || mj_name2id(&m, mjOBJ_SITE, imu.site.c_str()) >= 0;
   const std::string at = "site=\"" + imu.site + "\"/>";
-  addSensor(imu.accelerometer, "owcomm_imu_acc", "<accelerometer name=\"owcomm_imu_acc\" " + at,
-            edits, notes);
-  addSensor(imu.gyro, "owcomm_imu_gyro", "<gyro name=\"owcomm_imu_gyro\" " + at, edits, notes);
-  addSensor(imu.orientation, "owcomm_imu_quat",
-            "<framequat name=\"owcomm_imu_quat\" objtype=\"site\" objname=\"" + imu.site + "\"/>",
-            edits, notes);
+  if (site) addImuSensors(imu, at, edits, notes);
   if (spec.joint_armature > 0.0) {
     edits.push_back({Edit::Kind::kJointArmature, "", "", spec.joint_armature});
     notes.push_back("gave every hinge without an armature " + num(spec.joint_armature) +
                     " kg m² of rotor inertia");
   }
   return edits;
+}
+
+/// The keyframe of spec.posture (kPostureKeyframe): qpos0 with the posture's hinges (others,
+/// and names the model lacks, are left to the check), the base's free joint moved in z until the
+/// lower sole's lowest corner is on the floor. Sets spec.keyframe to it.
+Edit postureKeyframe(const mjModel& m, ow::sim::RobotSpec& spec, std::vector<std::string>& notes) {
+  std::unique_ptr<mjData, void (*)(mjData*)> d(mj_makeData(&m), mj_deleteData);
+  mj_resetData(&m, d.get());
+  for (const auto& [joint, angle] : spec.posture) {
+    const int j = mj_name2id(&m, mjOBJ_JOINT, joint.c_str());
+    if (j >= 0 && m.jnt_type[j] == mjJNT_HINGE) d->qpos[m.jnt_qposadr[j]] = angle;
+  }
+  // the base's free joint, and how far the lower sole is above the floor
+  const int base = mj_name2id(&m, mjOBJ_BODY, spec.base_body.c_str());
+  const int free = base >= 0 && m.body_jntnum[base] > 0 ? m.body_jntadr[base] : -1;
+  const int floor = mj_name2id(&m, mjOBJ_GEOM, spec.floor_geom.c_str());
+  mj_kinematics(&m, d.get());
+  double lowest = INFINITY;
+  for (const ow::sim::FootSpec& f : spec.feet) {
+    const int g = mj_name2id(&m, mjOBJ_GEOM, f.sole_geom.c_str());
+    if (g >= 0) lowest = std::min(lowest, soleBottom(m, d.get(), g));
+  }
+  double lift = 0.0;
+  if (free >= 0 && m.jnt_type[free] == mjJNT_FREE && std::isfinite(lowest)) {
+    lift = (floor >= 0 ? d->geom_xpos[3 * floor + 2] : 0.0) - lowest;
+    d->qpos[m.jnt_qposadr[free] + 2] += lift;
+  }
+  std::string qpos;
+  for (int i = 0; i < m.nq; ++i) qpos.append(i ? " " : "").append(num(d->qpos[i]));
+  spec.keyframe = ow::sim::kPostureKeyframe;
+  notes.push_back("added the keyframe '" + spec.keyframe +
+                  "': " + std::to_string(spec.posture.size()) +
+                  " joint angles of `posture`, the base " + (lift >= 0.0 ? "raised " : "lowered ") +
+                  num(std::abs(lift)) + " m onto the floor");
+  return {Edit::Kind::kAddKeyframe, "",
+          "<key name=\"" + spec.keyframe + "\" qpos=\"" + qpos + "\"/>", 0.0};
 }
 
 }  // namespace
@@ -129,11 +209,16 @@ CompiledRobot compileRobot(const RobotDescriptionFile& file) {
   c.file = file;
   const std::filesystem::path path = file.modelPath();
   try {
-    ow::readRobotXmlFile(path, "an MJCF file", "mujoco");  // size and nesting first
+    ow::sim::readSimulationModelFile(path);  // size and nesting first
     const std::string text = ow::models::loadableMjcfText(path, c.notes);
     c.model = ow::models::loadMjcfText(path, text);
     c.edits = addedParts(*c.model, c.file.spec, c.notes);
     if (!c.edits.empty()) {
+      c.model = ow::models::loadMjcfText(path, ow::models::editedMjcf(path, text, c.edits));
+    }
+    // the posture's keyframe needs the soles, so it is added to the edited model
+    if (c.file.spec.posture_given) {
+      c.edits.push_back(postureKeyframe(*c.model, c.file.spec, c.notes));
       c.model = ow::models::loadMjcfText(path, ow::models::editedMjcf(path, text, c.edits));
     }
   } catch (const std::exception& e) {

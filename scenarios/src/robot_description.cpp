@@ -64,6 +64,15 @@ std::string commaList(const std::vector<std::string>& names) {
   return out;
 }
 
+/// [x, y, z] (m) into a std::array
+template <class T>
+typename Table<T>::Read readPoint(std::array<double, 3> T::*at, Range range) {
+  return [at, range](Reader& r, const Node& v, const std::string& p, T& target) {
+    const Eigen::Vector3d x = r.vector3(v, p, range);
+    target.*at = {x[0], x[1], x[2]};
+  };
+}
+
 const Table<FootSpec>& footTable() {
   static const Table<FootSpec> t = [] {
     const FootSpec d = ow::sim::RobotSpec{}.feet[0];
@@ -79,6 +88,15 @@ const Table<FootSpec>& footTable() {
             "one is added");
     addable(t, "torque_sensor", &FootSpec::torque_sensor, d, "MJCF `torque` sensor at ft_site",
             "one is added");
+    const Range offset = Range::closed(-1.0, 1.0);
+    const Range half = Range::closed(0.0, 0.5);
+    t.custom("sole_center", "[x, y, z]", "m", "`[0, 0, 0]`", "each " + offset.interval(),
+             "centre of the box sole to add (sole_geom \"\"), in the foot body's frame",
+             readPoint(&FootSpec::sole_center, offset))
+        .custom("sole_half_size", "[x, y, z]", "m", "`[0, 0, 0]`", "each " + half.interval(),
+                "half sizes of that box; `[0, 0, 0]` = a box around the body's collision geoms "
+                "(a foot without any, as from a URDF without meshes, needs them)",
+                readPoint(&FootSpec::sole_half_size, half));
     return t;
   }();
   return t;
@@ -109,6 +127,16 @@ const Table<ImuMountSpec>& imuTable() {
     addable(t, "gyro", &ImuMountSpec::gyro, d, "MJCF `gyro` at the site", "one is added");
     addable(t, "orientation", &ImuMountSpec::orientation, d, "MJCF `framequat` of the site",
             "one is added");
+    const Range offset = Range::closed(-2.0, 2.0);
+    t.custom("body", "string", "", "`\"\"`", "a body or \"\"",
+             "the body to add `site` to when the model has no such site (a URDF's IMU link is "
+             "fused into its parent); \"\" = the model has the site",
+             [](Reader& r, const Node& v, const std::string& p, ImuMountSpec& imu) {
+               imu.body = optionalText(r, v, p);
+             })
+        .custom("site_pos", "[x, y, z]", "m", "`[0, 0, 0]`", "each " + offset.interval(),
+                "where on `body` the added site is (body frame; its axes are the body's)",
+                readPoint(&ImuMountSpec::site_pos, offset));
     return t;
   }();
   return t;
@@ -151,13 +179,24 @@ const Table<JointGroups>& jointsTable() {
   return t;
 }
 
+void readPosture(Reader& r, const Node& v, const std::string& p, File& f) {
+  if (!v.IsMap()) r.ctx().fail(v, p, "a map of joint names to angles (rad)", describe(v));
+  const Range angle = Range::closed(-2.0 * M_PI, 2.0 * M_PI);
+  f.spec.posture.clear();
+  r.forEach(v, p, {}, [&](const std::string& joint, const Node& value, const std::string& at) {
+    f.spec.posture.emplace_back(joint, r.number(value, at, angle));
+  });
+  f.spec.posture_given = true;
+}
+
 const Table<File>& topTable() {
   static const Table<File> t = [] {
     Table<File> t;
     t.text("name", member(&File::spec, &RobotSpec::name), "short name for reports")
         .defaultText("file name without extension")
         .text("model", &File::model,
-              "the simulation model (MJCF), relative to this file; MuJoCo 2.2 must load it")
+              "the simulation model, relative to this file: an MJCF (MuJoCo 2.2 loads it or its "
+              "2.2 copy), or a URDF (MuJoCo's URDF importer, plus a floor, a free joint, motors)")
         .defaultText("**required**")
         .text("urdf", &File::urdf, "the robot-side URDF, relative to this file")
         .defaultText("converted from `model` (owcomm-mjcf2urdf)")
@@ -175,6 +214,14 @@ const Table<File>& topTable() {
                 [](Reader& r, const Node& v, const std::string& p, File& f) {
                   f.spec.keyframe = optionalText(r, v, p);
                 })
+        .custom("posture", "map joint: angle", "rad", "none", "each [-2π, 2π]",
+                "the nominal posture when the model has no keyframe for it: the harness adds the "
+                "keyframe `" +
+                    std::string(ow::sim::kPostureKeyframe) +
+                    "`, qpos0 with these joints, the base raised or lowered until the lowest sole "
+                    "corner is on the floor (`{}` = qpos0's joints); `keyframe` is then left out "
+                    "or \"\"",
+                readPosture)
         .number("com_height_m", member(&File::spec, &RobotSpec::com_height),
                 Range::openClosed(0.0, 5.0), "m",
                 "standing CoM height above the soles, the nominal b = √(Δz/g)")
@@ -237,6 +284,14 @@ RobotDescriptionFile loadRobotDescriptionFile(const fs::path& path) {
   f.source_path = path;
   readSection(r, root, "", topTable(), f);
   if (f.model.empty()) r.ctx().fail(root, "model", "a model file (the key is required)", "none");
+  if (f.spec.posture_given) {
+    // the posture is the nominal one: its keyframe is added (compileRobot)
+    if (r.has("keyframe") && !f.spec.keyframe.empty()) {
+      r.ctx().fail(r.nodeAt("keyframe"), "keyframe", "\"\" (the file gives a `posture`)",
+                   "'" + f.spec.keyframe + "'");
+    }
+    f.spec.keyframe.clear();
+  }
   recordLocations(ctx, root, "", f);
   return f;
 }

@@ -69,6 +69,93 @@ TEST(OwcommRobot, TheG1DescriptionPassesWithWhatTheHarnessAdds) {
       << r.err;
 }
 
+// JVRC-1 from its URDF alone: the harness compiles it with MuJoCo's importer and adds the floor,
+// motors, the description's box soles, the IMU site on the base and the posture's keyframe.
+TEST(OwcommRobot, TheJvrc1DescriptionFromItsUrdfPasses) {
+  const ow::test::ScratchDir s("owcomm-robot-jvrc1");
+  const auto r = owcomm(s, "robot check '" + (kSource / "robots/jvrc1.yaml").string() + "'");
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("mass      62.4 kg, 44 hinge joints"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("sole 0.220 × 0.110 m (geom owcomm_left_sole on L_ANKLE_P_S)"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("(keyframe owcomm_posture)"), std::string::npos) << r.out;
+  for (const char* note : {"note: compiled the URDF with MuJoCo's importer",
+                           "a motor per hinge (44 limited to the URDF's effort)",
+                           "note: added the IMU site 'gyrometer' to 'base_link'",
+                           "note: added the keyframe 'owcomm_posture': 6 joint angles"}) {
+    EXPECT_NE(r.err.find(note), std::string::npos) << note << "\n" << r.err;
+  }
+}
+
+// robot new on a URDF: the guesses (the feet, ankles, torso, arms in the URDF's own capitals,
+// the same URDF for the robot side, a posture); with the two things only a person knows filled
+// in (where the soles are, which link the IMU is on), the check passes.
+TEST(OwcommRobot, ANewDescriptionOfJvrc1FromItsUrdfPassesOnceSolesAndImuAreGiven) {
+  const ow::test::ScratchDir s("owcomm-robot-new-jvrc1");
+  const fs::path urdf = kSource / "models/third_party/jvrc1/jvrc1.urdf";
+  const fs::path file = s.path() / "jvrc1.yaml";
+  const auto made = owcomm(s, "robot new '" + urdf.string() + "' -o '" + file.string() + "'");
+  ASSERT_EQ(made.code, 0) << made.out << made.err;
+  std::string text = readAll(file);
+  for (const char* line :
+       {"base_body: base_link", "body: L_ANKLE_P_S", "ankle_pitch: [L_ANKLE_P, R_ANKLE_P]",
+        "torso_pitch: WAIST_P", "arms: [\"*SHOULDER*\", \"*ELBOW*\", \"*WRIST*\"]", "posture: {}",
+        "ft_site: \"\"", "sole_geom: TODO  # the foot body has no collision geom"}) {
+    EXPECT_NE(text.find(line), std::string::npos) << line << "\n" << text;
+  }
+  EXPECT_NE(text.find("\nurdf: " + urdf.string()), std::string::npos) << text;
+  EXPECT_EQ(owcomm(s, "robot check '" + file.string() + "'").code, 3);  // the TODOs
+  const std::string sole = "sole_geom: TODO";
+  for (std::size_t at; (at = text.find(sole)) != std::string::npos;) {
+    text.replace(at, text.find('\n', at) - at,
+                 "sole_geom: \"\"\n    sole_center: [0.03, 0, -0.095]\n"
+                 "    sole_half_size: [0.11, 0.055, 0.005]");
+  }
+  const std::string imu = "site: TODO";
+  const std::size_t at = text.find(imu);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, text.find('\n', at) - at, "site: gyrometer\n  body: base_link");
+  const auto check = owcomm(s, "robot check '" + s.file("filled.yaml", text).string() + "'");
+  EXPECT_EQ(check.code, 0) << check.out << check.err;
+  EXPECT_NE(check.out.find("mass      62.4 kg, 44 hinge joints"), std::string::npos) << check.out;
+}
+
+/// JVRC-1's description with `from` replaced by `to` (the URDF paths absolute).
+std::string jvrcWith(const std::vector<std::pair<std::string, std::string>>& edits) {
+  std::string text = readAll(kSource / "robots/jvrc1.yaml");
+  const std::string urdf = "../models/third_party/jvrc1/jvrc1.urdf";
+  for (std::size_t at; (at = text.find(urdf)) != std::string::npos;) {
+    text.replace(at, urdf.size(), (kSource / "models/third_party/jvrc1/jvrc1.urdf").string());
+  }
+  for (const auto& [from, to] : edits) {
+    const std::size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+  }
+  return text;
+}
+
+// A posture names joints the check holds against the model; a posture and a keyframe conflict.
+TEST(OwcommRobot, APostureJointTheModelLacksIsNamedAndAKeyframeBesideAPostureRefused) {
+  const ow::test::ScratchDir s("owcomm-robot-posture");
+  const fs::path bad = s.file("bad.yaml", jvrcWith({{"  L_KNEE: 0.4", "  L_KNE: 0.4"}}));
+  auto r = owcomm(s, "robot check '" + bad.string() + "'");
+  EXPECT_EQ(r.code, 3) << r.out << r.err;
+  EXPECT_NE(r.err.find("posture.L_KNE: expected a hinge joint, got 'L_KNE', which the model does "
+                       "not have; the nearest: 'L_KNEE'"),
+            std::string::npos)
+      << r.err;
+  const fs::path both = s.file("both.yaml", jvrcWith({{"joint_armature:",
+                                                       "keyframe: stand\n"
+                                                       "joint_armature:"}}));
+  r = owcomm(s, "robot check '" + both.string() + "'");
+  EXPECT_EQ(r.code, 3) << r.out << r.err;
+  EXPECT_NE(r.err.find("keyframe: expected \"\" (the file gives a `posture`), got 'stand'"),
+            std::string::npos)
+      << r.err;
+}
+
 // Three deliberate faults, three lines, each at its key's line with the nearest names.
 TEST(OwcommRobot, EveryFaultOfABrokenDescriptionIsReportedInOneRun) {
   const ow::test::ScratchDir s("owcomm-robot-broken");

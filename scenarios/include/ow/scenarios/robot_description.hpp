@@ -108,6 +108,9 @@ ow::RobotModel loadRobotSideModel(const RobotDescriptionFile& file, const mjMode
 std::vector<RobotProblem> checkRobotSideModel(const RobotDescriptionFile& file,
                                               const ow::RobotModel& robot);
 
+/// Height (W z, m) of the bottom face of the box geom `g` in the state `d` (its lowest corner).
+double soleBottom(const mjModel& m, const mjData* d, int g);
+
 /// The CoM height above the soles of `spec`'s robot in its nominal posture (m): the CoM of the
 /// whole model at the keyframe minus the mean height of the two soles' bottom faces.
 double standingComHeight(const mjModel& model, const ow::sim::RobotSpec& spec);

@@ -1,0 +1,56 @@
+// compileRobot (ow/scenarios/robot_description.hpp) on JVRC-1, a robot described by a URDF alone:
+// the posture becomes a keyframe with the soles on the floor, the box soles and the IMU site go
+// where the description says.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <memory>
+
+#include "ow/scenarios/robot_description.hpp"
+
+namespace ow::scenarios {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(RobotCompile, Jvrc1PostureIsAKeyframeStandingOnBothSoles) {
+  const CompiledRobot c =
+      compileRobot(loadRobotDescriptionFile(fs::path(OWCOMM_SOURCE_DIR) / "robots/jvrc1.yaml"));
+  const mjModel& m = *c.model;
+  ASSERT_EQ(c.file.spec.keyframe, ow::sim::kPostureKeyframe);
+  const int key = mj_name2id(&m, mjOBJ_KEY, ow::sim::kPostureKeyframe);
+  ASSERT_GE(key, 0);
+  std::unique_ptr<mjData, void (*)(mjData*)> d(mj_makeData(&m), mj_deleteData);
+  mj_resetDataKeyframe(&m, d.get(), key);
+  mj_kinematics(&m, d.get());
+  // the posture's angles, e.g. the knees
+  for (const auto& [joint, angle] : c.file.spec.posture) {
+    const int j = mj_name2id(&m, mjOBJ_JOINT, joint.c_str());
+    ASSERT_GE(j, 0) << joint;
+    EXPECT_DOUBLE_EQ(d->qpos[m.jnt_qposadr[j]], angle) << joint;
+  }
+  // the soles on the floor (z = 0): the lower one touching to rounding of the 9 digits the
+  // keyframe is written with, both level (hip + knee + ankle pitch = 0 keeps the feet flat)
+  double bottom[2];
+  for (int i = 0; i < 2; ++i) {
+    const int g =
+        mj_name2id(&m, mjOBJ_GEOM, c.file.spec.feet[static_cast<std::size_t>(i)].sole_geom.c_str());
+    ASSERT_GE(g, 0);
+    EXPECT_EQ(m.geom_type[g], mjGEOM_BOX);
+    EXPECT_NEAR(m.geom_size[3 * g], 0.11, 1e-12);
+    bottom[i] = soleBottom(m, d.get(), g);
+  }
+  EXPECT_NEAR(std::min(bottom[0], bottom[1]), 0.0, 1e-8);
+  EXPECT_NEAR(bottom[0], bottom[1], 1e-8);
+  // the IMU site on the base, at its origin
+  const int site = mj_name2id(&m, mjOBJ_SITE, "gyrometer");
+  ASSERT_GE(site, 0);
+  EXPECT_EQ(m.site_bodyid[site], mj_name2id(&m, mjOBJ_BODY, "base_link"));
+  EXPECT_EQ(m.site_pos[3 * site] * m.site_pos[3 * site] +
+                m.site_pos[3 * site + 2] * m.site_pos[3 * site + 2],
+            0.0);
+}
+
+}  // namespace
+}  // namespace ow::scenarios
