@@ -6,9 +6,12 @@
 
 #include "inspect.hpp"
 #include "ow/estimator/input_limits.hpp"
+#include "ow/models/mjcf_compat.hpp"
 #include "ow/renders/render_error.hpp"
 #include "ow/renders/report.hpp"
+#include "ow/sim/world.hpp"
 #include "render_cli.hpp"
+#include "run_trajectory.hpp"
 #include "scenario_cli.hpp"
 
 namespace ow::cli {
@@ -74,18 +77,25 @@ void checkVideoOptions(const VideoOptions& o) {
 
 ow::renders::RenderStats renderRunVideo(const fs::path& dir, const RunTrajectory& trajectory,
                                         const VideoOptions& options) {
-  // the model the run simulated, loaded anew (renderTrajectory needs only its geometry), its
-  // size and nesting checked first
+  // the model the run simulated, loaded anew (renderTrajectory needs only its geometry): the
+  // MJCF text the run wrote (model.xml: edits, URDF import and MuJoCo 2.2 copy included),
+  // standing for the model file so relative assets resolve; a folder without one (written
+  // before model.xml existed) loads the model file itself
+  const fs::path saved = dir / kRunModelFile;
+  ow::models::MjModelPtr model;
   try {
-    ow::readRobotXmlFile(trajectory.model_path, "an MJCF file", "mujoco");
+    std::vector<std::string> notes;
+    if (fs::exists(saved)) {
+      model = ow::models::loadMjcfText(trajectory.model_path,
+                                       ow::readRobotXmlFile(saved, "an MJCF file", "mujoco"));
+    } else {
+      ow::sim::readSimulationModelFile(trajectory.model_path);  // size and nesting first
+      model = ow::models::loadMjcfCompatible(trajectory.model_path, notes);
+    }
   } catch (const ow::InputFileError& e) {
     throw InputError(std::string(e.what()) + " (model of the run)");
-  }
-  char error[1000] = "";
-  std::unique_ptr<mjModel, void (*)(mjModel*)> model(
-      mj_loadXML(trajectory.model_path.c_str(), nullptr, error, sizeof(error)), mj_deleteModel);
-  if (!model) {
-    throw InputError(trajectory.model_path + ": model of the run: MuJoCo cannot load it: " + error);
+  } catch (const ow::models::MjcfLoadError& e) {
+    throw InputError(std::string(e.what()) + " (model of the run)");
   }
   if (model->nq != trajectory.nq) {
     throw InputError(trajectory.model_path + ": model of the run: expected nq = " +

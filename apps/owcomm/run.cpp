@@ -104,7 +104,9 @@ int runMain(const RunArgs& a) {
   if (folder && !a.no_trajectory) {
     recorder.emplace(spec, ow::scenarios::resolveModelPath(spec, dataDir()),
                      folder->staging() / "trajectory.bin");
-    options.on_start = [&recorder](const mjModel* m, const mjData* d) { recorder->start(m, d); };
+    options.on_start = [&recorder](const mjModel* m, const mjData* d, const std::string& text) {
+      recorder->start(m, d, text);
+    };
     options.on_step = [&recorder](const ow::sim::StepRecord& r, const mjModel* m, const mjData* d) {
       recorder->step(r, m, d);
     };

@@ -52,8 +52,9 @@ TrajectoryRecorder::TrajectoryRecorder(const ow::scenarios::ScenarioSpec& spec, 
                                        fs::path path)
     : spec_(spec), model_path_(fs::weakly_canonical(model_path).string()), path_(std::move(path)) {}
 
-void TrajectoryRecorder::start(const mjModel* m, const mjData* d) {
+void TrajectoryRecorder::start(const mjModel* m, const mjData* d, const std::string& model_text) {
   nq_ = m->nq;
+  model_text_ = model_text;
   samples_ = 0;
   record_.assign(1 + static_cast<std::size_t>(nq_) + RunTrajectory::kOverlayDoubles, kNaN);
   qpos_now_.assign(d->qpos, d->qpos + m->nq);
@@ -160,6 +161,9 @@ void TrajectoryRecorder::commit() {
                              ": cannot write the sample count: " + std::strerror(errno));
   }
   file_->commit();
+  ow::scenarios::AtomicFile model(path_.parent_path() / kRunModelFile);
+  model.write(model_text_);
+  model.commit();
 }
 
 namespace {

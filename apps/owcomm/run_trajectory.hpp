@@ -40,6 +40,9 @@ struct RunTrajectory {
   std::size_t samples() const { return nq > 0 ? data.size() / recordSize() : 0; }
 };
 
+/// the MJCF text a run simulated, beside its trajectory.bin (what `owcomm render` loads)
+inline constexpr const char* kRunModelFile = "model.xml";
+
 /// Streams a run's trajectory.bin from the runner's on_start / on_step hooks (RunOptions), one
 /// record per tick, so its memory does not grow with the run. Pairs each tick's record (state at
 /// t) with the qpos of the same time t: the qpos before the tick's integration, which the
@@ -52,12 +55,13 @@ class TrajectoryRecorder {
                      std::filesystem::path path);
 
   /// RunOptions::on_start: opens the file and writes its header, resolves the pushed bodies,
-  /// keeps qpos(0).
-  void start(const mjModel* m, const mjData* d);
+  /// keeps qpos(0) and the simulated MJCF text (written as model.xml beside the file).
+  void start(const mjModel* m, const mjData* d, const std::string& model_text);
   /// RunOptions::on_step: appends the record of time r.t.
   void step(const ow::sim::StepRecord& r, const mjModel* m, const mjData* d);
-  /// Writes the sample count into the header and makes the file appear; throws
-  /// std::runtime_error naming the file.
+  /// Writes the sample count into the header and makes the file and model.xml (the MJCF text the
+  /// run simulated, which `owcomm render` loads) appear; throws std::runtime_error naming the
+  /// file.
   void commit();
 
   /// Records written so far.
@@ -73,6 +77,7 @@ class TrajectoryRecorder {
 
   ow::scenarios::ScenarioSpec spec_;
   std::string model_path_;
+  std::string model_text_;
   std::filesystem::path path_;
   std::optional<ow::scenarios::AtomicFile> file_;
   int nq_ = 0;

@@ -15,9 +15,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr std::array<const char*, 7> kRunFiles{
-    "timeseries.csv", "summary.json", "trajectory.bin",       "support_polygon.csv",
-    "report.html",    "video.mp4",    "video.mp4.ffmpeg.log",
+constexpr std::array<const char*, 8> kRunFiles{
+    "timeseries.csv",      "summary.json", "trajectory.bin", "model.xml",
+    "support_polygon.csv", "report.html",  "video.mp4",      "video.mp4.ffmpeg.log",
 };
 
 [[noreturn]] void fail(const fs::path& p, const std::string& what) {

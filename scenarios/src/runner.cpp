@@ -682,7 +682,10 @@ RunResult runScenario(const ScenarioSpec& spec, const RunOptions& options) {
   };
 
   // run
-  if (options.on_start) options.on_start(harness->world().model(), harness->world().data());
+  if (options.on_start) {
+    options.on_start(harness->world().model(), harness->world().data(),
+                     harness->world().modelText());
+  }
   try {
     result.sim = harness->run(on_step);
   } catch (const ow::sim::MujocoWarningError& e) {

@@ -208,15 +208,26 @@ TEST(OwcommInputs, SeedOnTheCommandLineAndInTheScenarioHaveOneRange) {
   EXPECT_EQ(r.code, 2) << r.err;
 }
 
-TEST(OwcommInputs, UrdfAsTheScenarioModelIsAnInputError) {
+// A URDF is a model now (MuJoCo's URDF importer); one that is not the robot the description
+// names is an input error listing what it lacks (was 4, as if the simulation had failed); a file
+// that is neither MJCF nor URDF is refused by its root element.
+TEST(OwcommInputs, AUrdfOrOtherXmlThatIsNotTheDescribedRobotIsAnInputError) {
   const Scratch s;
   const fs::path urdf = s.file("robot.urdf", chainUrdf(2));
-  const Result r =
+  Result r =
       owcomm(s, "run " + quoted(s.file("urdf_model.yaml", std::string(kTinyScenario) +
                                                               "model: " + urdf.string() + "\n")));
-  EXPECT_EQ(r.code, 3) << r.err;  // was 4, as if the simulation had failed
-  EXPECT_NE(r.err.find("robot.urdf:1: expected the root element <mujoco> of an MJCF file, found "
-                       "<robot>"),
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_NE(r.err.find("the robot description does not fit its model"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("base_body: expected a body with a free joint, got 'pelvis'"),
+            std::string::npos)
+      << r.err;
+  const fs::path other = s.file("other.xml", "<?xml version=\"1.0\"?>\n<svg/>\n");
+  r = owcomm(s, "run " + quoted(s.file("svg_model.yaml", std::string(kTinyScenario) +
+                                                             "model: " + other.string() + "\n")));
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_NE(r.err.find("other.xml:2: expected the root element <mujoco> or <robot> of an MJCF or "
+                       "URDF file, found <svg>"),
             std::string::npos)
       << r.err;
 }

@@ -184,6 +184,26 @@ TEST(RunRender, RenderDirRendersAFinishedRunAndRefreshesItsReport) {
   EXPECT_NE(r.err.find("even"), std::string::npos) << r.err;
 }
 
+// A robot whose simulated model is not its file as is (the G1: a MuJoCo 2.2 copy plus soles and
+// sensors; JVRC-1: a URDF through MuJoCo's importer) renders from the model.xml its run wrote;
+// before model.xml, rendering loaded the model file itself and failed on both (exit 5).
+TEST(RunRender, RobotsWhoseModelTheHarnessBuildsRenderFromTheRunsModel) {
+  if (!haveFfmpeg()) GTEST_SKIP() << "ffmpeg/ffprobe not on PATH (Debian package ffmpeg)";
+  ScratchDir s("robots");
+  for (const char* scenario : {"g1_standing", "jvrc1_standing"}) {
+    const fs::path dir = s.path() / scenario;
+    const Result r = owcomm(s.path(), "run '" OWCOMM_SOURCE_DIR "/scenarios/" +
+                                          std::string(scenario) + ".yaml' --out '" + dir.string() +
+                                          "' --set duration_s=1 --render --width 160 "
+                                          "--height 120 --fps 8 --quality draft");
+    EXPECT_EQ(r.code, 0) << scenario << ": " << r.err;
+    EXPECT_TRUE(fs::is_regular_file(dir / "model.xml")) << scenario;
+    EXPECT_EQ(countFrames(dir / "video.mp4"), 8) << scenario;  // round(1 s · 8 fps)
+    // not blank (as PushScenarioWritesVideoOfDurationTimesFpsFramesAndReport)
+    EXPECT_GT(luminanceStdDev(decodeFrame(dir / "video.mp4", 2)), 20.0) << scenario;
+  }
+}
+
 // --quality takes draft or report; anything else is usage error 2 naming both, before a run or
 // a render starts (nothing written); both levels render.
 TEST(RunRender, QualityFlagValidatedAndBothLevelsRender) {

@@ -38,9 +38,10 @@ struct RunOptions {
   bool write_timeseries = true;
   /// called now and then with the fraction of simulated time done (0 … 1); may be empty
   std::function<void(double)> progress;
-  /// called once before the first tick with the simulated model and its initial state (qpos at
-  /// t = 0), e.g. to record a trajectory for rendering; may be empty
-  std::function<void(const mjModel*, const mjData*)> on_start;
+  /// called once before the first tick with the simulated model, its initial state (qpos at
+  /// t = 0) and the MJCF text it was compiled from (ow::sim::World::modelText), e.g. to record a
+  /// trajectory for rendering; may be empty
+  std::function<void(const mjModel*, const mjData*, const std::string& model_text)> on_start;
   /// called after every tick with its record (the state at r.t) and the simulated model and data:
   /// the derived fields (xpos, xmat, subtree_com …) still describe r.t, qpos and qvel are already
   /// integrated to r.t + dt; may be empty
