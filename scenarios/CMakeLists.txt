@@ -2,6 +2,7 @@
 # loader, metrics and runner are added to this list by their own work.
 set(OWCOMM_SCENARIOS_SOURCES
   src/lipm.cpp
+  src/capture_region.cpp
   src/centroidal.cpp
   src/atomic_file.cpp
   src/butterworth.cpp
@@ -32,6 +33,9 @@ target_link_libraries(owcomm_scenarios PUBLIC Eigen3::Eigen ow::estimator PRIVAT
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(owcomm_scenarios PUBLIC nlohmann_json::nlohmann_json PRIVATE yaml-cpp)
+# Boost.Geometry (header-only) clips the capture region's polygons (src/capture_region.cpp)
+find_package(Boost 1.74 REQUIRED)
+target_link_libraries(owcomm_scenarios PRIVATE Boost::headers)
 target_compile_features(owcomm_scenarios PUBLIC cxx_std_20)
 # the runner drives the MuJoCo harness; the robot side gets the URDF converted from the MJCF
 target_link_libraries(owcomm_scenarios PUBLIC ow::sim ow::mjcf_to_urdf)

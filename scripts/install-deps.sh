@@ -10,6 +10,7 @@ packages=(
   libmujoco-dev libqhull-dev libosmesa6-dev
   libmujoco-samples  # MuJoCo's sample models: humanoid.xml for the converter's tests
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev libutfcpp-dev
+  libboost-dev  # Boost.Geometry (header-only): the capture region's polygon intersections
   ffmpeg gnuplot-nox
   parallel  # GNU parallel: the recipe of docs/sweeps.md, run by ctest SweepRecipeGnuParallel
   clang-tidy universal-ctags
