@@ -23,7 +23,7 @@ endif()
 # is compiled in, so an installed owcomm runs from any prefix, copied or moved.
 if(TARGET owcomm_scenarios)
   target_sources(owcomm PRIVATE scenario_cli.cpp run.cpp sweep.cpp merge.cpp check.cpp list.cpp
-                 robot.cpp robot_new.cpp)
+                 robot.cpp robot_new.cpp lipm.cpp)
   target_link_libraries(owcomm PRIVATE ow::scenarios)
   file(RELATIVE_PATH _owcomm_data_relpath ${CMAKE_INSTALL_FULL_BINDIR}
        ${CMAKE_INSTALL_FULL_DATADIR}/owcomm)

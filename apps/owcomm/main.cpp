@@ -11,6 +11,7 @@
 #include <mujoco/mujoco.h>
 #endif
 #ifdef OWCOMM_WITH_SCENARIOS
+#include "lipm_cli.hpp"
 #include "render_cli.hpp"
 #include "robot_cli.hpp"
 #include "scenario_cli.hpp"
@@ -59,6 +60,7 @@ int main(int argc, char** argv) {
   ow::cli::addListCommand(app);
   ow::cli::addRenderCommand(app);
   ow::cli::addRobotCommand(app);
+  ow::cli::addLipmCommand(app);
 #endif
   try {
     app.parse(argc, argv);

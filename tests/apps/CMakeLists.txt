@@ -24,6 +24,16 @@ if(TARGET owcomm AND TARGET owcomm_scenarios)
   target_include_directories(owcomm-test-robot-cli PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   gtest_discover_tests(owcomm-test-robot-cli DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
 
+  # owcomm lipm capture-region (docs/lipm.md, L13, L14)
+  find_package(nlohmann_json 3 REQUIRED)
+  add_executable(owcomm-test-lipm-cli test_owcomm_lipm.cpp)
+  target_link_libraries(owcomm-test-lipm-cli PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json
+                        ow::warnings)
+  target_compile_definitions(owcomm-test-lipm-cli PRIVATE OWCOMM_BINARY="$<TARGET_FILE:owcomm>")
+  add_dependencies(owcomm-test-lipm-cli owcomm)
+  target_include_directories(owcomm-test-lipm-cli PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+  gtest_discover_tests(owcomm-test-lipm-cli DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
+
   # owcomm check's worst-seed and mean gates (docs/scenarios.md, expect)
   add_executable(owcomm-test-check test_owcomm_check.cpp)
   target_link_libraries(owcomm-test-check PRIVATE GTest::gtest_main ow::warnings)
