@@ -21,6 +21,7 @@ set(OWCOMM_SCENARIOS_SOURCES
   src/sweep.cpp
   src/sweep_merge.cpp
   src/capturability.cpp
+  src/footsteps.cpp
 )
 
 add_library(owcomm_scenarios ${OWCOMM_SCENARIOS_SOURCES})
