@@ -22,6 +22,7 @@ set(OWCOMM_SCENARIOS_SOURCES
   src/sweep_merge.cpp
   src/capturability.cpp
   src/footsteps.cpp
+  src/dcm_plan.cpp
 )
 
 add_library(owcomm_scenarios ${OWCOMM_SCENARIOS_SOURCES})
