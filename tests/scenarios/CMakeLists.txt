@@ -2,6 +2,7 @@
 # One executable for the folder (link time is CI time); one source per line.
 set(OWCOMM_SCENARIOS_TEST_SOURCES
   test_lipm.cpp
+  test_walking.cpp
   test_centroidal.cpp
   test_scenario_loader.cpp
   test_scenario_schema.cpp
