@@ -75,6 +75,10 @@ bool symmetricPsd(const Matrix& P) {
   if (!P.allFinite()) return false;
   const double scale = std::max(1.0, P.cwiseAbs().maxCoeff());
   if ((P - P.transpose()).cwiseAbs().maxCoeff() > 1e-9 * scale) return false;
+  // λ_min ≥ −ε ⟸ P + εI has a Cholesky factor: the cheap test first (the eigenvalues, the
+  // targets' costliest check, only when it fails, e.g. for a covariance at the boundary)
+  const Matrix shifted = P + Matrix::Identity(P.rows(), P.cols()) * (1e-9 * scale);
+  if (Eigen::LLT<Matrix>(shifted).info() == Eigen::Success) return true;
   const Eigen::SelfAdjointEigenSolver<Matrix> eig(P, Eigen::EigenvaluesOnly);
   return eig.info() == Eigen::Success && eig.eigenvalues().minCoeff() >= -1e-9 * scale;
 }
