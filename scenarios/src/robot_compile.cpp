@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <set>
 
 #include "ow/estimator/input_limits.hpp"
 #include "ow/scenarios/robot_description.hpp"
@@ -202,6 +203,35 @@ Edit postureKeyframe(const mjModel& m, ow::sim::RobotSpec& spec, std::vector<std
           "<key name=\"" + spec.keyframe + "\" qpos=\"" + qpos + "\"/>", 0.0};
 }
 
+/// `<exclude>` edits for the body pairs whose geoms touch in the nominal posture (neither the
+/// world's): shapes that overlap where the robot stands (a URDF import's inertia boxes at the
+/// hips) would push it apart from the first tick; every other self-contact stays.
+std::vector<Edit> selfContactExcludes(const mjModel& m, const ow::sim::RobotSpec& spec,
+                                      std::vector<std::string>& notes) {
+  std::unique_ptr<mjData, void (*)(mjData*)> d(mj_makeData(&m), mj_deleteData);
+  const int key = mj_name2id(&m, mjOBJ_KEY, spec.keyframe.c_str());
+  key >= 0 ? mj_resetDataKeyframe(&m, d.get(), key) : mj_resetData(&m, d.get());
+  mj_forward(&m, d.get());
+  std::set<std::pair<int, int>> pairs;
+  for (int c = 0; c < d->ncon; ++c) {
+    const int b1 = m.geom_bodyid[d->contact[c].geom1], b2 = m.geom_bodyid[d->contact[c].geom2];
+    if (b1 != 0 && b2 != 0 && b1 != b2) pairs.insert({std::min(b1, b2), std::max(b1, b2)});
+  }
+  std::vector<Edit> edits;
+  std::string names;
+  for (const auto& [b1, b2] : pairs) {
+    const std::string n1 = mj_id2name(&m, mjOBJ_BODY, b1), n2 = mj_id2name(&m, mjOBJ_BODY, b2);
+    edits.push_back({Edit::Kind::kAddContact, "",
+                     "<exclude body1=\"" + n1 + "\" body2=\"" + n2 + "\"/>", 0.0});
+    names.append(names.empty() ? "" : ", ").append(n1 + "–" + n2);
+  }
+  if (!edits.empty()) {
+    notes.push_back("excluded the contacts of the " + std::to_string(edits.size()) +
+                    " body pairs that touch in the nominal posture: " + names);
+  }
+  return edits;
+}
+
 }  // namespace
 
 CompiledRobot compileRobot(const RobotDescriptionFile& file) {
@@ -219,6 +249,12 @@ CompiledRobot compileRobot(const RobotDescriptionFile& file) {
     // the posture's keyframe needs the soles, so it is added to the edited model
     if (c.file.spec.posture_given) {
       c.edits.push_back(postureKeyframe(*c.model, c.file.spec, c.notes));
+      c.model = ow::models::loadMjcfText(path, ow::models::editedMjcf(path, text, c.edits));
+    }
+    // and the self-contacts of that posture need it
+    const std::vector<Edit> excludes = selfContactExcludes(*c.model, c.file.spec, c.notes);
+    if (!excludes.empty()) {
+      c.edits.insert(c.edits.end(), excludes.begin(), excludes.end());
       c.model = ow::models::loadMjcfText(path, ow::models::editedMjcf(path, text, c.edits));
     }
   } catch (const std::exception& e) {

@@ -75,12 +75,15 @@ TEST(UrdfImport, AUrdfBecomesAStandingModelWithItsMassesUnchanged) {
   EXPECT_DOUBLE_EQ(m->actuator_ctrlrange[2 * hip + 1], 50.0);
   EXPECT_EQ(m->actuator_ctrllimited[spin], 0);
   EXPECT_EQ(m->jnt_limited[mj_name2id(m.get(), mjOBJ_JOINT, "spin")], 0);
-  // one drawn box per body with mass, none colliding: only the floor collides
+  // one drawn box per body with mass, colliding with the other boxes (2) but not the floor (1)
   int boxes = 0;
   for (int g = 0; g < m->ngeom; ++g) {
     if (g == floor) continue;
     EXPECT_EQ(m->geom_type[g], mjGEOM_BOX);
-    EXPECT_EQ(m->geom_contype[g] | m->geom_conaffinity[g], 0);
+    EXPECT_EQ(m->geom_contype[g], 2);
+    EXPECT_EQ(m->geom_conaffinity[g], 2);
+    EXPECT_EQ(m->geom_contype[g] & m->geom_conaffinity[floor], 0);
+    EXPECT_EQ(m->geom_contype[floor] & m->geom_conaffinity[g], 0);
     EXPECT_EQ(m->geom_group[g], 1);
     ++boxes;
   }

@@ -52,5 +52,35 @@ TEST(RobotCompile, Jvrc1PostureIsAKeyframeStandingOnBothSoles) {
             0.0);
 }
 
+// The links' inertia boxes collide with each other: the pairs touching in the posture are
+// excluded (none left touching there), but an arm swung into the body meets it.
+TEST(RobotCompile, Jvrc1LimbsCollideExceptWhereTheyTouchStanding) {
+  const CompiledRobot c =
+      compileRobot(loadRobotDescriptionFile(fs::path(OWCOMM_SOURCE_DIR) / "robots/jvrc1.yaml"));
+  const mjModel& m = *c.model;
+  std::unique_ptr<mjData, void (*)(mjData*)> d(mj_makeData(&m), mj_deleteData);
+  const auto selfContacts = [&] {
+    mj_forward(&m, d.get());
+    int n = 0;
+    for (int k = 0; k < d->ncon; ++k) {
+      n += m.geom_bodyid[d->contact[k].geom1] != 0 && m.geom_bodyid[d->contact[k].geom2] != 0;
+    }
+    return n;
+  };
+  mj_resetDataKeyframe(&m, d.get(), mj_name2id(&m, mjOBJ_KEY, ow::sim::kPostureKeyframe));
+  EXPECT_EQ(selfContacts(), 0);
+  // the right arm rolled in across the body, to its joint limit
+  const int roll = mj_name2id(&m, mjOBJ_JOINT, "R_SHOULDER_R");
+  ASSERT_GE(roll, 0);
+  const int at = m.jnt_qposadr[roll];
+  d->qpos[at] = std::abs(m.jnt_range[2 * roll]) > std::abs(m.jnt_range[2 * roll + 1])
+                    ? m.jnt_range[2 * roll]
+                    : m.jnt_range[2 * roll + 1];
+  EXPECT_GT(selfContacts(), 0) << "R_SHOULDER_R = " << d->qpos[at];
+  bool excluded = false;
+  for (const auto& e : c.edits) excluded |= e.kind == ow::models::MjcfEdit::Kind::kAddContact;
+  EXPECT_TRUE(excluded);
+}
+
 }  // namespace
 }  // namespace ow::scenarios

@@ -275,8 +275,11 @@ TiXmlElement parsedElement(const std::filesystem::path& path, const std::string&
 
 void applyEdit(const std::filesystem::path& path, TiXmlElement* root, const MjcfEdit& edit) {
   using Kind = MjcfEdit::Kind;
-  if (edit.kind == Kind::kAddSensor || edit.kind == Kind::kAddKeyframe) {
-    const char* tag = edit.kind == Kind::kAddSensor ? "sensor" : "keyframe";
+  if (edit.kind == Kind::kAddSensor || edit.kind == Kind::kAddKeyframe ||
+      edit.kind == Kind::kAddContact) {
+    const char* tag = edit.kind == Kind::kAddSensor     ? "sensor"
+                      : edit.kind == Kind::kAddKeyframe ? "keyframe"
+                                                        : "contact";
     TiXmlElement* section = root->FirstChildElement(tag);
     if (section == nullptr) section = root->InsertEndChild(TiXmlElement(tag))->ToElement();
     section->InsertEndChild(parsedElement(path, edit.xml));

@@ -178,10 +178,12 @@ std::array<double, 3> inertiaBox(double mass, const mjtNum* inertia) {
   return half;
 }
 
-/// a box with the principal inertia of body b, drawn (group 1) but without collision or mass
+/// a box with the principal inertia of body b, drawn (group 1), without mass, colliding with the
+/// other links' boxes (contype = conaffinity = 2) but not with the floor or soles (1), so an arm
+/// cannot pass through a leg
 TiXmlElement inertiaBoxGeom(const mjModel& m, int b) {
   const std::array<double, 3> h = inertiaBox(m.body_mass[b], m.body_inertia + 3 * b);
-  return parsed("<geom type=\"box\" group=\"1\" contype=\"0\" conaffinity=\"0\" pos=\"" +
+  return parsed("<geom type=\"box\" group=\"1\" contype=\"2\" conaffinity=\"2\" pos=\"" +
                 numbers(m.body_ipos + 3 * b, 3) + "\" quat=\"" + numbers(m.body_iquat + 4 * b, 4) +
                 "\" size=\"" + num(h[0]) + " " + num(h[1]) + " " + num(h[2]) +
                 "\" rgba=\"0.8 0.8 0.82 1\"/>");

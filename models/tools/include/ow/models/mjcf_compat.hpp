@@ -55,6 +55,7 @@ struct MjcfEdit {
     kAddToBody,         ///< `xml` (one element) appended to the body named `body`
     kAddSensor,         ///< `xml` (one sensor element) appended to <sensor> (made if missing)
     kAddKeyframe,       ///< `xml` (one <key>) appended to <keyframe> (made if missing)
+    kAddContact,        ///< `xml` (one <exclude> or <pair>) appended to <contact> (made if missing)
     kNoBodyCollisions,  ///< every geom of `body` gets contype = conaffinity = 0
     kJointArmature,     ///< every hinge without an armature attribute gets armature = `value`
   };

@@ -22,8 +22,10 @@ bool isUrdfFile(const std::filesystem::path& path);
 ///    importer (links on fixed joints fused into their parents, as it does);
 ///  - a floor plane `floor` and a light in the world;
 ///  - one motor per revolute joint (gear 1; ctrlrange = ± the URDF's `<limit effort>` when > 0);
-///  - per body with mass, a box with the body's principal inertia (same mass and moments) to draw
-///    it: group 1, no collision, no mass (the body's mass is its URDF inertial's).
+///  - per body with mass, a box with the body's principal inertia (same mass and moments): group
+///    1, no mass (the body's is its URDF inertial's), colliding with the other bodies' boxes
+///    (contype = conaffinity = 2: not with the floor or a sole), so limbs cannot pass through
+///    each other (a robot description's compile excludes the pairs that touch in its posture).
 /// Every change is appended to `notes` as a sentence. Throws MjcfLoadError naming the file (and
 /// line, for XML errors) if the URDF does not parse, has no single root link, or MuJoCo refuses it.
 std::string simulationMjcfFromUrdf(const std::filesystem::path& path,
