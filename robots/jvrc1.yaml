@@ -50,3 +50,4 @@ posture:
   R_KNEE: 0.4
   R_ANKLE_P: -0.2
 joint_armature: 0.1   # the project humanoid's; the URDF gives none
+gain_scale: auto      # m h / (74.2 kg · 0.870 m) = 0.842

@@ -29,5 +29,5 @@ joints:
   torso_pitch: waist_pitch_joint
   arms: ["*shoulder*", "*elbow*", "*wrist*"]
 keyframe: ""  # qpos0: straight legs, the pelvis at 0.793 m
-gain_scale: 0.5
+gain_scale: auto  # m h / (74.2 kg · 0.870 m) = 0.363
 joint_armature: 0.05

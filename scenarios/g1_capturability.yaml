@@ -12,6 +12,6 @@ sweep:
 pushes:
   - {body: pelvis, start_s: 1.0, duration_s: 0.1, impulse_ns: [7, 0, 0]}
 expect:
-  # 8 seeds: worst 11.4, mean 11.8 N s forward (LIPM finite-push limit 13.0 N s; seed 1 alone
-  # gave 12.5); the gate is 10 % below the worst
-  max_recovered_impulse_ns: {min: 10.25}
+  # 8 seeds: worst 13.0, mean 13.1 N s forward (LIPM limit of the 0.1 s push 15.7 N s; of an
+  # instantaneous one 13.1); the gate is 10 % below the worst
+  max_recovered_impulse_ns: {min: 11.5}

@@ -5,10 +5,10 @@ duration_s: 30.0
 check_seeds: 8
 expect:
   # nothing was tuned on JVRC-1's scenarios: posture, soles and rotor inertia (the humanoid's
-  # 0.1 kg m²) were set before its first run, gains are the humanoid's (gain_scale 1). Issue 14
-  # targets on 8 seeds, 30 s: DCM <= 3 mm met (mean 1.46, worst 1.60 mm), est < low-pass NOT
-  # met: est/lpf mean 1.36, worst 1.45 (gate: worst + 20 %)
+  # 0.1 kg m²) were set before its first run, gains scaled automatically (gain_scale auto:
+  # 0.842). Issue 14 targets on 8 seeds, 30 s: DCM <= 3 mm met (mean 1.48, worst 1.64 mm), est <
+  # low-pass NOT met: est/lpf mean 1.44, worst 1.56 (gate: worst + 20 %)
   dcm_est_rmse_m: {max: 0.003}
-  dcm_est_to_lpf_rmse_ratio: {max: 1.75}
+  dcm_est_to_lpf_rmse_ratio: {max: 1.87}
   dcm_est_to_raw_rmse_ratio: {max: 0.333}
   fell: false

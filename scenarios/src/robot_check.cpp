@@ -318,6 +318,9 @@ std::vector<RobotProblem> checkRobotDescription(const RobotDescriptionFile& file
   found.mass = model.body_subtreemass[mj_name2id(&model, mjOBJ_BODY, spec.base_body.c_str())];
   found.measured_com_height = standingComHeight(model, spec);
   found.com_height = std::isnan(spec.com_height) ? found.measured_com_height : spec.com_height;
+  found.gain_scale = std::isnan(spec.gain_scale)
+                         ? ow::sim::autoGainScale(found.mass, found.com_height)
+                         : spec.gain_scale;
   for (std::size_t i = 0; i < 2; ++i) {
     const int g = mj_name2id(&model, mjOBJ_GEOM, spec.feet[i].sole_geom.c_str());
     found.sole_size[i] = {2.0 * model.geom_size[3 * g], 2.0 * model.geom_size[3 * g + 1]};

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 
 #include "ow/estimator/input_limits.hpp"
 #include "ow/scenarios/scenario_loader.hpp"
@@ -179,6 +180,14 @@ const Table<JointGroups>& jointsTable() {
   return t;
 }
 
+void readGainScale(Reader& r, const Node& v, const std::string& p, File& f) {
+  if (v.IsScalar() && v.Scalar() == "auto") {
+    f.spec.gain_scale = std::numeric_limits<double>::quiet_NaN();
+    return;
+  }
+  f.spec.gain_scale = r.number(v, p, Range::openClosed(0.0, 10.0));
+}
+
 void readPosture(Reader& r, const Node& v, const std::string& p, File& f) {
   if (!v.IsMap()) r.ctx().fail(v, p, "a map of joint names to angles (rad)", describe(v));
   const Range angle = Range::closed(-2.0 * M_PI, 2.0 * M_PI);
@@ -226,9 +235,11 @@ const Table<File>& topTable() {
                 Range::openClosed(0.0, 5.0), "m",
                 "standing CoM height above the soles, the nominal b = √(Δz/g)")
         .defaultText("measured in the nominal posture")
-        .number("gain_scale", member(&File::spec, &RobotSpec::gain_scale),
-                Range::openClosed(0.0, 10.0), "1",
-                "factor on the scenario's PD gains (which are the project humanoid's)")
+        .custom("gain_scale", "number or `auto`", "1", "`1`", "(0, 10] or `auto`",
+                "factor on the scenario's PD gains (which are the project humanoid's); `auto` = "
+                "m h / (74.2 kg · 0.870 m), the robot's gravity torque m g h against the "
+                "humanoid's (mass and standing CoM height as `owcomm robot check` prints them)",
+                readGainScale)
         .number("joint_armature", member(&File::spec, &RobotSpec::joint_armature),
                 Range::closed(0.0, 10.0), "kg·m²",
                 "rotor inertia given to every hinge without one; 0 = none");

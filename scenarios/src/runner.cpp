@@ -48,6 +48,8 @@ struct RobotSide {
   std::vector<ow::models::MjcfEdit> edits;
   std::shared_ptr<const ow::RobotModel> model;
   double measured_com_height = 0.0;
+  /// the factor on the controller's gains (RobotFacts::gain_scale)
+  double gain_scale = 1.0;
 };
 
 /// Every problem of the description as one ScenarioError (one line each).
@@ -74,7 +76,8 @@ RobotSide robotSideOf(const RobotDescriptionFile& robot) {
   const mjModel& m = *compiled.model;
   RobotFacts facts;
   requireValid(robot, checkRobotDescription(compiled.file, m, &facts));
-  RobotSide side{compiled.file, compiled.edits, nullptr, facts.measured_com_height};
+  RobotSide side{compiled.file, compiled.edits, nullptr, facts.measured_com_height,
+                 facts.gain_scale};
   side.model = std::make_shared<const ow::RobotModel>(loadRobotSideModel(compiled.file, m));
   requireValid(robot, checkRobotSideModel(compiled.file, *side.model));
   cache.emplace(key, side);
@@ -635,7 +638,7 @@ ow::sim::HarnessConfig toHarnessConfig(const ScenarioSpec& spec, const fs::path&
   c.controller = spec.controller;
   for (double* gain : {&c.controller.leg_kp, &c.controller.leg_kd, &c.controller.ankle_kp,
                        &c.controller.ankle_kd, &c.controller.arm_kp, &c.controller.arm_kd}) {
-    *gain *= robot.spec.gain_scale;
+    *gain *= side.gain_scale;
   }
   c.pushes = spec.pushes;
   c.imu = spec.sensors.imu.config;

@@ -52,6 +52,7 @@ TEST(OwcommRobot, TheShippedDescriptionPassesAndSaysWhatItFound) {
   EXPECT_NE(r.out.find("sole 0.220 × 0.120 m (geom l_sole on l_foot)"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("ankle_roll: l_ankle_roll, r_ankle_roll"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("b from 0.8700 m"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("gains     × 1 (gain_scale)"), std::string::npos) << r.out;
 }
 
 // The G1's MJCF lacks soles, ankle F/T and an orientation sensor: its description has them added
@@ -67,6 +68,9 @@ TEST(OwcommRobot, TheG1DescriptionPassesWithWhatTheHarnessAdds) {
   EXPECT_NE(r.err.find("note: added the sensor <framequat name=\"owcomm_imu_quat\""),
             std::string::npos)
       << r.err;
+  // gain_scale auto: 33.3411 kg · 0.7032 m / (74.2 kg · 0.870 m) = 0.3632
+  EXPECT_NE(r.out.find("gains     × 0.3632 (auto: m h / (74.2 kg · 0.870 m))"), std::string::npos)
+      << r.out;
 }
 
 // JVRC-1 from its URDF alone: the harness compiles it with MuJoCo's importer and adds the floor,

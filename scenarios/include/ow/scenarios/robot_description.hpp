@@ -90,6 +90,9 @@ struct RobotFacts {
   /// sole rectangles (length x, width y; m) of the left and right foot
   std::array<std::array<double, 2>, 2> sole_size{};
   int hinge_count = 0;
+  /// the factor on the controller's gains: the description's, or ow::sim::autoGainScale of the
+  /// mass and the CoM height above when it says `auto`
+  double gain_scale = 1.0;
   /// the joints of each group, resolved (arms: every joint matching a pattern)
   std::map<std::string, std::vector<std::string>> groups;
 };

@@ -85,12 +85,24 @@ struct RobotSpec {
   /// from the model in the nominal posture (standingComHeight)
   double com_height = std::numeric_limits<double>::quiet_NaN();
   /// factor on every PD gain of the scenario's controller (whose gains are the project
-  /// humanoid's): a lighter, smaller robot wants softer joints
+  /// humanoid's): a lighter, smaller robot wants softer joints. NaN = automatic, autoGainScale()
   double gain_scale = 1.0;
   /// reflected rotor inertia (kg m²) the harness gives every hinge without one (0 = none): a
   /// model without armature is too stiff for 1 kHz explicit PD on its light distal links
   double joint_armature = 0.0;
 };
+
+/// the robot the controller's default gains are the project humanoid's: its mass (kg) and
+/// standing CoM height (m)
+inline constexpr double kGainReferenceMass = 74.2;
+inline constexpr double kGainReferenceComHeight = 0.870;
+
+/// The automatic gain scale of a robot of `mass` (kg) standing with its CoM `com_height` (m)
+/// above the soles: m h / (m_ref h_ref), the ratio of the gravity torque m g h a joint holds at
+/// a given lean, relative to the project humanoid's.
+inline double autoGainScale(double mass, double com_height) noexcept {
+  return mass * com_height / (kGainReferenceMass * kGainReferenceComHeight);
+}
 
 /// true if `name` matches the glob `pattern` ('*' any run, '?' one character).
 bool globMatch(const std::string& pattern, const std::string& name) noexcept;
