@@ -62,9 +62,9 @@ void printFacts(const sc::RobotDescriptionFile& file, const sc::RobotFacts& f) {
                 file.spec.keyframe.empty() ? "qpos0" : ("keyframe " + file.spec.keyframe).c_str(),
                 f.com_height);
   std::cout << line;
-  std::snprintf(line, sizeof(line), "  gains     × %.4g (%s)\n", f.gain_scale,
-                std::isnan(file.spec.gain_scale) ? "auto: m h / (74.2 kg · 0.870 m)"
-                                                 : "gain_scale");
+  std::snprintf(
+      line, sizeof(line), "  gains     × %.4g (%s)\n", f.gain_scale,
+      std::isnan(file.spec.gain_scale) ? "auto: m h / (74.2 kg · 0.870 m)" : "gain_scale");
   std::cout << line;
   for (int i = 0; i < 2; ++i) {
     const auto& s = f.sole_size[static_cast<std::size_t>(i)];

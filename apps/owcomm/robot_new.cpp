@@ -13,6 +13,7 @@
 #include "inspect.hpp"
 #include "ow/models/urdf_import.hpp"
 #include "ow/scenarios/atomic_file.hpp"
+#include "ow/scenarios/robot_description.hpp"
 #include "ow/sim/robot_spec.hpp"
 #include "robot_cli.hpp"
 #include "scenario_cli.hpp"
@@ -39,6 +40,9 @@ class Guesser {
   explicit Guesser(const mjModel* m) : m_(m), d_(mj_makeData(m)) {
     if (m->nkey > 0) mj_resetDataKeyframe(m, d_, 0);
     mj_kinematics(m, d_);
+    for (int g = 0; g < m->ngeom && floor_ < 0; ++g) {
+      if (m->geom_type[g] == mjGEOM_PLANE && m->geom_bodyid[g] == 0) floor_ = g;
+    }
   }
   ~Guesser() { mj_deleteData(d_); }
   Guesser(const Guesser&) = delete;
@@ -79,7 +83,7 @@ class Guesser {
     double z = INFINITY, z_box = INFINITY;
     for (int g = 0; g < m_->ngeom; ++g) {
       if (m_->geom_bodyid[g] != foot) continue;
-      if (m_->geom_contype[g] == 0 && m_->geom_conaffinity[g] == 0) continue;  // drawn only
+      if (!ow::scenarios::canTouchFloor(*m_, g, floor_)) continue;  // drawn, or a limb's
       const double bottom = d_->geom_xpos[3 * g + 2] - m_->geom_rbound[g];
       if (bottom < z) best = g, z = bottom;
       if (m_->geom_type[g] == mjGEOM_BOX && bottom < z_box) best_box = g, z_box = bottom;
@@ -210,6 +214,7 @@ class Guesser {
 
   const mjModel* m_;
   mjData* d_;
+  int floor_ = -1;  ///< the floor plane geom (-1: none)
 };
 
 /// "key: value  # note"

@@ -245,6 +245,12 @@ struct PostureData {
 
 }  // namespace
 
+bool canTouchFloor(const mjModel& m, int g, int floor) noexcept {
+  const int contype = floor >= 0 ? m.geom_contype[floor] : 1;
+  const int conaffinity = floor >= 0 ? m.geom_conaffinity[floor] : 1;
+  return (m.geom_contype[g] & conaffinity) != 0 || (contype & m.geom_conaffinity[g]) != 0;
+}
+
 double soleBottom(const mjModel& m, const mjData* d, int g) {
   const mjtNum* R = d->geom_xmat + 9 * g;
   const mjtNum* s = m.geom_size + 3 * g;

@@ -57,15 +57,14 @@ void addGivenSole(const ow::sim::FootSpec& foot, const std::string& name, std::v
          " m) the description gives to '" + foot.body + "'";
 }
 
-/// A box sole around the collision geoms of `body` (their lowest points its bottom face, 1 cm
-/// thick, no mass), theirs switched off; false when the body has none.
-bool addSole(const mjModel& m, int body, const std::string& name, std::vector<Edit>& edits,
-             std::string& note) {
+/// A box sole around the geoms of `body` that can touch the floor `floor` (their lowest points
+/// its bottom face, 1 cm thick, no mass), theirs switched off; false when the body has none.
+bool addSole(const mjModel& m, int body, int floor, const std::string& name,
+             std::vector<Edit>& edits, std::string& note) {
   std::array<double, 3> lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
   int count = 0;
   for (int g = 0; g < m.ngeom; ++g) {
-    if (m.geom_bodyid[g] != body || (m.geom_contype[g] == 0 && m.geom_conaffinity[g] == 0))
-      continue;
+    if (m.geom_bodyid[g] != body || !canTouchFloor(m, g, floor)) continue;
     const std::array<double, 3> h = halfExtents(m, g);
     for (int k = 0; k < 3; ++k) {
       lo[k] = std::min(lo[k], m.geom_pos[3 * g + k] - h[k]);
@@ -97,7 +96,7 @@ void addSensor(std::string& name, const std::string& added, const std::string& e
   notes.push_back("added the sensor " + element);
 }
 
-void addFoot(const mjModel& m, ow::sim::FootSpec& foot, const std::string& side,
+void addFoot(const mjModel& m, ow::sim::FootSpec& foot, int floor, const std::string& side,
              std::vector<Edit>& edits, std::vector<std::string>& notes) {
   const int body = mj_name2id(&m, mjOBJ_BODY, foot.body.c_str());
   if (body < 0) return;  // the check names it
@@ -105,7 +104,7 @@ void addFoot(const mjModel& m, ow::sim::FootSpec& foot, const std::string& side,
   const std::string sole = "owcomm_" + side + "_sole";
   const bool given = foot.sole_half_size != std::array<double, 3>{0.0, 0.0, 0.0};
   if (foot.sole_geom.empty() && given) addGivenSole(foot, sole, edits, note);
-  if (foot.sole_geom.empty() && (given || addSole(m, body, sole, edits, note))) {
+  if (foot.sole_geom.empty() && (given || addSole(m, body, floor, sole, edits, note))) {
     foot.sole_geom = sole;
     notes.push_back(note);
   }
@@ -142,8 +141,9 @@ void addImuSensors(ow::sim::ImuMountSpec& imu, const std::string& at, std::vecto
 std::vector<Edit> addedParts(const mjModel& m, ow::sim::RobotSpec& spec,
                              std::vector<std::string>& notes) {
   std::vector<Edit> edits;
-  addFoot(m, spec.feet[0], "left", edits, notes);
-  addFoot(m, spec.feet[1], "right", edits, notes);
+  const int floor = mj_name2id(&m, mjOBJ_GEOM, spec.floor_geom.c_str());
+  addFoot(m, spec.feet[0], floor, "left", edits, notes);
+  addFoot(m, spec.feet[1], floor, "right", edits, notes);
   ow::sim::ImuMountSpec& imu = spec.imu;
   const bool on_body = mj_name2id(&m, mjOBJ_BODY, imu.body.c_str()) >= 0;  // else the check says
   const bool add_site = on_body && mj_name2id(&m, mjOBJ_SITE, imu.site.c_str()) < 0;
@@ -221,8 +221,8 @@ std::vector<Edit> selfContactExcludes(const mjModel& m, const ow::sim::RobotSpec
   std::string names;
   for (const auto& [b1, b2] : pairs) {
     const std::string n1 = mj_id2name(&m, mjOBJ_BODY, b1), n2 = mj_id2name(&m, mjOBJ_BODY, b2);
-    edits.push_back({Edit::Kind::kAddContact, "",
-                     "<exclude body1=\"" + n1 + "\" body2=\"" + n2 + "\"/>", 0.0});
+    edits.push_back(
+        {Edit::Kind::kAddContact, "", "<exclude body1=\"" + n1 + "\" body2=\"" + n2 + "\"/>", 0.0});
     names.append(names.empty() ? "" : ", ").append(n1 + "–" + n2);
   }
   if (!edits.empty()) {

@@ -111,6 +111,11 @@ ow::RobotModel loadRobotSideModel(const RobotDescriptionFile& file, const mjMode
 std::vector<RobotProblem> checkRobotSideModel(const RobotDescriptionFile& file,
                                               const ow::RobotModel& robot);
 
+/// true if geom `g` can collide with the floor geom `floor` (MuJoCo's contype/conaffinity rule;
+/// with the default bits 1 when `floor` < 0): a foot's collision geoms, not the drawn ones nor a
+/// URDF import's limb boxes.
+bool canTouchFloor(const mjModel& m, int g, int floor) noexcept;
+
 /// Height (W z, m) of the bottom face of the box geom `g` in the state `d` (its lowest corner).
 double soleBottom(const mjModel& m, const mjData* d, int g);
 
