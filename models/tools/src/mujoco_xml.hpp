@@ -1,6 +1,6 @@
-// Internal to ow::models: MuJoCo's XML loader keeps one global "last loaded model" (the one
-// mj_saveLastXML writes), so every load in this library holds one lock, and the URDF import holds
-// it across its load and save.
+// Internal to ow::models: MuJoCo 2.2's XML loader keeps the model it last parsed in a global
+// (the one mj_saveLastXML writes), so every load of this library holds one lock: two threads
+// (a sweep's jobs) never parse at once.
 #pragma once
 
 #include <array>
