@@ -12,6 +12,6 @@ sweep:
 pushes:
   - {body: base_link, start_s: 1.0, duration_s: 0.1, impulse_ns: [20, 0, 0]}
 expect:
-  # 8 seeds: worst 40.0, mean 40.6 N s forward (LIPM limit of the 0.1 s push 37.6 N s); the
+  # 8 seeds: worst 40.0, mean 40.5 N s forward (LIPM limit of the 0.1 s push 37.6 N s); the
   # gate is 10 % below the worst
   max_recovered_impulse_ns: {min: 36}

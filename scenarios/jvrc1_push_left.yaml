@@ -6,8 +6,8 @@ check_seeds: 8
 pushes:
   - {body: base_link, start_s: 1.0, duration_s: 0.1, impulse_ns: [0, 10, 0]}
 expect:
-  # issue 14 targets, 8 seeds: DCM <= 8 mm met (mean 1.85, worst 2.06 mm); est < low-pass met
-  # (est/lpf mean 0.570, worst 0.604)
+  # issue 14 targets, 8 seeds: DCM <= 8 mm met (mean 1.91, worst 2.13 mm); est < low-pass met
+  # (est/lpf mean 0.587, worst 0.639)
   dcm_est_rmse_m: {max: 0.008}
   dcm_est_to_lpf_rmse_ratio: {max: 1.0}
   dcm_est_to_raw_rmse_ratio: {max: 0.333}

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <memory>
 #include <set>
+#include <vector>
 
 #include "ow/estimator/input_limits.hpp"
 #include "ow/scenarios/robot_description.hpp"
@@ -167,6 +168,37 @@ std::vector<Edit> addedParts(const mjModel& m, ow::sim::RobotSpec& spec,
   return edits;
 }
 
+/// how long a posture settles on its soles before it becomes the keyframe (s)
+constexpr double kSettleSeconds = 1.0;
+
+/// Lets the robot in `d` settle on its soles for kSettleSeconds, rigid: its hinges held where
+/// they are (a huge rotor inertia, and reset after every step), only the free joint at
+/// `free_qpos` (the first, as a floating base's) moving and only the soles colliding; leaves the
+/// settled state in `d` at rest.
+void settle(const mjModel& model, const ow::sim::RobotSpec& spec, int free_qpos, mjData* d) {
+  std::unique_ptr<mjModel, void (*)(mjModel*)> m(mj_copyModel(nullptr, &model), mj_deleteModel);
+  std::set<int> soles;
+  for (const ow::sim::FootSpec& f : spec.feet) {
+    soles.insert(mj_name2id(m.get(), mjOBJ_GEOM, f.sole_geom.c_str()));
+  }
+  const int floor = mj_name2id(m.get(), mjOBJ_GEOM, spec.floor_geom.c_str());
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (g != floor && soles.count(g) == 0) m->geom_contype[g] = m->geom_conaffinity[g] = 0;
+  }
+  // rigid joints: a rotor inertia that makes their accelerations (and the base's reaction to
+  // them) vanish; resetting them after each step alone would let the base react to falling limbs
+  for (int v = 6; v < m->nv; ++v) m->dof_armature[v] = 1e4;
+  const std::vector<mjtNum> held(d->qpos + free_qpos + 7, d->qpos + m->nq);
+  const int steps = static_cast<int>(kSettleSeconds / m->opt.timestep);
+  for (int k = 0; k < steps; ++k) {
+    mj_step(m.get(), d);
+    std::copy(held.begin(), held.end(), d->qpos + free_qpos + 7);
+    std::fill(d->qvel + 6, d->qvel + m->nv, 0.0);
+  }
+  mju_zero(d->qvel, m->nv);
+  mj_kinematics(m.get(), d);
+}
+
 /// The keyframe of spec.posture (kPostureKeyframe): qpos0 with the posture's hinges (others,
 /// and names the model lacks, are left to the check), the base's free joint moved in z until the
 /// lower sole's lowest corner is on the floor. Sets spec.keyframe to it.
@@ -192,13 +224,19 @@ Edit postureKeyframe(const mjModel& m, ow::sim::RobotSpec& spec, std::vector<std
     lift = (floor >= 0 ? d->geom_xpos[3 * floor + 2] : 0.0) - lowest;
     d->qpos[m.jnt_qposadr[free] + 2] += lift;
   }
+  const double placed = d->qpos[m.jnt_qposadr[std::max(free, 0)] + 2];
+  if (free >= 0 && m.jnt_type[free] == mjJNT_FREE && m.jnt_qposadr[free] == 0) {
+    settle(m, spec, 0, d.get());
+  }
   std::string qpos;
   for (int i = 0; i < m.nq; ++i) qpos.append(i ? " " : "").append(num(d->qpos[i]));
   spec.keyframe = ow::sim::kPostureKeyframe;
   notes.push_back("added the keyframe '" + spec.keyframe +
                   "': " + std::to_string(spec.posture.size()) +
                   " joint angles of `posture`, the base " + (lift >= 0.0 ? "raised " : "lowered ") +
-                  num(std::abs(lift)) + " m onto the floor");
+                  num(std::abs(lift)) + " m onto the floor, then settled for " +
+                  num(kSettleSeconds) + " s on its soles with the joints held (" +
+                  num(1e3 * (d->qpos[m.jnt_qposadr[std::max(free, 0)] + 2] - placed)) + " mm)");
   return {Edit::Kind::kAddKeyframe, "",
           "<key name=\"" + spec.keyframe + "\" qpos=\"" + qpos + "\"/>", 0.0};
 }

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 
@@ -30,8 +31,9 @@ TEST(RobotCompile, Jvrc1PostureIsAKeyframeStandingOnBothSoles) {
     ASSERT_GE(j, 0) << joint;
     EXPECT_DOUBLE_EQ(d->qpos[m.jnt_qposadr[j]], angle) << joint;
   }
-  // the soles on the floor (z = 0): the lower one touching to rounding of the 9 digits the
-  // keyframe is written with, both level (hip + knee + ankle pitch = 0 keeps the feet flat)
+  // the soles on the floor (z = 0), settled into MuJoCo's soft contact by its weight (0.59 mm
+  // measured; 2 mm would be a sole sinking), both level (hip + knee + ankle pitch = 0 keeps the
+  // feet flat; the settling may tilt them by 1e-5 m at most, measured < 1e-9)
   double bottom[2];
   for (int i = 0; i < 2; ++i) {
     const int g =
@@ -41,8 +43,10 @@ TEST(RobotCompile, Jvrc1PostureIsAKeyframeStandingOnBothSoles) {
     EXPECT_NEAR(m.geom_size[3 * g], 0.11, 1e-12);
     bottom[i] = soleBottom(m, d.get(), g);
   }
-  EXPECT_NEAR(std::min(bottom[0], bottom[1]), 0.0, 1e-8);
-  EXPECT_NEAR(bottom[0], bottom[1], 1e-8);
+  EXPECT_LT(std::min(bottom[0], bottom[1]), 0.0);
+  EXPECT_GT(std::min(bottom[0], bottom[1]), -0.002);
+  EXPECT_NEAR(bottom[0], bottom[1], 1e-5);
+  std::printf("sole bottoms %.3e %.3e m\n", bottom[0], bottom[1]);
   // the IMU site on the base, at its origin
   const int site = mj_name2id(&m, mjOBJ_SITE, "gyrometer");
   ASSERT_GE(site, 0);
