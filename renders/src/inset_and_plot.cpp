@@ -9,6 +9,7 @@
 #include "ow/renders/offscreen_renderer.hpp"
 
 namespace ow::renders {
+
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -214,8 +215,10 @@ void OffscreenRenderer::setTimePlot(const TimePlot& plot) {
   f.range[1][1] = static_cast<float>(top > 0.0 ? 1.1 * top : 1.0);
   f.gridsize[0] = 11;
   f.gridsize[1] = 3;
-  std::snprintf(f.xformat, sizeof(f.xformat), "%%.0f");
-  std::snprintf(f.yformat, sizeof(f.yformat), "%%.0f");
+  std::snprintf(f.xformat, sizeof(f.xformat), "%s",
+                tickLabelFormat(f.range[0][1] - f.range[0][0], f.gridsize[0]).c_str());
+  std::snprintf(f.yformat, sizeof(f.yformat), "%s",
+                tickLabelFormat(f.range[1][1] - f.range[1][0], f.gridsize[1]).c_str());
   // the title as the blue line's legend: a figure title takes a third of a short plot's height
   f.flg_legend = 1;
   std::snprintf(f.linename[1], sizeof(f.linename[1]), "%s", plot.title.c_str());
@@ -233,6 +236,13 @@ void OffscreenRenderer::drawPlot(const FrameOverlay& overlay) {
   f.linepnt[1] = shown;
   f.selection = static_cast<float>(overlay.time);
   mjr_figure(v, &f, &gl_);
+}
+
+std::string tickLabelFormat(double range, int grid) {
+  const double step = range / std::max(1, grid - 1);
+  int decimals = 0;
+  while (decimals < 3 && step * std::pow(10.0, decimals) < 0.999) ++decimals;
+  return "%." + std::to_string(decimals) + "f";
 }
 
 }  // namespace ow::renders

@@ -12,6 +12,17 @@
 namespace ow::renders {
 namespace {
 
+// the DCM plot's axes: 11 ticks over 3 s step by 0.3 s (one decimal; "%.0f" had printed
+// 0 0 1 1 1 1 2 …), over 30 s by 3 s, over 0.05 s by 0.005 s (capped at 3 decimals)
+TEST(PlotTicks, LabelsHaveTheDecimalsTheirStepNeeds) {
+  EXPECT_EQ(ow::renders::tickLabelFormat(3.0, 11), "%.1f");
+  EXPECT_EQ(ow::renders::tickLabelFormat(30.0, 11), "%.0f");
+  EXPECT_EQ(ow::renders::tickLabelFormat(10.0, 11), "%.0f");
+  EXPECT_EQ(ow::renders::tickLabelFormat(0.05, 11), "%.3f");
+  EXPECT_EQ(ow::renders::tickLabelFormat(28.0, 3), "%.0f");
+  EXPECT_EQ(ow::renders::tickLabelFormat(1.0, 1), "%.0f");
+}
+
 TEST(FrameSelection, FrameCountIsRoundedDurationTimesFps) {
   EXPECT_EQ(videoFrameCount(10.0, 30.0), 300);
   EXPECT_EQ(videoFrameCount(1.0, 30.0), 30);

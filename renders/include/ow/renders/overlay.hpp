@@ -93,4 +93,9 @@ struct LegendEntry {
 /// Legend lines for the markers of style, in the order they are drawn.
 std::vector<LegendEntry> legendEntries(const OverlayStyle& style);
 
+/// printf format of a plot axis's tick labels ("%.Nf"): as many decimals N (0 … 3) as its tick
+/// step, `range` over `grid` − 1 intervals, needs, so that a 3 s axis reads 0, 0.3, 0.6 … (not
+/// 0, 0, 1 …).
+std::string tickLabelFormat(double range, int grid);
+
 }  // namespace ow::renders
