@@ -12,6 +12,8 @@ set(OWCOMM_SIM_SOURCES
   src/ground_truth.cpp
   src/push.cpp
   src/controller.cpp
+  src/leg_ik.cpp
+  src/gravity_feedforward.cpp
   src/robot_spec.cpp
   src/fault_injector.cpp
   src/harness.cpp

@@ -1,0 +1,49 @@
+// Closed-form inverse kinematics of a 6-DoF leg with intersecting hip axes (yaw z, roll x,
+// pitch y at one point) and intersecting ankle axes (pitch y, roll x at the foot link origin),
+// after Kajita et al., "Introduction to Humanoid Robotics" (2014), §2.5 (IK_leg), and a swing
+// foot trajectory. Frames: P = pelvis (base body) frame; a foot pose is its foot link origin (the
+// ankle) and orientation in P. Angles rad, lengths m. Allocates nothing; no MuJoCo.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace ow::sim {
+
+/// The leg's geometry in the pelvis frame P.
+struct LegGeometry {
+  /// hip joint centre in P (m)
+  Eigen::Vector3d P_p_hip = Eigen::Vector3d::Zero();
+  /// hip-to-knee and knee-to-ankle lengths along −z of the zero posture (m)
+  double thigh = 0.38;
+  double shank = 0.38;
+};
+
+/// Joint angles of one leg in chain order: hip yaw, hip roll, hip pitch, knee, ankle pitch,
+/// ankle roll (rad).
+using LegAngles = Eigen::Matrix<double, 6, 1>;
+
+/// Forward kinematics: the ankle position in P (m) and the foot orientation P_R_F of `q`.
+void legForwardKinematics(const LegGeometry& leg, const LegAngles& q, Eigen::Vector3d& P_p_ankle,
+                          Eigen::Matrix3d& P_R_F) noexcept;
+
+/// Inverse kinematics: the angles that put the ankle at `P_p_ankle` with foot orientation
+/// `P_R_F`, with the knee bent forward (knee ≥ 0). Returns false (and a stretched knee, the
+/// nearest pose) if the ankle is out of reach.
+bool legInverseKinematics(const LegGeometry& leg, const Eigen::Vector3d& P_p_ankle,
+                          const Eigen::Matrix3d& P_R_F, LegAngles& q) noexcept;
+
+/// A swing foot's planned position and heading at one instant (W, m, rad).
+struct SwingPoint {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  double yaw = 0.0;
+};
+
+/// Swing foot at progress s ∈ [0, 1] from (lift, lift_yaw) to (land, land_yaw): horizontal
+/// position and yaw by the quintic blend 10s³ − 15s⁴ + 6s⁵ (zero velocity and acceleration at
+/// both ends), height `height` · 64 s³ (1 − s)³ above the straight line between the two (zero
+/// velocity at both ends, `height` at s = ½). s is clamped to [0, 1].
+SwingPoint swingFoot(const Eigen::Vector3d& lift, double lift_yaw, const Eigen::Vector3d& land,
+                     double land_yaw, double height, double s) noexcept;
+
+}  // namespace ow::sim
