@@ -13,6 +13,7 @@ set(OWCOMM_SIM_SOURCES
   src/push.cpp
   src/controller.cpp
   src/leg_ik.cpp
+  src/walking_controller.cpp
   src/gravity_feedforward.cpp
   src/robot_spec.cpp
   src/fault_injector.cpp

@@ -145,6 +145,8 @@ Harness::Harness(const HarnessConfig& config)
   controller_->setStance(ankle_anchor_[0], ankle_anchor_[1], Eigen::Vector2d::Zero());
   mapFaults();
 
+  posture_ = posture;
+  limits_ = limits;
   q_true_ = posture;
   q_sensed_ = posture;
   q_control_ = posture;
@@ -381,6 +383,10 @@ void Harness::recordModelComOffset() {
 }
 
 void Harness::control(double dt) {
+  if (walking_) {
+    controlWalking(dt);
+    return;
+  }
   switch (config_.dcm_source) {
     case DcmSource::kTrue:
       record_.controller_dcm = record_.truth.dcm;
@@ -396,6 +402,115 @@ void Harness::control(double dt) {
                                       pipeline_->output().feet[1].load};
   const ControllerOutput& u =
       controller_->update(q_control_, dq_control_, record_.controller_dcm, load, dt);
+  mjData* d = world_.data();
+  for (int i = 0; i < n_joints_; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    d->ctrl[actuator_of_[k]] = u.torque[i] / gear_[k];
+  }
+  q_cmd_prev_ = q_cmd_;
+  q_cmd_ = u.q_command;
+  record_.cop_desired = u.cop_desired;
+  record_.cop_clamped = u.cop_clamped;
+}
+
+LegChains Harness::legChains() const {
+  // each foot's chain of hinges up to the base: yaw z, roll x, pitch y, knee y, ankle y, roll x
+  const mjModel* m = world_.model();
+  const int base = world_.bodyId(config_.robot_spec.base_body);
+  const int axes[6] = {2, 0, 1, 1, 1, 0};
+  LegChains legs;
+  const auto& feet = robot_model_->description().feet;
+  for (std::size_t k = 0; k < 2; ++k) {
+    const std::string& foot = config_.robot_spec.feet[k].body;
+    std::array<int, 6> joints{};
+    int n = 0;
+    for (int b = world_.bodyId(foot); b != base && b > 0; b = m->body_parentid[b]) {
+      for (int j = m->body_jntadr[b] + m->body_jntnum[b] - 1; j >= m->body_jntadr[b]; --j) {
+        if (n < 6) joints[static_cast<std::size_t>(5 - n)] = j;
+        ++n;
+      }
+    }
+    bool ok = n == 6;
+    for (std::size_t i = 0; ok && i < 6; ++i) {
+      const mjtNum* axis = m->jnt_axis + 3 * joints[i];
+      ok = m->jnt_type[joints[i]] == mjJNT_HINGE && std::abs(axis[axes[i]] - 1.0) < 1e-12;
+    }
+    const auto body = [&](std::size_t i) { return m->jnt_bodyid[joints[i]]; };
+    const auto at = [&](std::size_t i) {
+      return Eigen::Map<const Eigen::Vector3d>(m->body_pos + 3 * body(i));
+    };
+    ok = ok && m->body_parentid[body(0)] == base && at(1).norm() == 0.0 && at(2).norm() == 0.0 &&
+         at(5).norm() == 0.0 && at(3).head<2>().norm() == 0.0 && at(4).head<2>().norm() == 0.0;
+    if (!ok) {
+      throw std::invalid_argument(config_.model_path + ": walking expects the leg of '" + foot +
+                                  "' to be 6 hinges yaw z, roll x, pitch y, knee y, ankle pitch y, "
+                                  "roll x with intersecting hip and ankle axes");
+    }
+    for (std::size_t i = 0; i < 6; ++i) {
+      for (int h = 0; h < n_joints_; ++h) {
+        if (joint_names_[static_cast<std::size_t>(h)] == mj_id2name(m, mjOBJ_JOINT, joints[i]))
+          legs.joints[k][i] = h;
+      }
+    }
+    legs.geometry[k].P_p_hip = at(0);
+    legs.geometry[k].thigh = -at(3).z();
+    legs.geometry[k].shank = -at(4).z();
+    legs.sole_min[k] = Eigen::Vector2d(feet[k].x_min, feet[k].y_min);
+    legs.sole_max[k] = Eigen::Vector2d(feet[k].x_max, feet[k].y_max);
+    legs.sole_depth[k] = -feet[k].z;
+  }
+  return legs;
+}
+
+void Harness::setWalk(std::shared_ptr<const WalkReferenceSource> source,
+                      const WalkingConfig& config) {
+  walking_ = std::make_unique<WalkingController>(config, controller_->config(), joint_names_,
+                                                 config_.robot_spec.joints, posture_, limits_,
+                                                 legChains());
+  walk_source_ = std::move(source);
+  if (config.gravity_feedforward) {
+    gravity_ = std::make_unique<GravityFeedForward>(
+        world_.model(), config_.robot_spec.base_body,
+        std::array<std::string, 2>{config_.robot_spec.feet[0].body,
+                                   config_.robot_spec.feet[1].body},
+        qpos_adr_);
+    feedforward_ = Eigen::VectorXd::Zero(n_joints_);
+  }
+}
+
+void Harness::controlWalking(double dt) {
+  // the reference at this tick, the DCM of the configured source, the ankle loads
+  walk_source_->sample(record_.t, walk_reference_);
+  WalkingInput in;
+  in.dt = dt;
+  in.reference = &walk_reference_;
+  switch (config_.dcm_source) {
+    case DcmSource::kTrue:
+      in.dcm = record_.truth.dcm;
+      in.com = record_.truth.com;
+      break;
+    case DcmSource::kEstimated:
+      in.dcm = record_.est_dcm;
+      in.com = record_.est_com;
+      break;
+    case DcmSource::kRaw:
+      in.dcm = record_.raw_dcm;
+      in.com = record_.raw_com;
+      break;
+  }
+  record_.controller_dcm = in.dcm;
+  in.foot_load = {pipeline_->output().feet[0].load, pipeline_->output().feet[1].load};
+  if (gravity_) {
+    // the weight on the standing feet: by their loads, all on the stance foot in single support
+    const auto& feet = walk_reference_.feet;
+    std::array<double, 2> w = {feet[0].swinging ? 0.0 : std::max(in.foot_load[0], 1.0),
+                               feet[1].swinging ? 0.0 : std::max(in.foot_load[1], 1.0)};
+    const double sum = w[0] + w[1];
+    w = {w[0] / sum, w[1] / sum};
+    const double yaw = 0.5 * (feet[0].land_yaw + feet[1].land_yaw);
+    if (gravity_->compute(q_control_, yaw, w, feedforward_)) in.feedforward = &feedforward_;
+  }
+  const ControllerOutput& u = walking_->update(q_control_, dq_control_, in);
   mjData* d = world_.data();
   for (int i = 0; i < n_joints_; ++i) {
     const auto k = static_cast<std::size_t>(i);

@@ -23,10 +23,12 @@
 #include "ow/robot/robot_pipeline.hpp"
 #include "ow/sim/controller.hpp"
 #include "ow/sim/fault_injector.hpp"
+#include "ow/sim/gravity_feedforward.hpp"
 #include "ow/sim/ground_truth.hpp"
 #include "ow/sim/push.hpp"
 #include "ow/sim/robot_spec.hpp"
 #include "ow/sim/sensors/sensors.hpp"
+#include "ow/sim/walking_controller.hpp"
 #include "ow/sim/world.hpp"
 
 namespace ow::sim {
@@ -168,6 +170,13 @@ class Harness {
   World& world() noexcept { return world_; }
   const World& world() const noexcept { return world_; }
   const BalanceController& controller() const noexcept { return *controller_; }
+  /// Walks: from now on the walking controller tracks `source` (sampled at every tick's time)
+  /// instead of the balancer holding the posture. Throws std::invalid_argument if the legs are
+  /// not 6-DoF chains with intersecting hip and ankle axes (leg_ik.hpp).
+  void setWalk(std::shared_ptr<const WalkReferenceSource> source, const WalkingConfig& config);
+  /// the walking controller (null unless setWalk) and the reference of the latest tick
+  const WalkingController* walkingController() const noexcept { return walking_.get(); }
+  const WalkReference& walkReference() const noexcept { return walk_reference_; }
   /// the robot side: leg odometries (real, commanded), fused attitude, both CoMMs
   const ow::RobotPipeline& robotSide() const noexcept { return *pipeline_; }
   const ow::ComModule& comm() const noexcept { return pipeline_->comm(); }
@@ -192,6 +201,8 @@ class Harness {
   void recordRobotSide(const ow::RobotOutput& robot);
   void recordModelComOffset();
   void control(double dt);
+  void controlWalking(double dt);
+  LegChains legChains() const;
   void detectFall();
 
   HarnessConfig config_;
@@ -219,6 +230,12 @@ class Harness {
   std::unique_ptr<ow::RobotPipeline> pipeline_;
   ow::RobotInput input_;  // the robot side's input, sized once, refilled every tick
   std::unique_ptr<BalanceController> controller_;
+  std::shared_ptr<const WalkReferenceSource> walk_source_;
+  std::unique_ptr<WalkingController> walking_;
+  WalkReference walk_reference_;
+  std::unique_ptr<GravityFeedForward> gravity_;
+  Eigen::VectorXd feedforward_;
+  Eigen::VectorXd posture_, limits_;  // the hinges' start posture (rad) and torque limits (N m)
   Eigen::VectorXd q_true_, q_cmd_, q_cmd_prev_;
   std::array<Eigen::Vector3d, 2> ankle_anchor_{};
   std::unique_ptr<FaultInjector> faults_;   // the configured sensor faults
