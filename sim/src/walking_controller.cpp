@@ -136,7 +136,8 @@ void WalkingController::trackDcm(const WalkingInput& in) noexcept {
   com_cmd_.head<2>() += in.dt * com_velocity_cmd_.head<2>();
 }
 
-void WalkingController::legTargets(const WalkReference& ref) noexcept {
+void WalkingController::legTargets(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                   const WalkReference& ref) noexcept {
   // the pelvis: CoM command plus the start offset, heading the mean of the feet's
   const double yaw_l = currentYaw(ref.feet[0], config_.swing_height);
   const double yaw_r = currentYaw(ref.feet[1], config_.swing_height);
@@ -144,23 +145,40 @@ void WalkingController::legTargets(const WalkReference& ref) noexcept {
       std::atan2(std::sin(yaw_l) + std::sin(yaw_r), std::cos(yaw_l) + std::cos(yaw_r));
   pelvis_cmd_ = com_cmd_ + pelvis_offset_;
   const Eigen::Matrix3d W_R_P = rotZ(yaw);
-  // each foot: standing where planned or on its swing, by IK relative to the pelvis
+  // each foot in W: standing where planned or on its swing
+  std::array<double, 2> foot_yaw{};
   for (int side = 0; side < 2; ++side) {
     const auto k = static_cast<std::size_t>(side);
     const FootReference& f = ref.feet[k];
-    double foot_yaw = f.land_yaw;
-    if (f.swinging) {
-      const SwingPoint p =
-          swingFoot(Eigen::Vector3d(f.lift_position.x(), f.lift_position.y(), 0.0), f.lift_yaw,
-                    Eigen::Vector3d(f.land_position.x(), f.land_position.y(), 0.0), f.land_yaw,
-                    config_.swing_height, f.progress);
-      foot_yaw = p.yaw;
-      ankle_cmd_[k] = ankleTarget(side, p.position.head<2>(), p.yaw, p.position.z());
-    } else {
-      ankle_cmd_[k] = ankleTarget(side, f.land_position, f.land_yaw, 0.0);
+    foot_yaw[k] = f.land_yaw;
+    ankle_cmd_[k] = ankleTarget(side, f.land_position, f.land_yaw, 0.0);
+    if (!f.swinging) continue;
+    const SwingPoint p =
+        swingFoot(Eigen::Vector3d(f.lift_position.x(), f.lift_position.y(), 0.0), f.lift_yaw,
+                  Eigen::Vector3d(f.land_position.x(), f.land_position.y(), 0.0), f.land_yaw,
+                  config_.swing_height, f.progress);
+    foot_yaw[k] = p.yaw;
+    ankle_cmd_[k] = ankleTarget(side, p.position.head<2>(), p.yaw, p.position.z());
+  }
+  // the standing feet relative to the commanded pelvis; a swing foot relative to where the
+  // stance foot is (its leg's FK), so the pelvis's tracking error does not move the landing
+  const int swing = ref.feet[0].swinging ? 0 : ref.feet[1].swinging ? 1 : -1;
+  Eigen::Vector3d P_p_stance = Eigen::Vector3d::Zero();
+  if (swing >= 0) {
+    const auto s = static_cast<std::size_t>(1 - swing);
+    LegAngles angles;
+    for (std::size_t j = 0; j < 6; ++j)
+      angles[static_cast<Eigen::Index>(j)] = q[legs_.joints[s][j]];
+    Eigen::Matrix3d R;
+    legForwardKinematics(legs_.geometry[s], angles, P_p_stance, R);
+  }
+  for (int side = 0; side < 2; ++side) {
+    const auto k = static_cast<std::size_t>(side);
+    Eigen::Vector3d P_p_ankle = W_R_P.transpose() * (ankle_cmd_[k] - pelvis_cmd_);
+    if (side == swing && config_.swing_from_stance) {
+      P_p_ankle = P_p_stance + W_R_P.transpose() * (ankle_cmd_[k] - ankle_cmd_[1 - k]);
     }
-    const Eigen::Vector3d P_p_ankle = W_R_P.transpose() * (ankle_cmd_[k] - pelvis_cmd_);
-    const Eigen::Matrix3d P_R_F = W_R_P.transpose() * rotZ(foot_yaw);
+    const Eigen::Matrix3d P_R_F = W_R_P.transpose() * rotZ(foot_yaw[k]);
     LegAngles angles;
     legInverseKinematics(legs_.geometry[k], P_p_ankle, P_R_F, angles);
     for (std::size_t j = 0; j < 6; ++j) {
@@ -199,7 +217,7 @@ const ControllerOutput& WalkingController::update(const Eigen::Ref<const Eigen::
   }
   // DCM feedback → CoM command; feet and pelvis → leg joint targets
   trackDcm(in);
-  legTargets(*in.reference);
+  legTargets(q, *in.reference);
   // joint PD about the targets, the ankle strategy, the actuator limits
   out_.q_command = target_;
   out_.torque = kp_.cwiseProduct(target_ - q) - kd_.cwiseProduct(dq_filtered_);

@@ -88,6 +88,9 @@ struct WalkingConfig {
   double ankle_cop_gain = 1.0;
   /// pelvis height change from the start (m), negative = lower
   double pelvis_height_offset = 0.0;
+  /// aim the swing foot relative to the stance foot's measured pose (leg FK) instead of the
+  /// commanded pelvis
+  bool swing_from_stance = true;
 };
 
 /// The legs' joints and geometry, from the model.
@@ -138,7 +141,7 @@ class WalkingController {
  private:
   void start(const Eigen::Ref<const Eigen::VectorXd>& q, const WalkingInput& in) noexcept;
   void trackDcm(const WalkingInput& in) noexcept;
-  void legTargets(const WalkReference& ref) noexcept;
+  void legTargets(const Eigen::Ref<const Eigen::VectorXd>& q, const WalkReference& ref) noexcept;
   void ankleStrategy(const WalkReference& ref, const WalkingInput& in) noexcept;
   Eigen::Vector3d ankleTarget(int side, const Eigen::Vector2d& sole, double yaw,
                               double height) const noexcept;
