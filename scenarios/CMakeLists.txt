@@ -24,6 +24,7 @@ set(OWCOMM_SCENARIOS_SOURCES
   src/capturability.cpp
   src/footsteps.cpp
   src/dcm_plan.cpp
+  src/planned_walk.cpp
 )
 
 add_library(owcomm_scenarios ${OWCOMM_SCENARIOS_SOURCES})

@@ -19,6 +19,7 @@
 #include "ow/scenarios/centroidal.hpp"
 #include "ow/scenarios/lipm.hpp"
 #include "ow/scenarios/online_metrics.hpp"
+#include "ow/scenarios/planned_walk.hpp"
 #include "ow/scenarios/scenario_loader.hpp"
 #include "ow/sim/sensors/rng.hpp"
 
@@ -618,6 +619,73 @@ void fillSummary(const ScenarioSpec& spec, const ow::sim::HarnessConfig& config,
   x["recovery"] = recovery;
 }
 
+/// The sole centre (x, y, W) and yaw of a foot's sole geom now.
+ow::walking::FootPose solePose(const mjModel* m, const mjData* d, const std::string& geom) {
+  const int g = mj_name2id(m, mjOBJ_GEOM, geom.c_str());
+  const mjtNum* R = d->geom_xmat + 9 * g;
+  return {Eigen::Vector2d(d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1]), std::atan2(R[3], R[0])};
+}
+
+/// The walk of `spec` planned from where the world stands now (the keyframe's soles and CoM),
+/// handed to the harness; null if the scenario does not walk.
+std::shared_ptr<const ow::walking::PlannedWalk> startWalk(const ScenarioSpec& spec,
+                                                          ow::sim::Harness& harness) {
+  if (!spec.walk) return nullptr;
+  const mjModel* m = harness.world().model();
+  const mjData* d = harness.world().data();
+  const ow::sim::RobotSpec& robot = harness.config().robot_spec;
+  ow::walking::Stance stance;
+  stance.left = solePose(m, d, robot.feet[0].sole_geom);
+  stance.right = solePose(m, d, robot.feet[1].sole_geom);
+  ow::walking::DcmStart start;
+  const int base = mj_name2id(m, mjOBJ_BODY, robot.base_body.c_str());
+  start.com = Eigen::Map<const Eigen::Vector3d>(d->subtree_com + 3 * base);
+  ow::walking::DcmPlanParams params;
+  params.com_height = start.com.z();
+  params.gravity = harness.config().robot.comm.estimator.gravity;
+  params.final_double_support_time = spec.walk->final_double_support_s;
+  std::vector<ow::walking::Footstep> steps;
+  try {
+    steps = spec.walk->generator.generate(stance);
+    const std::vector<ow::walking::FootstepProblem> problems = ow::walking::validate(stance, steps);
+    if (!problems.empty()) throw std::invalid_argument(problems.front().toString());
+  } catch (const std::invalid_argument& e) {
+    throw ScenarioError(sourceOf(spec) + ": walk: " + e.what());
+  }
+  auto walk = std::make_shared<const ow::walking::PlannedWalk>(stance, std::move(steps), start,
+                                                               params, spec.walk->start_s);
+  harness.setWalk(walk, spec.walk->controller);
+  return walk;
+}
+
+/// What a walk did: footsteps landed, each landing's sole error against the plan, the pelvis
+/// drift from the start (true poses; for the report, not for the controller).
+struct WalkTally {
+  int landed = 0;
+  double max_landing_error = 0.0;
+  double sum_landing_error = 0.0;
+  Eigen::Vector2d pelvis_start = Eigen::Vector2d::Constant(kNaN);
+  Eigen::Vector2d pelvis_end = Eigen::Vector2d::Zero();
+
+  void record(const ow::walking::PlannedWalk& walk, const ow::sim::Harness& h) {
+    const mjModel* m = h.world().model();
+    const mjData* d = h.world().data();
+    const ow::sim::StepRecord& r = h.record();
+    if (!pelvis_start.allFinite()) pelvis_start = r.truth.pelvis_position.head<2>();
+    pelvis_end = r.truth.pelvis_position.head<2>();
+    const int now = h.walkReference().steps_landed;
+    if (now <= landed) return;
+    // the footstep just landed: its sole against the plan
+    const ow::walking::Footstep& step = walk.footsteps()[static_cast<std::size_t>(now - 1)];
+    const std::string& geom =
+        h.config().robot_spec.feet[step.foot == ow::walking::Side::kLeft ? 0 : 1].sole_geom;
+    const double e = (solePose(m, d, geom).position - step.position).norm();
+    max_landing_error = std::max(max_landing_error, e);
+    sum_landing_error += e;
+    landed = now;
+  }
+};
+
 }  // namespace
 
 ow::sim::HarnessConfig toHarnessConfig(const ScenarioSpec& spec, const fs::path& repo_root) {
@@ -665,6 +733,8 @@ RunResult runScenario(const ScenarioSpec& spec, const RunOptions& options) {
   // build the harness (ScenarioError if the model rejects the scenario)
   const std::unique_ptr<ow::sim::Harness> harness = buildHarness(spec, config);
   const double b = harness->dcmTimeConstant();
+  const std::shared_ptr<const ow::walking::PlannedWalk> walk = startWalk(spec, *harness);
+  WalkTally walk_tally;
   result.mass = harness->world().model()->body_subtreemass[0];
   result.omega = 1.0 / b;
 
@@ -677,6 +747,7 @@ RunResult runScenario(const ScenarioSpec& spec, const RunOptions& options) {
   std::int64_t tick = 0;
   const auto on_step = [&](const ow::sim::StepRecord& r) {
     recorder.record(r, harness->world().model(), harness->world().data());
+    if (walk) walk_tally.record(*walk, *harness);
     if (options.on_step) options.on_step(r, harness->world().model(), harness->world().data());
     if (options.progress && ++tick % 200 == 0) options.progress(r.t / spec.duration_s);
   };
@@ -701,6 +772,16 @@ RunResult runScenario(const ScenarioSpec& spec, const RunOptions& options) {
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   result.summary.extra["wall_time_s"] = result.wall_time_s;
+  if (walk) {
+    auto& w = result.summary.extra["walk"];
+    w["footsteps_planned"] = walk->footsteps().size();
+    w["footsteps_landed"] = walk_tally.landed;
+    w["landing_error_max_m"] = walk_tally.max_landing_error;
+    w["landing_error_mean_m"] =
+        walk_tally.landed > 0 ? walk_tally.sum_landing_error / walk_tally.landed : 0.0;
+    w["pelvis_drift_m"] = (walk_tally.pelvis_end - walk_tally.pelvis_start).norm();
+    w["plan_end_s"] = walk->endTime();
+  }
 
   // write
   if (csv) csv->commit();

@@ -662,6 +662,66 @@ void readSweep(Reader& r, const Node& node, const std::string& path, ScenarioSpe
 }
 
 // ---------------------------------------------------------------------------------------------
+// walk
+
+const Table<WalkSpec>& walkTable() {
+  const auto g = [](auto m) { return member(&WalkSpec::generator, m); };
+  const auto c = [](auto m) { return member(&WalkSpec::controller, m); };
+  using G = ow::walking::WalkGenerator;
+  using C = ow::sim::WalkingConfig;
+  static const Table<WalkSpec> t = [&] {
+    Table<WalkSpec> t;
+    t.integer("steps", g(&G::steps), 0, 1000, "", "advancing steps (a closing step is added)")
+        .choice("com_command", c(&C::com_command),
+                std::vector<std::pair<std::string, ow::sim::ComCommand>>{
+                    {"dcm", ow::sim::ComCommand::kDcm}, {"vrp", ow::sim::ComCommand::kVrp}},
+                "CoM command: the plan's CoM with a DCM correction (`dcm`), or the DCM law's VRP "
+                "through the CoM acceleration (`vrp`)")
+        .number("dcm_position_gain", c(&C::dcm_position_gain), Range::closed(0.0, 5.0), "1",
+                "`com_command: dcm`: ξ_c = ξ_ref − g (ξ − ξ_ref)")
+        .boolean("gravity_feedforward", c(&C::gravity_feedforward),
+                 "add the model's gravity and contact feed-forward torques")
+        .boolean(
+            "swing_from_stance", c(&C::swing_from_stance),
+            "aim the swing foot from the stance foot's measured pose, not the commanded pelvis")
+        .number("stride", g(&G::stride), Range::closed(-0.45, 0.45), "m",
+                "forward advance per step; 0 = stepping in place")
+        .number("lateral", g(&G::lateral), Range::closed(-0.3, 0.3), "m", "sideways per step")
+        .number("width", g(&G::width), Range::openClosed(0.0, 0.6), "m",
+                "distance between the sole centres across the path")
+        .number("turn", g(&G::turn), Range::closed(-0.8, 0.8), "rad", "heading change per step")
+        .number("step_time", g(&G::step_time), Range::openClosed(0.0, 5.0), "s",
+                "single support (swing) time")
+        .number("double_support_time", g(&G::double_support_time), Range::openClosed(0.0, 5.0), "s",
+                "double support before every step but the first")
+        .number("initial_double_support_time", g(&G::initial_double_support_time),
+                Range::openClosed(0.0, 5.0), "s", "the start shift onto the first support foot")
+        .number("final_double_support_time", &WalkSpec::final_double_support_s,
+                Range::openClosed(0.0, 5.0), "s", "the shift back to the mid-feet point")
+        .number("start_s", &WalkSpec::start_s, Range::atLeast(0.0), "s",
+                "simulation time the plan starts")
+        .number("dcm_gain", c(&C::dcm_gain), Range::closed(0.0, 100.0), "1/s",
+                "DCM feedback ξ̇ − ξ̇_ref = −k (ξ − ξ_ref)")
+        .number("swing_height", c(&C::swing_height), Range::closed(0.0, 0.2), "m",
+                "swing foot apex above the ground")
+        .number("cop_margin", c(&C::cop_margin), Range::closed(0.0, 0.05), "m",
+                "the VRP is kept this far inside the support rectangle")
+        .number("ankle_cop_gain", c(&C::ankle_cop_gain), Range::closed(0.0, 2.0), "1",
+                "scale of the stance ankles' CoP torques; 0 = IK and joint PD alone")
+        .number("pelvis_height_offset", c(&C::pelvis_height_offset), Range::closed(-0.2, 0.05), "m",
+                "pelvis height change from the start while walking");
+    return t;
+  }();
+  return t;
+}
+
+void readWalk(Reader& r, const Node& node, const std::string& path, ScenarioSpec& s) {
+  WalkSpec walk;
+  readSection(r, node, path, walkTable(), walk);
+  s.walk = walk;
+}
+
+// ---------------------------------------------------------------------------------------------
 // the whole document
 
 void readDescription(Reader& r, const Node& v, const std::string& p, ScenarioSpec& s) {
@@ -729,7 +789,9 @@ const Table<ScenarioSpec>& topTable() {
                  "`owcomm check` runs the scenario on seeds 1..N when N > 1 (`max`/`min` gate each "
                  "seed, `mean_max`/`mean_min` their mean)")
         .custom("sweep", "map", "", "absent", "", "present = the run is a sweep: `sweep` below",
-                readSweep);
+                readSweep)
+        .custom("walk", "map", "", "absent", "",
+                "present = the robot walks (walking controller, DCM plan): `walk` below", readWalk);
     return t;
   }();
   return t;
@@ -870,6 +932,7 @@ const std::vector<SectionDoc>& scenarioSchema() {
         mismatchTable().doc("model_mismatch", d.model_mismatch),
         expectBoundsTable().doc("expect.<metric>", ExpectBounds{}),
         sweepTable().doc("sweep", SweepSpec{}),
+        walkTable().doc("walk", WalkSpec{}),
     };
   }();
   return sections;

@@ -18,6 +18,7 @@
 #include "ow/scenarios/dcm_plan.hpp"
 #include "ow/scenarios/footsteps.hpp"
 #include "ow/scenarios/lipm.hpp"
+#include "ow/scenarios/planned_walk.hpp"
 
 namespace {
 
@@ -551,6 +552,54 @@ TEST(FootstepValidation, NamesEachKindOfFault) {
   ASSERT_EQ(p.size(), 2u);
   EXPECT_EQ(p[0].field, "stance.left.position");
   EXPECT_NE(p[0].message.find("intersects"), std::string::npos);
+}
+
+// PlannedWalk, the harness's reference: each swing runs from its lift-off pose (progress 0) to
+// its footstep (progress 1) in its single support, the other foot stands where it last landed, and
+// the DCM is the plan's, shifted by the start time.
+TEST(PlannedWalk, SwingsEachFootFromWhereItStandsToItsFootstepInItsSingleSupport) {
+  using namespace ow::walking;
+  Stance stance;
+  WalkGenerator g;
+  g.steps = 3;
+  g.stride = 0.15;
+  const std::vector<Footstep> steps = g.generate(stance);
+  const double t0 = 0.5;
+  const PlannedWalk walk(stance, steps, DcmStart{}, DcmPlanParams{}, t0);
+  ow::sim::WalkReference r;
+  // before the start: both feet standing at the stance, the plan's start DCM
+  walk.sample(0.0, r);
+  EXPECT_FALSE(r.feet[0].swinging || r.feet[1].swinging);
+  EXPECT_EQ(r.feet[0].land_position, stance.left.position);
+  EXPECT_EQ(r.dcm, walk.dcmPlan().sample(0.0).dcm);
+  // footstep k swings over [t_ds,k + D_k, t_ds,k + D_k + S_k) of the plan's time
+  double begin = 0.0;
+  Stance now = stance;
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    begin += steps[k].double_support_time;
+    const std::size_t side = steps[k].foot == Side::kLeft ? 0 : 1;
+    const FootPose& lift = side == 0 ? now.left : now.right;
+    const FootPose& stand = side == 0 ? now.right : now.left;
+    for (double s : {0.001, 0.5, 0.999}) {
+      walk.sample(t0 + begin + s * steps[k].step_time, r);
+      ASSERT_TRUE(r.feet[side].swinging) << "step " << k << " s " << s;
+      EXPECT_FALSE(r.feet[1 - side].swinging);
+      // progress is linear in time (1e-9: the plan's segment search rounds the time)
+      EXPECT_NEAR(r.feet[side].progress, s, 1e-9);
+      EXPECT_EQ(r.feet[side].lift_position, lift.position);
+      EXPECT_EQ(r.feet[side].land_position, steps[k].position);
+      EXPECT_EQ(r.feet[1 - side].land_position, stand.position);
+      EXPECT_EQ(r.steps_landed, static_cast<int>(k));
+    }
+    begin += steps[k].step_time;
+    (side == 0 ? now.left : now.right) = FootPose{steps[k].position, steps[k].yaw};
+  }
+  // after the last landing: both feet standing on the final footsteps
+  walk.sample(walk.endTime() + 1.0, r);
+  EXPECT_FALSE(r.feet[0].swinging || r.feet[1].swinging);
+  EXPECT_EQ(r.feet[0].land_position, now.left.position);
+  EXPECT_EQ(r.feet[1].land_position, now.right.position);
+  EXPECT_EQ(r.steps_landed, static_cast<int>(steps.size()));
 }
 
 }  // namespace

@@ -20,6 +20,7 @@
 
 #include "ow/estimator/com_estimator_config.hpp"
 #include "ow/robot/robot_pipeline.hpp"
+#include "ow/scenarios/footsteps.hpp"
 #include "ow/scenarios/robot_description.hpp"
 #include "ow/sim/controller.hpp"
 #include "ow/sim/harness.hpp"
@@ -27,6 +28,7 @@
 #include "ow/sim/sensors/encoder_model.hpp"
 #include "ow/sim/sensors/force_torque_model.hpp"
 #include "ow/sim/sensors/imu_presets.hpp"
+#include "ow/sim/walking_controller.hpp"
 
 namespace ow::scenarios {
 
@@ -152,6 +154,20 @@ struct SweepSpec {
   double resolution_ns = 1.0;
 };
 
+/// A walk (YAML walk): footsteps of a WalkGenerator from the keyframe's stance, their DCM plan,
+/// and the walking controller's gains (HarnessConfig: Harness::setWalk).
+struct WalkSpec {
+  /// steps, stride, width, step_time, double_support_time, initial_double_support_time, turn,
+  /// lateral (docs/walking.md)
+  ow::walking::WalkGenerator generator;
+  /// simulation time the plan starts (s)
+  double start_s = 0.5;
+  /// double support after the last footstep (s)
+  double final_double_support_s = 0.6;
+  /// the walking controller's gains
+  ow::sim::WalkingConfig controller;
+};
+
 /// A whole scenario.
 struct ScenarioSpec {
   /// short name (default: the file name without extension)
@@ -198,6 +214,8 @@ struct ScenarioSpec {
   int check_seeds = 1;
   /// present iff the scenario is a sweep
   std::optional<SweepSpec> sweep;
+  /// present iff the robot walks (walking controller instead of the balancer)
+  std::optional<WalkSpec> walk;
 
   // provenance (filled by the loader)
   /// the scenario file, empty for a string
