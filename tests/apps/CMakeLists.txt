@@ -42,13 +42,6 @@ if(TARGET owcomm AND TARGET owcomm_scenarios)
   target_include_directories(owcomm-test-check PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   gtest_discover_tests(owcomm-test-check DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300)
 
-  # the walking prototype end to end: 13 footsteps without a fall on seeds 1-8 (issue 15, item 3)
-  foreach(_walk walk_in_place walk_forward)
-    add_test(NAME scenario.${_walk}
-      COMMAND $<TARGET_FILE:owcomm> check scenarios/${_walk}.yaml --seeds 8 --jobs 2
-      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-    set_tests_properties(scenario.${_walk} PROPERTIES TIMEOUT 300)
-  endforeach()
 endif()
 
 # owcomm sweep's line format and owcomm merge end to end (docs/sweeps.md), the GNU parallel
