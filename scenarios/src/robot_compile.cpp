@@ -199,6 +199,22 @@ void settle(const mjModel& model, const ow::sim::RobotSpec& spec, int free_qpos,
   mj_kinematics(m.get(), d);
 }
 
+/// settle() of the robot placed in `d`, kept if the base turned less than 0.02 rad doing so;
+/// else (it tipped: its CoM is not over its soles) the placement is restored. Says which.
+std::string settledOrPlaced(const mjModel& m, const ow::sim::RobotSpec& spec, mjData* d) {
+  const std::vector<mjtNum> placed(d->qpos, d->qpos + m.nq);
+  settle(m, spec, 0, d);
+  mjtNum turn[3];
+  mju_subQuat(turn, d->qpos + 3, placed.data() + 3);
+  if (mju_norm3(turn) < 0.02) {
+    return "settled for " + num(kSettleSeconds) + " s on its soles with the joints held";
+  }
+  std::copy(placed.begin(), placed.end(), d->qpos);
+  mj_kinematics(&m, d);
+  return "left as placed: settling tipped it by " + num(mju_norm3(turn)) +
+         " rad (is its CoM over its soles?)";
+}
+
 /// The keyframe of spec.posture (kPostureKeyframe): qpos0 with the posture's hinges (others,
 /// and names the model lacks, are left to the check), the base's free joint moved in z until the
 /// lower sole's lowest corner is on the floor. Sets spec.keyframe to it.
@@ -225,8 +241,9 @@ Edit postureKeyframe(const mjModel& m, ow::sim::RobotSpec& spec, std::vector<std
     d->qpos[m.jnt_qposadr[free] + 2] += lift;
   }
   const double placed = d->qpos[m.jnt_qposadr[std::max(free, 0)] + 2];
+  std::string settled = "not settled: the base is not the first free joint";
   if (free >= 0 && m.jnt_type[free] == mjJNT_FREE && m.jnt_qposadr[free] == 0) {
-    settle(m, spec, 0, d.get());
+    settled = settledOrPlaced(m, spec, d.get());
   }
   std::string qpos;
   for (int i = 0; i < m.nq; ++i) qpos.append(i ? " " : "").append(num(d->qpos[i]));
@@ -234,8 +251,7 @@ Edit postureKeyframe(const mjModel& m, ow::sim::RobotSpec& spec, std::vector<std
   notes.push_back("added the keyframe '" + spec.keyframe +
                   "': " + std::to_string(spec.posture.size()) +
                   " joint angles of `posture`, the base " + (lift >= 0.0 ? "raised " : "lowered ") +
-                  num(std::abs(lift)) + " m onto the floor, then settled for " +
-                  num(kSettleSeconds) + " s on its soles with the joints held (" +
+                  num(std::abs(lift)) + " m onto the floor, then " + settled + " (" +
                   num(1e3 * (d->qpos[m.jnt_qposadr[std::max(free, 0)] + 2] - placed)) + " mm)");
   return {Edit::Kind::kAddKeyframe, "",
           "<key name=\"" + spec.keyframe + "\" qpos=\"" + qpos + "\"/>", 0.0};

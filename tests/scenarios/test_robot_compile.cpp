@@ -3,10 +3,14 @@
 // where the description says.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <memory>
+#include <sstream>
+#include <string>
 
 #include "ow/scenarios/robot_description.hpp"
 
@@ -54,6 +58,40 @@ TEST(RobotCompile, Jvrc1PostureIsAKeyframeStandingOnBothSoles) {
   EXPECT_EQ(m.site_pos[3 * site] * m.site_pos[3 * site] +
                 m.site_pos[3 * site + 2] * m.site_pos[3 * site + 2],
             0.0);
+}
+
+// A posture whose CoM is not over its soles would tip over while settling: it is left as placed,
+// the lower sole's corner on the floor, and the note says why.
+TEST(RobotCompile, APostureThatTipsOverIsLeftAsPlacedAndSaysSo) {
+  std::ifstream in(fs::path(OWCOMM_SOURCE_DIR) / "robots/jvrc1.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const std::string lean = "  R_HIP_P: -0.2";
+  yaml.replace(yaml.find(lean), lean.size(), "  R_HIP_P: -1.2\n  WAIST_P: 0.9");
+  const std::string urdf = "../models/third_party/jvrc1/jvrc1.urdf";
+  for (std::size_t at; (at = yaml.find(urdf)) != std::string::npos;) {
+    yaml.replace(at, urdf.size(),
+                 (fs::path(OWCOMM_SOURCE_DIR) / "models/third_party/jvrc1/jvrc1.urdf").string());
+  }
+  const fs::path file = fs::temp_directory_path() / "owcomm-robot-compile-tip.yaml";
+  std::ofstream(file) << yaml;
+  const CompiledRobot c = compileRobot(loadRobotDescriptionFile(file));
+  fs::remove(file);
+  bool said = false;
+  for (const std::string& n : c.notes)
+    said |= n.find("left as placed: settling tipped it") != std::string::npos;
+  EXPECT_TRUE(said);
+  const mjModel& m = *c.model;
+  std::unique_ptr<mjData, void (*)(mjData*)> d(mj_makeData(&m), mj_deleteData);
+  mj_resetDataKeyframe(&m, d.get(), mj_name2id(&m, mjOBJ_KEY, ow::sim::kPostureKeyframe));
+  mj_kinematics(&m, d.get());
+  double lowest = INFINITY;
+  for (const auto& f : c.file.spec.feet) {
+    lowest =
+        std::min(lowest, soleBottom(m, d.get(), mj_name2id(&m, mjOBJ_GEOM, f.sole_geom.c_str())));
+  }
+  EXPECT_NEAR(lowest, 0.0, 1e-8);  // as placed, to the keyframe's 9 digits
 }
 
 // The links' inertia boxes collide with each other: the pairs touching in the posture are
