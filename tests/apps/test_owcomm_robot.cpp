@@ -108,7 +108,12 @@ TEST(OwcommRobot, ANewDescriptionOfJvrc1FromItsUrdfPassesOnceSolesAndImuAreGiven
         "ft_site: \"\"", "sole_geom: TODO  # the foot body has no collision geom"}) {
     EXPECT_NE(text.find(line), std::string::npos) << line << "\n" << text;
   }
-  EXPECT_NE(text.find("\nurdf: " + urdf.string()), std::string::npos) << text;
+  // the robot side reads the same file, spelt as `model:` is (relative to the description
+  // when that is shorter)
+  const std::size_t model = text.find("\nmodel: ");
+  ASSERT_NE(model, std::string::npos) << text;
+  const std::string path = text.substr(model + 8, text.find('\n', model + 1) - model - 8);
+  EXPECT_NE(text.find("\nurdf: " + path + "  #"), std::string::npos) << text;
   EXPECT_EQ(owcomm(s, "robot check '" + file.string() + "'").code, 3);  // the TODOs
   const std::string sole = "sole_geom: TODO";
   for (std::size_t at; (at = text.find(sole)) != std::string::npos;) {
