@@ -53,11 +53,7 @@ void dropNewAttributes(TiXmlElement* root, int& count) {
   });
 }
 
-std::string formatNumber(double value) {
-  std::array<char, 32> buffer{};
-  std::snprintf(buffer.data(), buffer.size(), "%.17g", value);
-  return buffer.data();
-}
+using detail::formatNumber;
 
 /// actuatorfrcrange of every named joint below `root` outside <default>, unless limited="false"
 std::map<std::string, std::array<double, 2>> jointForceRanges(TiXmlElement* root) {
@@ -191,6 +187,12 @@ std::string mujoco22Compatible(const std::string& path, std::vector<std::string>
 }
 
 namespace detail {
+
+std::string formatNumber(double value) {
+  std::array<char, 32> buffer{};
+  std::snprintf(buffer.data(), buffer.size(), "%.17g", value);
+  return buffer.data();
+}
 
 std::mutex& mujocoXmlMutex() {
   static std::mutex mutex;

@@ -12,6 +12,9 @@
 
 namespace ow::models::detail {
 
+/// `value` with all 17 significant digits (an MJCF attribute that round-trips the double)
+std::string formatNumber(double value);
+
 /// the lock every mj_loadXML of this library holds
 std::mutex& mujocoXmlMutex();
 

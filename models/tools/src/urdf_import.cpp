@@ -24,11 +24,7 @@ std::string num(double v) {
   return buffer.data();
 }
 
-std::string fullNum(double v) {
-  std::array<char, 32> buffer{};
-  std::snprintf(buffer.data(), buffer.size(), "%.17g", v);
-  return buffer.data();
-}
+using detail::formatNumber;
 
 std::string printed(const TiXmlDocument& doc) {
   TiXmlPrinter printer;
@@ -131,7 +127,7 @@ MjModelPtr imported(const fs::path& path, const std::string& urdf) {
 
 std::string numbers(const mjtNum* v, int n) {
   std::string out;
-  for (int i = 0; i < n; ++i) out.append(i ? " " : "").append(fullNum(v[i]));
+  for (int i = 0; i < n; ++i) out.append(i ? " " : "").append(formatNumber(v[i]));
   return out;
 }
 
@@ -154,7 +150,7 @@ void writeJoints(const mjModel& m, int b, TiXmlElement& body) {
                                                        {"armature", m.dof_armature[dof]},
                                                        {"frictionloss", m.dof_frictionloss[dof]}};
     for (const auto& [attribute, value] : dynamics) {
-      if (value != 0.0) e.append(" ").append(attribute).append("=\"" + fullNum(value) + "\"");
+      if (value != 0.0) e.append(" ").append(attribute).append("=\"" + formatNumber(value) + "\"");
     }
     e += "/>";
     body.InsertEndChild(parsed(e));
@@ -206,7 +202,7 @@ TiXmlDocument mjcfOfModel(const mjModel& m, const std::string& model_name) {
     if (m.body_mass[b] > 0.0) {
       body.InsertEndChild(parsed("<inertial pos=\"" + numbers(m.body_ipos + 3 * b, 3) +
                                  "\" quat=\"" + numbers(m.body_iquat + 4 * b, 4) + "\" mass=\"" +
-                                 fullNum(m.body_mass[b]) + "\" diaginertia=\"" +
+                                 formatNumber(m.body_mass[b]) + "\" diaginertia=\"" +
                                  numbers(m.body_inertia + 3 * b, 3) + "\"/>"));
       body.InsertEndChild(inertiaBoxGeom(m, b));
     }
