@@ -141,6 +141,7 @@ std::string ComEstimatorConfig::validate() const {
            positive("gyro_noise_density", gyro_noise_density),
            nonNegative("gyro_bias_random_walk", gyro_bias_random_walk),
            nonNegative("unmodeled_accel_density", unmodeled_accel_density),
+           nonNegative("unmodeled_accel_relative_density", unmodeled_accel_relative_density),
            positive("initial_accel_bias_stddev", initial_accel_bias_stddev),
            positive("initial_gyro_bias_stddev", initial_gyro_bias_stddev),
            positive("kinematic_position_stddev", kinematic_position_stddev),
@@ -267,6 +268,10 @@ void ComEstimator::resetTranslation(const ComInput& in, bool given_cov,
     P0(2, 2) = c.initial_accel_bias_stddev * c.initial_accel_bias_stddev;
     const double v = W_velocity != nullptr ? (*W_velocity)(i) : in.W_v_M(i);
     axes_[i].reset(AxisKf::State(in.W_T_M(i, 3), v, W_bias(i)), P0);
+    // the reported covariance the same, its own velocity variance kept with the velocity
+    const double reported_vv = reported_[i](1, 1);
+    reported_[i] = P0;
+    if (W_velocity != nullptr) reported_[i](1, 1) = reported_vv;
   }
 }
 
@@ -311,6 +316,7 @@ bool ComEstimator::initialize(const ComInput& in, const Screened& sc, UpdateStat
 struct ComEstimator::Snapshot {
   std::array<AxisKf::State, 3> x;
   std::array<AxisKf::StateMatrix, 3> P;
+  std::array<AxisKf::StateMatrix, 3> reported;
   OrientationFilter::Snapshot orientation;
   Eigen::Vector3d last_omega_W, omega_dot_W, last_r, last_f, last_gyro;
   TwoPoleLowPass relative_velocity, accel_input;
@@ -356,6 +362,7 @@ double ComEstimator::advanceTime(const ComInput& in, const Screened& sc,
 ComEstimator::Snapshot ComEstimator::snapshot() const noexcept {
   return Snapshot{{axes_[0].state(), axes_[1].state(), axes_[2].state()},
                   {axes_[0].covariance(), axes_[1].covariance(), axes_[2].covariance()},
+                  reported_,
                   orientation_.snapshot(),
                   last_omega_W_,
                   omega_dot_W_,
@@ -404,6 +411,7 @@ UpdateStatus ComEstimator::update(const ComInput& in) noexcept {
   }
   const ComAxisProcessMatrices& pm = imu_translation_ ? process_ : process_kinematic_;
   for (int i = 0; i < 3; ++i) axes_[i].predict(pm.F, pm.B, AxisKf::Input(a_in(i)), pm.Q);
+  predictReportedCovariance(pm, a_in);
   // correct with the kinematic CoM position and velocity (2.3-2.8), each group gated on the
   // normalized innovation squared summed over the three axes
   const bool gated = correctPerAxis(in, sc.mask, sc.covariance_ok, st);
@@ -567,6 +575,23 @@ void ComEstimator::updateStepConstants(double dt) noexcept {
   }
 }
 
+void ComEstimator::predictReportedCovariance(const ComAxisProcessMatrices& pm,
+                                             const Eigen::Vector3d& a_in) noexcept {
+  // the unmodeled acceleration of density κ|a_in,i| on axis i, discretized as the process noise
+  // is (exactly, for the step), added to the process model's own
+  const double kappa = model_->config().unmodeled_accel_relative_density;
+  for (int i = 0; i < 3; ++i) {
+    AxisKf::StateMatrix Q = pm.Q;
+    if (kappa > 0.0) {
+      const double q_u = kappa * kappa * a_in(i) * a_in(i);
+      ComAxisProcessMatrices unmodeled;
+      discretizeComAxis(step_.dt, q_u, 0.0, unmodeled);
+      Q += unmodeled.Q;
+    }
+    AxisKf::predictCovariance(pm.F, Q, reported_[i]);
+  }
+}
+
 Eigen::Vector3d ComEstimator::inputAcceleration(const ComInput& in, const Screened& sc,
                                                 const Eigen::Vector3d& f,
                                                 const Eigen::Vector3d& gyro,
@@ -612,11 +637,13 @@ void ComEstimator::recover(const Snapshot& saved, bool gated, const ComInput& in
   // never let a non-finite value into the state: every piece of it back as it was
   bool finite_state = orientation_.orientation().coeffs().allFinite() && omega_dot_W_.allFinite() &&
                       accel_input_.out.allFinite() && relative_velocity_.out.allFinite();
-  for (const AxisKf& a : axes_) {
-    finite_state = finite_state && a.state().allFinite() && a.covariance().allFinite();
+  for (int i = 0; i < 3; ++i) {
+    finite_state = finite_state && axes_[i].state().allFinite() &&
+                   axes_[i].covariance().allFinite() && reported_[i].allFinite();
   }
   if (!finite_state) {
     for (int i = 0; i < 3; ++i) axes_[i].reset(saved.x[i], saved.P[i]);
+    reported_ = saved.reported;
     orientation_.restore(saved.orientation);
     last_omega_W_ = saved.last_omega_W;
     omega_dot_W_ = saved.omega_dot_W;
@@ -715,7 +742,9 @@ bool ComEstimator::correctPerAxis(const ComInput& in, const std::array<AxisKf::M
       AxisKf::Mask m = mask[i];
       if (pos_gated) m[0] = false;
       if (vel_gated) m[1] = false;
-      if (m[0] || m[1]) axes_[i].correct(m);
+      if (!m[0] && !m[1]) continue;
+      axes_[i].correct(m);
+      axes_[i].correctCovariance(reported_[i]);
     }
   }
   return gated;
@@ -749,7 +778,7 @@ Eigen::Matrix3d ComEstimator::dcmCovariance(double b,
     J(i, 0) = 1.0;
     J(i, 1) = b;
     if (i == 2) J.col(0) += J_dcm_cz;
-    cov += J * axes_[i].covariance() * J.transpose();
+    cov += J * reported_[i] * J.transpose();
   }
   return 0.5 * (cov + cov.transpose());
 }
@@ -774,7 +803,7 @@ void ComEstimator::computeOutputs(const Eigen::Vector3d& I_f, const Eigen::Vecto
   out_.orientation =
       Quaternion::fromEigen(orientation_.orientation() * model_->M_q_I().conjugate());
   out_.pose_covariance.setZero();
-  for (int i = 0; i < 3; ++i) out_.pose_covariance(i, i) = axes_[i].covariance()(0, 0);
+  for (int i = 0; i < 3; ++i) out_.pose_covariance(i, i) = reported_[i](0, 0);
   const Eigen::Matrix3d E_inv = eulerRateInverse(W_R_M, rpy);
   out_.pose_covariance.bottomRightCorner<3, 3>() =
       orientation_.orientationVariance() * E_inv * E_inv.transpose();
@@ -784,7 +813,7 @@ void ComEstimator::computeOutputs(const Eigen::Vector3d& I_f, const Eigen::Vecto
   out_.twist.head<3>() = velocity;
   out_.twist.tail<3>() = W_R_I * (I_omega - orientation_.gyroBias());
   out_.twist_covariance.setZero();
-  for (int i = 0; i < 3; ++i) out_.twist_covariance(i, i) = axes_[i].covariance()(1, 1);
+  for (int i = 0; i < 3; ++i) out_.twist_covariance(i, i) = reported_[i](1, 1);
   out_.twist_covariance.bottomRightCorner<3, 3>() =
       (sampled_gyro_var + orientation_.gyroBiasVariance()) * I3;
 
@@ -810,7 +839,7 @@ void ComEstimator::computeOutputs(const Eigen::Vector3d& I_f, const Eigen::Vecto
   out_.dcm_covariance = dcmCovariance(b, db_dz * velocity);
   out_.dcm_velocity_covariance.setZero();
   for (int i = 0; i < 3; ++i) {
-    const AxisKf::StateMatrix& P = axes_[i].covariance();
+    const AxisKf::StateMatrix& P = reported_[i];
     const double bb = imu_translation_ ? b : 0.0;
     out_.dcm_velocity_covariance(i, i) =
         P(1, 1) - 2.0 * bb * P(1, 2) + bb * bb * P(2, 2) + b * b * sampled_acc_var;

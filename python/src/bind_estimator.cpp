@@ -15,23 +15,24 @@ using ImuVector = Eigen::Matrix<double, 10, 1>;
 
 // the plain fields of ComEstimatorConfig, named as in C++ (com_estimator_config.hpp documents
 // each): one list for the properties
-#define OW_ESTIMATOR_FIELDS(X)                                                                  \
-  X(nominal_period)                                                                             \
-  X(max_period)                                                                                 \
-  X(reset_timeout) X(accel_noise_density) X(accel_bias_random_walk) X(gyro_noise_density)       \
-      X(gyro_bias_random_walk) X(unmodeled_accel_density) X(initial_accel_bias_stddev)          \
-          X(initial_gyro_bias_stddev) X(kinematic_position_stddev) X(kinematic_velocity_stddev) \
-              X(kinematic_orientation_stddev) X(imu_orientation_stddev) X(M_p_I)                \
-                  X(lever_arm_terms) X(relative_motion_cutoff_hz) X(accel_input_cutoff_hz)      \
-                      X(angular_accel_cutoff_hz) X(use_imu) X(kinematics_only_accel_density)    \
-                          X(imu_hold_time) X(imu_dropout_accel_density) X(dcm_height_mode)      \
-                              X(nominal_com_height) X(support_height) X(gravity)                \
-                                  X(accel_full_scale) X(gyro_full_scale) X(min_period)          \
-                                      X(max_com_distance) X(max_com_speed) X(max_lever_arm)     \
-                                          X(gate_probability) X(gate_downweight_factor)         \
-                                              X(max_consecutive_rejections)                     \
-                                                  X(quaternion_norm_tolerance)                  \
-                                                      X(rotation_orthonormality_tolerance)      \
+#define OW_ESTIMATOR_FIELDS(X)                                                                    \
+  X(nominal_period)                                                                               \
+  X(max_period)                                                                                   \
+  X(reset_timeout)                                                                                \
+  X(accel_noise_density) X(accel_bias_random_walk) X(gyro_noise_density) X(gyro_bias_random_walk) \
+      X(unmodeled_accel_density) X(unmodeled_accel_relative_density) X(initial_accel_bias_stddev) \
+          X(initial_gyro_bias_stddev) X(kinematic_position_stddev) X(kinematic_velocity_stddev)   \
+              X(kinematic_orientation_stddev) X(imu_orientation_stddev) X(M_p_I)                  \
+                  X(lever_arm_terms) X(relative_motion_cutoff_hz) X(accel_input_cutoff_hz)        \
+                      X(angular_accel_cutoff_hz) X(use_imu) X(kinematics_only_accel_density)      \
+                          X(imu_hold_time) X(imu_dropout_accel_density) X(dcm_height_mode)        \
+                              X(nominal_com_height) X(support_height) X(gravity)                  \
+                                  X(accel_full_scale) X(gyro_full_scale) X(min_period)            \
+                                      X(max_com_distance) X(max_com_speed) X(max_lever_arm)       \
+                                          X(gate_probability) X(gate_downweight_factor)           \
+                                              X(max_consecutive_rejections)                       \
+                                                  X(quaternion_norm_tolerance)                    \
+                                                      X(rotation_orthonormality_tolerance)        \
                                                           X(dcm_height_tolerance)
 
 Eigen::Vector4d wxyz(const Quaternion& q) {

@@ -50,6 +50,18 @@ const std::vector<MetricInfo>& metricCatalog() {
        "mean normalized estimation error squared of the estimated DCM in x, error^2 / variance "
        "(about 1 for a right covariance; > 1 overconfident)"},
       {"dcm_est_nees_y", "1", false, "the same for y"},
+      {"com_est_1sigma_fraction_x", "1", false,
+       "fraction of the samples whose estimated CoM x error is within 1 sigma of its reported "
+       "variance (about 0.68 for a right covariance)"},
+      {"com_est_1sigma_fraction_y", "1", false, "the same for y"},
+      {"com_est_1sigma_fraction_z", "1", false, "the same for z"},
+      {"com_est_2sigma_fraction_x", "1", false, "the same within 2 sigma (about 0.95)"},
+      {"com_est_2sigma_fraction_y", "1", false, "the same for y"},
+      {"com_est_2sigma_fraction_z", "1", false, "the same for z"},
+      {"com_est_nees_x", "1", false,
+       "mean normalized estimation error squared of the estimated CoM in x (about 1)"},
+      {"com_est_nees_y", "1", false, "the same for y"},
+      {"com_est_nees_z", "1", false, "the same for z"},
       {"com_offset_est_rmse_m", "m", false,
        "RMS of the horizontal distance between the robot side's CoM offset estimate and the "
        "true one (the true CoM minus the robot-side model's CoM at the true state)"},

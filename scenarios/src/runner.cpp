@@ -160,14 +160,16 @@ struct PushJump {
   ow::centroidal::PivotPush pivot;  // the centroidal reference's state at the push's start
 };
 
-/// How well the estimate's reported DCM variance describes its error, per horizontal axis, over
-/// the samples after settle_s: the fractions inside 1σ and 2σ (≈ 68 % and 95 % if the covariance
-/// is right) and the mean NEES e²/σ² (≈ 1).
-struct DcmConsistency {
+/// How well the estimate's reported variance describes its error, per axis (the DCM's two
+/// horizontal ones, the CoM's three), over the samples after settle_s: the fractions inside 1σ and
+/// 2σ (≈ 68 % and 95 % if the covariance is right) and the mean NEES e²/σ² (≈ 1), written as
+/// PREFIX_1sigma_fraction_x, PREFIX_2sigma_fraction_x, PREFIX_nees_x, ….
+struct Consistency {
+  Consistency(const char* prefix, int axes) : prefix(prefix), axes(axes) {}
   void add(const Eigen::Vector3d& error, const Eigen::Vector3d& variance) {
-    if (!error.head<2>().allFinite() || !(variance.head<2>().array() > 0.0).all()) return;
+    if (!error.head(axes).allFinite() || !(variance.head(axes).array() > 0.0).all()) return;
     ++count;
-    for (int a = 0; a < 2; ++a) {
+    for (int a = 0; a < axes; ++a) {
       const double nees = error[a] * error[a] / variance[a];
       nees_sum[a] += nees;
       inside_1sigma[a] += nees <= 1.0 ? 1 : 0;
@@ -175,16 +177,18 @@ struct DcmConsistency {
     }
   }
   void write(MetricValues& m) const {
-    const char* axis[2] = {"x", "y"};
-    for (int a = 0; a < 2; ++a) {
-      const double n = count == 0 ? kNaN : static_cast<double>(count);
-      m[std::string("dcm_est_1sigma_fraction_") + axis[a]] = inside_1sigma[a] / n;
-      m[std::string("dcm_est_2sigma_fraction_") + axis[a]] = inside_2sigma[a] / n;
-      m[std::string("dcm_est_nees_") + axis[a]] = nees_sum[a] / n;
+    const char* axis[3] = {"x", "y", "z"};
+    const double n = count == 0 ? kNaN : static_cast<double>(count);
+    for (int a = 0; a < axes; ++a) {
+      m[prefix + "_1sigma_fraction_" + axis[a]] = inside_1sigma[a] / n;
+      m[prefix + "_2sigma_fraction_" + axis[a]] = inside_2sigma[a] / n;
+      m[prefix + "_nees_" + axis[a]] = nees_sum[a] / n;
     }
   }
+  std::string prefix;
+  int axes;
   std::size_t count = 0;
-  std::array<double, 2> nees_sum{}, inside_1sigma{}, inside_2sigma{};
+  std::array<double, 3> nees_sum{}, inside_1sigma{}, inside_2sigma{};
 };
 
 /// The CoM offset estimate against the robot-side model's true error, over the samples after
@@ -248,7 +252,7 @@ struct DcmErrors {
     return out;
   }
   OnlineHorizontalError est, raw, lpf;
-  DcmConsistency consistency;
+  Consistency consistency{"dcm_est", 2};
   double settle_s;
   /// the estimate's horizontal error per tick, for recovery_time_s: kept only in a run with
   /// sensor faults (16 bytes per tick: 58 MB for an hour)
@@ -265,9 +269,11 @@ struct ComErrors {
   explicit ComErrors(double settle_s)
       : position{OnlineErrorRms(settle_s), OnlineErrorRms(settle_s)},
         velocity{OnlineErrorRms(settle_s), OnlineErrorRms(settle_s), OnlineErrorRms(settle_s)},
-        offset{settle_s} {}
+        offset{settle_s},
+        settle_s(settle_s) {}
   void add(const ow::sim::StepRecord& r, const Eigen::Vector3d& v_lpf) {
     position[0].add(r.t, r.est_com, r.truth.com);
+    if (r.t >= settle_s) consistency.add(r.est_com - r.truth.com, r.est_com_covariance.diagonal());
     position[1].add(r.t, r.raw_com, r.truth.com);
     velocity[0].add(r.t, r.est_com_velocity, r.truth.com_velocity);
     velocity[1].add(r.t, r.raw_com_velocity, r.truth.com_velocity);
@@ -289,10 +295,13 @@ struct ComErrors {
     m["com_est_to_raw_rmse_ratio"] = m["com_est_rmse_m"] / m["com_raw_rmse_m"];
     m["comvel_est_to_lpf_z_rmse_ratio"] = m["comvel_est_z_rmse_mps"] / m["comvel_lpf_z_rmse_mps"];
     offset.write(m);
+    consistency.write(m);
   }
   std::array<OnlineErrorRms, 2> position;  // est, raw (the low-pass baseline's CoM is the raw one)
   std::array<OnlineErrorRms, 3> velocity;  // est, raw, lpf
   ComOffsetErrors offset;
+  double settle_s;
+  Consistency consistency{"com_est", 3};
 };
 
 /// What a run records at every tick: the series for the metrics, the low-pass baseline, the

@@ -405,6 +405,9 @@ void addEstimatorNumbers(Table<ow::ComModuleConfig>& t) {
               "rad/s²/√Hz", "gyro bias random walk")
       .number("unmodeled_accel_density", e(&E::unmodeled_accel_density), Range::closed(0.0, 100.0),
               "m/s²/√Hz", "CoM acceleration the rigid-body IMU model does not explain")
+      .number("unmodeled_accel_relative_density", e(&E::unmodeled_accel_relative_density),
+              Range::closed(0.0, 10.0), "√s",
+              "unmodeled CoM acceleration per m/s² measured, in the reported covariances only")
       .number("initial_accel_bias_stddev", e(&E::initial_accel_bias_stddev),
               Range::openClosed(0.0, 10.0), "m/s²", "initial accelerometer bias")
       .number("initial_gyro_bias_stddev", e(&E::initial_gyro_bias_stddev),

@@ -355,6 +355,7 @@ void Harness::recordRobotSide(const ow::RobotOutput& robot) {
   record_.est_com_offset = robot.com_offset;
   record_.est_com_offset_variance = robot.com_offset_covariance.diagonal();
   record_.est_com = robot.real->pose.head<3>();
+  record_.est_com_covariance = robot.real->pose_covariance.topLeftCorner<3, 3>();
   record_.est_com_velocity = robot.real->twist.head<3>();
   record_.est_dcm = robot.real->dcm;
   record_.est_dcm_covariance = robot.real->dcm_covariance;

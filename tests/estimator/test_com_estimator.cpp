@@ -196,6 +196,40 @@ TEST(ComEstimatorAccuracy, AccelerometerBiasIsEstimated) {
       << est.estimate().accel_bias.transpose();
 }
 
+// --- the reported covariance ---------------------------------------------------------------------
+
+// unmodeled_accel_relative_density enters the reported covariances only: on the synthetic push
+// the estimates are bit-identical with and without it; without it the reported covariance is the
+// filter's own, with it larger, and larger where the robot accelerates than where it stands
+TEST(ComEstimatorCovariance, ReportedCovarianceKeepsTheGainAndGrowsWithTheAcceleration) {
+  ow::synthetic::LipmScenario s;
+  const auto run = ow::synthetic::simulate(s);
+  ComEstimatorConfig plain = configFor(s);
+  plain.unmodeled_accel_relative_density = 0.0;
+  ComEstimatorConfig fuller = plain;
+  fuller.unmodeled_accel_relative_density = 0.1;
+  const ComEstimatorModel plain_model(plain), fuller_model(fuller);
+  ComEstimator a(plain_model), b(fuller_model);
+  double excess_max = 0.0, excess_quiet = kInf;
+  for (const auto& smp : run) {
+    a.update(smp.input);
+    b.update(smp.input);
+    ASSERT_EQ(a.estimate().dcm, b.estimate().dcm);
+    ASSERT_EQ(a.estimate().pose, b.estimate().pose);
+    for (int i = 0; i < 3; ++i) {
+      ASSERT_EQ(a.reportedAxisCovariance(i), a.axisCovariance(i));
+      ASSERT_EQ(b.axisCovariance(i), a.axisCovariance(i));
+      ASSERT_GE(b.reportedAxisCovariance(i)(1, 1), b.axisCovariance(i)(1, 1));
+    }
+    const double excess = b.estimate().dcm_covariance(0, 0) / a.estimate().dcm_covariance(0, 0);
+    ASSERT_TRUE(std::isfinite(excess));
+    excess_max = std::max(excess_max, excess);
+    excess_quiet = std::min(excess_quiet, excess);
+  }
+  EXPECT_GT(excess_max, 1.5);
+  EXPECT_LT(excess_quiet, 1.2);
+}
+
 // --- bad inputs (DESIGN.md table) ----------------------------------------------------------------
 
 TEST_F(WarmEstimator, NanPositionComponentIsLeftOutOthersUsed) {

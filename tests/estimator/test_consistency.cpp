@@ -77,6 +77,9 @@ struct Experiment {
   typename Kf::State x0_mean = Kf::State::Zero();
   StateMatrix P0 = StateMatrix::Identity();
   ModelFn truth, filter;
+  /// if set, the NEES is taken with a second covariance propagated with this model's Q and
+  /// corrected with the filter's gain (its error covariance under that model), not the filter's
+  ModelFn reported;
   std::function<typename Kf::Input(int k)> input;
   typename Kf::Input unmodelled_input_bias = Kf::Input::Zero();  // added to the truth's input
   typename Kf::MeasurementMatrix H;
@@ -93,14 +96,15 @@ struct Experiment {
     std::vector<double> nees_sum(steps, 0.0), nis_sum(steps, 0.0), run_mean_nees(runs, 0.0);
     typename Kf::State x, w;
     typename Kf::Measurement z, v;
-    StateMatrix F, Q, Ff, Qf;
-    InputMatrix B, Bf;
+    StateMatrix F, Q, Ff, Qf, Fr, Qr, Pr;
+    InputMatrix B, Bf, Br;
     Kf kf;
     for (int r = 0; r < runs; ++r) {
       // the initial state is drawn from the filter's prior
       draw(w);
       x = x0_mean + L0 * w;
       kf.reset(x0_mean, P0);
+      Pr = P0;
       for (int k = 0; k < steps; ++k) {
         const typename Kf::Input u = input(k);
         // truth: x ← F x + B (u + bias) + w,  w ~ N(0, Q);  z = H x + v,  v ~ N(0, R)
@@ -113,9 +117,14 @@ struct Experiment {
         // filter
         filter(k, Ff, Bf, Qf);
         kf.predict(Ff, Bf, u, Qf);
+        if (reported) {
+          reported(k, Fr, Br, Qr);
+          Kf::predictCovariance(Ff, Qr, Pr);
+        }
         EXPECT_EQ(kf.update(z, H, R_filter), ow::KalmanUpdateResult::kAccepted);
+        if (reported) kf.correctCovariance(Pr);
         const typename Kf::State e = x - kf.state();
-        const double nees = e.dot(kf.covariance().ldlt().solve(e));
+        const double nees = e.dot((reported ? Pr : kf.covariance()).ldlt().solve(e));
         nees_sum[k] += nees;
         run_mean_nees[r] += nees / steps;
         nis_sum[k] += kf.nis();
@@ -227,6 +236,27 @@ TEST(Consistency, OverestimatedMeasurementNoiseFails) {
   EXPECT_FALSE(c.nisPerStepOk()) << c;
   EXPECT_LT(c.nis_mean, c.nis_mean_lo) << c;
   EXPECT_LT(c.nees_mean, c.nees_mean_lo) << c;
+}
+
+TEST(Consistency, ReportedCovarianceOfASuboptimalGainIsConsistent) {
+  // the truth's acceleration noise is 10× (in PSD) what the gain is computed for: the filter's
+  // own covariance is overconfident, the covariance propagated with the truth's Q and corrected
+  // with the same gain (KalmanFilter::correctCovariance) describes the error
+  Cv e = constantVelocityExperiment();
+  const double dt = 0.05;
+  e.truth = [=](int, Cv::StateMatrix& F, Cv::InputMatrix& B, Cv::StateMatrix& Q) {
+    cvModel(dt, 10.0, F, B, Q);
+  };
+  const Consistency own = e.run();
+  std::cout << "[ consistency ] filter's own: " << own << '\n';
+  EXPECT_GT(own.nees_mean, own.nees_mean_hi) << own;
+  e.reported = e.truth;
+  const Consistency reported = e.run();
+  std::cout << "[ consistency ] reported: " << reported << '\n';
+  EXPECT_TRUE(reported.neesPerStepOk()) << reported;
+  EXPECT_TRUE(reported.neesMeanOk()) << reported;
+  // the gain is the same in both: the filter's NIS (its own S) stays as inconsistent
+  EXPECT_EQ(reported.nis_mean, own.nis_mean);
 }
 
 // --- the 9-state IMU-driven CoM model, position and velocity measured ---------------------------

@@ -142,8 +142,12 @@ class ComEstimator {
   const ComEstimate& estimate() const noexcept { return out_; }
   /// true once a valid tick initialized the state
   bool initialized() const noexcept { return initialized_; }
-  /// covariance of axis i's state [c, ċ, b] (i = 0, 1, 2 for x, y, z in W)
+  /// covariance of axis i's state [c, ċ, b] (i = 0, 1, 2 for x, y, z in W) that the filter's gain
+  /// is computed from
   const AxisKf::StateMatrix& axisCovariance(int i) const noexcept { return axes_[i].covariance(); }
+  /// covariance of axis i's state error with that gain under the fuller noise model
+  /// (unmodeled_accel_relative_density): what the outputs' covariances report
+  const AxisKf::StateMatrix& reportedAxisCovariance(int i) const noexcept { return reported_[i]; }
   /// number of consecutive ticks with a gated kinematic measurement
   int consecutiveRejections() const noexcept { return rejections_; }
   const ComEstimatorModel& model() const noexcept { return *model_; }
@@ -179,6 +183,10 @@ class ComEstimator {
   Eigen::Vector3d propagateOrientation(const ComInput& in, const Screened& sc, double dt,
                                        UpdateStatus& st) noexcept;
   void updateStepConstants(double dt) noexcept;
+  // the reported covariances' prediction: the process noise plus the unmodeled acceleration
+  // that scales with the input acceleration a_in
+  void predictReportedCovariance(const ComAxisProcessMatrices& pm,
+                                 const Eigen::Vector3d& a_in) noexcept;
   Eigen::Vector3d inputAcceleration(const ComInput& in, const Screened& sc,
                                     const Eigen::Vector3d& f, const Eigen::Vector3d& gyro,
                                     Eigen::Vector3d& lever_acc) noexcept;
@@ -205,6 +213,9 @@ class ComEstimator {
 
   const ComEstimatorModel* model_;
   std::array<AxisKf, 3> axes_;
+  // per axis, the error covariance of the filter's gain under the fuller noise model (equal to
+  // the filter's own covariance when unmodeled_accel_relative_density is 0)
+  std::array<AxisKf::StateMatrix, 3> reported_{};
   OrientationFilter orientation_;
   // what depends on the tick's dt alone: the process matrices and the low-pass gains, for the
   // dt they were computed at (0: not yet)

@@ -42,6 +42,13 @@ struct ComEstimatorConfig {
   /// pelvis: 2ω×ṙ + r̈, and the residual of the lever-arm terms), as a white-noise density
   /// (m/s²/√Hz). Covered by process noise, not modelled (see com_estimator.cpp).
   double unmodeled_accel_density = 0.01;
+  /// the CoM acceleration error the IMU model makes in proportion to the acceleration it measures
+  /// (the limbs' relative motion and the low-passes' lag grow with it): white noise of density
+  /// κ·|a_in| per axis (κ in √s). It enters only the reported covariances, propagated with the
+  /// filter's own gain; the gain is left as unmodeled_accel_density makes it (raising that
+  /// instead made the filter trust the noisy kinematics: docs/covariance.md). 0: the reported
+  /// covariances are the filter's
+  double unmodeled_accel_relative_density = 0.1;
   /// standard deviation of the initial accelerometer bias (m/s²); BMI088 zero-g offset ±20 mg
   double initial_accel_bias_stddev = 0.2;
   /// standard deviation of the initial gyro bias (rad/s); BMI088 zero-rate offset ±1 °/s

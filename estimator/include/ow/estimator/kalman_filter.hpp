@@ -66,11 +66,18 @@ class KalmanFilter {
                const StateMatrix& Q) noexcept {
     // state prediction (2.1)
     x_ = F * x_ + B * u;
-    // covariance prediction (2.2), kept symmetric
-    const StateMatrix FP = F * P_;
-    P_.noalias() = FP * F.transpose();
-    P_ += Q;
-    symmetrize(P_);
+    // covariance prediction (2.2)
+    predictCovariance(F, Q, P_);
+  }
+
+  /// Covariance prediction P ← F P Fᵀ + Q (2.2), kept symmetric: the filter's own, and that of
+  /// any other covariance of the same state (see correctCovariance()).
+  static void predictCovariance(const StateMatrix& F, const StateMatrix& Q,
+                                StateMatrix& P) noexcept {
+    const StateMatrix FP = F * P;
+    P.noalias() = FP * F.transpose();
+    P += Q;
+    symmetrize(P);
   }
 
   /// Computes the innovation ỹ = z − H x̂ (2.3), its covariance S = H P Hᵀ + R (2.4) and the
@@ -134,15 +141,23 @@ class KalmanFilter {
     for (int j = 0; j < NX; ++j) K_.row(j) = ldlt_.solve(Measurement(HP_.col(j))).transpose();
     // state update (2.6)
     x_ += K_ * y_;
-    // covariance update (2.7), Joseph form (I−KH) P (I−KH)ᵀ + K R Kᵀ
-    StateMatrix I_KH = StateMatrix::Identity();
-    I_KH.noalias() -= K_ * Hm_;
-    const StateMatrix AP = I_KH * P_;
-    P_.noalias() = AP * I_KH.transpose();
-    P_.noalias() += K_ * Rm_ * K_.transpose();
-    symmetrize(P_);
+    // covariance update (2.7)
+    correctCovariance(P_);
     // post-fit residual (2.8)
     y_post_ = zm_ - Hm_ * x_;
+  }
+
+  /// The last correct()'s covariance update (2.7) in Joseph form, (I−KH) P (I−KH)ᵀ + K R Kᵀ with
+  /// its gain, masked H and R, applied to `P`: to the filter's own covariance, or to another
+  /// covariance of the same state — the error covariance of this gain under a fuller noise model
+  /// than the one the gain was computed for (a suboptimal filter's covariance analysis).
+  void correctCovariance(StateMatrix& P) const noexcept {
+    StateMatrix I_KH = StateMatrix::Identity();
+    I_KH.noalias() -= K_ * Hm_;
+    const StateMatrix AP = I_KH * P;
+    P.noalias() = AP * I_KH.transpose();
+    P.noalias() += K_ * Rm_ * K_.transpose();
+    symmetrize(P);
   }
 
   /// innovate() then, unless the NIS exceeds gate_threshold[dof], correct(). A gate threshold of

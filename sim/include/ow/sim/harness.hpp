@@ -93,8 +93,10 @@ struct StepRecord {
   double t = 0.0;
   /// ground truth at t
   GroundTruth truth;
-  /// real-robot CoMM: CoM position, velocity, DCM (m, m/s, m) and DCM covariance (m²)
+  /// real-robot CoMM: CoM position, velocity, DCM (m, m/s, m), CoM position and DCM covariances
+  /// (m²)
   Eigen::Vector3d est_com = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d est_com_covariance = Eigen::Matrix3d::Zero();
   Eigen::Vector3d est_com_velocity = Eigen::Vector3d::Zero();
   Eigen::Vector3d est_dcm = Eigen::Vector3d::Zero();
   Eigen::Matrix3d est_dcm_covariance = Eigen::Matrix3d::Zero();
