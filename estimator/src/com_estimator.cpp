@@ -619,6 +619,11 @@ Eigen::Vector3d ComEstimator::inputAcceleration(const ComInput& in, const Screen
     }
     last_r_ = in.W_r_IM;
   }
+  // no accelerometer sample: the input's last low-passed value, not a held raw sample, which
+  // carries the pelvis's structural vibration (±2 m/s² standing) the low-pass is there for
+  if (!sc.accel_ok && accel_input_started_ && c.accel_input_cutoff_hz > 0.0) {
+    return accel_input_.out;
+  }
   // a = W_R_I f + g + ω̇×r + ω×(ω×r); the bias term −b is in F; then the input low-pass
   Eigen::Vector3d a_in = W_R_I * f + Eigen::Vector3d(0.0, 0.0, -c.gravity) + lever_acc;
   if (c.accel_input_cutoff_hz > 0.0) {

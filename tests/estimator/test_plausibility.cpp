@@ -488,3 +488,29 @@ TEST(ComEstimatorRecovery, ImuDropoutDuringAPushRecoversWithinHalfASecond) {
     EXPECT_LT(rms_faulty, 1.5 * rms_nominal + 2e-4) << "seed " << seed;
   }
 }
+
+// Before: an accelerometer dropout was bridged with the last raw sample, which on a pelvis IMU
+// carries the structure's vibration (±2 m/s² at 30-100 Hz standing, the reason for the 30 Hz
+// input low-pass): held for 0.5 s it ran the CoM velocity to 0.67 m/s (fault_imu_dropout_long,
+// seed 1). Now the input's low-passed value is held. The dropout here starts on a vibration
+// peak, the held raw sample +2 m/s² on x.
+TEST_F(Standing, AccelerometerDropoutHoldsTheFilteredInputNotAVibratingSample) {
+  const auto vibrating = [&](double t) {
+    ComInput in = standing(t);
+    in.imu.linear_acceleration.x() += 2.0 * std::sin(2.0 * M_PI * 50.0 * t);
+    return in;
+  };
+  // 1 s of vibration; at 50 Hz the peaks are at t = 0.005 + 0.02 k
+  while (t() < 1.5049) ASSERT_FALSE(step(vibrating(t())).has(UpdateFlag::kNumericalFailure));
+  double worst_speed = 0.0, worst_dcm = 0.0;
+  for (int k = 0; k < 500; ++k) {
+    ComInput in = vibrating(t());
+    in.imu.linear_acceleration.setConstant(NAN);
+    const UpdateStatus st = step(in);
+    ASSERT_TRUE(st.has(UpdateFlag::kImuAccelRejected));
+    worst_speed = std::max(worst_speed, std::abs(est.estimate().twist.x()));
+    worst_dcm = std::max(worst_dcm, dcmError());
+  }
+  EXPECT_LT(worst_speed, 0.01) << "m/s";
+  EXPECT_LT(worst_dcm, 0.003) << "m";
+}

@@ -87,12 +87,12 @@ struct ComEstimatorConfig {
   bool use_imu = true;
   /// white acceleration density (m/s²/√Hz) of the constant-velocity model when use_imu is false
   double kinematics_only_accel_density = 2.0;
-  /// an IMU channel missing for up to this long (s) is replaced by its last good sample; beyond
-  /// it the translation predicts with a constant-velocity model (bias frozen) and the orientation
-  /// with the kinematic rate, until the IMU is back. Measured on the harness (fault_imu_dropout*,
-  /// 8 seeds): holding beats the fallback for 50 ms during a push (2.5 vs 6.5 mm) and for 0.5 s
-  /// standing (4.5-10.5 vs 15.6-41.6 mm), since the leg odometry's CoM jitters without the gyro;
-  /// on the synthetic LIPM (exact kinematics) the fallback is better after a 0.5 s dropout
+  /// an IMU channel missing for up to this long (s) is held: the gyro by its last good sample,
+  /// the accelerometer by the input's last low-passed value (a held raw sample carries the
+  /// pelvis's structural vibration, ±2 m/s² standing: held through a 0.5 s dropout it had run the
+  /// CoM velocity to 0.67 m/s). Beyond it the translation predicts with a constant-velocity
+  /// model (bias frozen) and the orientation with the kinematic rate, until the IMU is back.
+  /// Measured on the harness: docs/scenarios.md, *Fault classes* (fault_imu_dropout*)
   double imu_hold_time = 1.0;
   /// white acceleration density (m/s²/√Hz) of that constant-velocity model: a standing or pushed
   /// humanoid's CoM acceleration, ≈ 1 m/s² over the LIPM time constant √(Δz/g) ≈ 0.3 s
