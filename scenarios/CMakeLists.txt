@@ -25,6 +25,7 @@ set(OWCOMM_SCENARIOS_SOURCES
   src/footsteps.cpp
   src/dcm_plan.cpp
   src/planned_walk.cpp
+  src/walk_metrics.cpp
 )
 
 add_library(owcomm_scenarios ${OWCOMM_SCENARIOS_SOURCES})

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 namespace ow::scenarios {
 namespace {
@@ -22,10 +23,9 @@ double horizontal2(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return (a - b).head<2>().squaredNorm();
 }
 
-}  // namespace
-
-const std::vector<MetricInfo>& metricCatalog() {
-  static const std::vector<MetricInfo> catalog{
+/// The catalogue's metrics of the estimate, the baselines, the pushes, the fall and the faults.
+std::vector<MetricInfo> estimatorMetrics() {
+  return {
       {"dcm_est_rmse_m", "m", false, "RMS horizontal error of the estimated DCM after settle_s"},
       {"dcm_est_max_m", "m", false, "largest horizontal error of the estimated DCM after settle_s"},
       {"dcm_est_lag_s", "s", false, "time shift of the estimated DCM behind the true DCM"},
@@ -104,6 +104,65 @@ const std::vector<MetricInfo>& metricCatalog() {
        "worst over the sensor faults of the time from a fault's end until the estimated DCM's "
        "error stays below 2x its fault-free level (null if one never recovers)"},
   };
+}
+
+/// The catalogue's metrics through the gait (walk_metrics.hpp, runner.cpp's WalkTally).
+std::vector<MetricInfo> walkMetrics() {
+  return {
+      {"walk_dcm_est_rmse_m", "m", false,
+       "RMS horizontal error of the estimated DCM over the walk (from the plan's start to its "
+       "end, after settle_s; null if the scenario does not walk)"},
+      {"walk_dcm_est_rmse_ds_m", "m", false,
+       "the same over the plan's double supports (initial and final included)"},
+      {"walk_dcm_est_rmse_ss_m", "m", false, "the same over the plan's single supports"},
+      {"walk_dcm_est_rmse_touchdown_m", "m", false,
+       "the same over the 50 ms after each touchdown (the swing foot's true sole contact "
+       "beginning again after it left the ground)"},
+      {"walk_dcm_lpf_rmse_m", "m", false,
+       "RMS horizontal error of the low-pass baseline DCM over the walk"},
+      {"walk_dcm_lpf_rmse_ds_m", "m", false, "the same over the double supports"},
+      {"walk_dcm_lpf_rmse_ss_m", "m", false, "the same over the single supports"},
+      {"walk_dcm_lpf_rmse_touchdown_m", "m", false, "the same over the 50 ms after touchdowns"},
+      {"walk_dcm_est_to_lpf_rmse_ratio", "1", false,
+       "walk_dcm_est_rmse_m / walk_dcm_lpf_rmse_m (< 1: the estimate beats the baseline)"},
+      {"walk_com_est_rmse_m", "m", false,
+       "RMS 3-D error of the estimated CoM position over the walk"},
+      {"walk_com_est_rmse_ds_m", "m", false, "the same over the double supports"},
+      {"walk_com_est_rmse_ss_m", "m", false, "the same over the single supports"},
+      {"walk_com_est_rmse_touchdown_m", "m", false, "the same over the 50 ms after touchdowns"},
+      {"walk_comvel_est_rmse_mps", "m/s", false,
+       "RMS 3-D error of the estimated CoM velocity over the walk"},
+      {"walk_comvel_est_rmse_ds_mps", "m/s", false, "the same over the double supports"},
+      {"walk_comvel_est_rmse_ss_mps", "m/s", false, "the same over the single supports"},
+      {"walk_comvel_est_rmse_touchdown_mps", "m/s", false,
+       "the same over the 50 ms after touchdowns"},
+      {"walk_dcm_real_vs_cmd_rmse_m", "m", false,
+       "RMS horizontal difference between the real robot's estimated DCM and the commanded "
+       "robot's DCM over the walk"},
+      {"walk_foot_slip_max_m", "m", false,
+       "largest horizontal displacement of a stance foot's sole centre (true pose) from where "
+       "it entered stance (planned stance and true contact) while it stays in stance"},
+      {"walk_steps_missed", "1", false,
+       "footsteps planned minus footsteps landed by the plan's timing (> 0 only if the run "
+       "stopped before the plan's last landing: a fall)"},
+      {"walk_touchdowns_missed", "1", false,
+       "footsteps planned minus touchdowns found (a swing foot that never left the ground, or "
+       "never came back to it before the next swing)"},
+      {"walk_landing_error_max_m", "m", false,
+       "largest horizontal distance of a landed sole centre from its planned footstep, at the "
+       "plan's landing time"},
+      {"walk_landing_error_mean_m", "m", false, "the mean of the same over the landed footsteps"},
+  };
+}
+
+}  // namespace
+
+const std::vector<MetricInfo>& metricCatalog() {
+  static const std::vector<MetricInfo> catalog = [] {
+    std::vector<MetricInfo> c = estimatorMetrics();
+    for (MetricInfo& m : walkMetrics()) c.push_back(std::move(m));
+    return c;
+  }();
   return catalog;
 }
 

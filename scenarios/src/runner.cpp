@@ -21,6 +21,7 @@
 #include "ow/scenarios/online_metrics.hpp"
 #include "ow/scenarios/planned_walk.hpp"
 #include "ow/scenarios/scenario_loader.hpp"
+#include "ow/scenarios/walk_metrics.hpp"
 #include "ow/sim/sensors/rng.hpp"
 
 namespace ow::scenarios {
@@ -333,6 +334,7 @@ class TickRecorder {
   void record(const ow::sim::StepRecord& r, const mjModel* m, const mjData* d) {
     const Eigen::Vector3d v_lpf = lowPassVelocity(r);
     const Eigen::Vector3d xi_lpf = r.raw_com + b_ * v_lpf;
+    xi_lpf_ = xi_lpf;
     errors_.add(r.t, r.truth.dcm, r.est_dcm, r.raw_dcm, xi_lpf, r.est_dcm_covariance.diagonal());
     com_errors_.add(r, v_lpf);
     recordPrePush(r);
@@ -342,6 +344,8 @@ class TickRecorder {
 
   const DcmErrors& errors() const { return errors_; }
   const ComErrors& comErrors() const { return com_errors_; }
+  /// the low-pass baseline DCM of the last tick recorded (W, m)
+  const Eigen::Vector3d& lpfDcm() const { return xi_lpf_; }
 
  private:
   /// The low-pass baseline: the kinematic CoM velocity through the Butterworth filter.
@@ -478,6 +482,7 @@ class TickRecorder {
   double first_push_;
   DcmErrors errors_;
   ComErrors com_errors_;
+  Eigen::Vector3d xi_lpf_ = Eigen::Vector3d::Constant(kNaN);
   TimeseriesRow row_;
 };
 
@@ -671,30 +676,75 @@ std::shared_ptr<const ow::walking::PlannedWalk> startWalk(const ScenarioSpec& sp
 }
 
 /// What a walk did: footsteps landed, each landing's sole error against the plan, the pelvis
-/// drift from the start (true poses; for the report, not for the controller).
+/// drift from the start, the metrics through the gait (true poses; for the report, not for the
+/// controller). For a run that does not walk (walk null) every walk_* metric is NaN.
 struct WalkTally {
-  int landed = 0;
-  double max_landing_error = 0.0;
-  double sum_landing_error = 0.0;
-  Eigen::Vector2d pelvis_start = Eigen::Vector2d::Constant(kNaN);
-  Eigen::Vector2d pelvis_end = Eigen::Vector2d::Zero();
+  WalkTally(const ow::walking::PlannedWalk* walk, const ow::sim::Harness& h, double settle_s)
+      : walk(walk), gait(walk, settle_s, h.world().timestep()) {
+    const mjModel* m = h.world().model();
+    for (std::size_t f = 0; f < 2; ++f) {
+      sole_geoms[f] = mj_name2id(m, mjOBJ_GEOM, h.config().robot_spec.feet[f].sole_geom.c_str());
+    }
+  }
 
-  void record(const ow::walking::PlannedWalk& walk, const ow::sim::Harness& h) {
+  /// Records the harness's tick; `xi_lpf` its low-pass baseline DCM.
+  void record(const ow::sim::Harness& h, const Eigen::Vector3d& xi_lpf) {
     const mjModel* m = h.world().model();
     const mjData* d = h.world().data();
     const ow::sim::StepRecord& r = h.record();
     if (!pelvis_start.allFinite()) pelvis_start = r.truth.pelvis_position.head<2>();
     pelvis_end = r.truth.pelvis_position.head<2>();
+    gait.add(tickOf(r, xi_lpf, d));
     const int now = h.walkReference().steps_landed;
     if (now <= landed) return;
     // the footstep just landed: its sole against the plan
-    const ow::walking::Footstep& step = walk.footsteps()[static_cast<std::size_t>(now - 1)];
+    const ow::walking::Footstep& step = walk->footsteps()[static_cast<std::size_t>(now - 1)];
     const std::string& geom =
         h.config().robot_spec.feet[step.foot == ow::walking::Side::kLeft ? 0 : 1].sole_geom;
     const double e = (solePose(m, d, geom).position - step.position).norm();
     max_landing_error = std::max(max_landing_error, e);
     sum_landing_error += e;
     landed = now;
+  }
+
+  /// The gait metrics and the footstep counts (walk_steps_missed, …) into `m`.
+  void write(MetricValues& m) const {
+    gait.write(m);
+    const double planned = walk ? static_cast<double>(walk->footsteps().size()) : kNaN;
+    m["walk_steps_missed"] = planned - landed;
+    m["walk_touchdowns_missed"] = planned - gait.touchdowns();
+    m["walk_landing_error_max_m"] = landed > 0 ? max_landing_error : kNaN;
+    m["walk_landing_error_mean_m"] = landed > 0 ? sum_landing_error / landed : kNaN;
+  }
+
+  const ow::walking::PlannedWalk* walk;
+  WalkMetrics gait;
+  std::array<int, 2> sole_geoms{};
+  int landed = 0;
+  double max_landing_error = 0.0;
+  double sum_landing_error = 0.0;
+  Eigen::Vector2d pelvis_start = Eigen::Vector2d::Constant(kNaN);
+  Eigen::Vector2d pelvis_end = Eigen::Vector2d::Zero();
+
+ private:
+  WalkTick tickOf(const ow::sim::StepRecord& r, const Eigen::Vector3d& xi_lpf,
+                  const mjData* d) const {
+    WalkTick k;
+    k.t = r.t;
+    k.dcm_true = r.truth.dcm;
+    k.dcm_est = r.est_dcm;
+    k.dcm_lpf = xi_lpf;
+    k.dcm_cmd = r.cmd_dcm;
+    k.com_true = r.truth.com;
+    k.com_est = r.est_com;
+    k.comvel_true = r.truth.com_velocity;
+    k.comvel_est = r.est_com_velocity;
+    k.contact = {r.truth.left_contact, r.truth.right_contact};
+    for (std::size_t f = 0; f < 2; ++f) {
+      const mjtNum* p = d->geom_xpos + 3 * sole_geoms[f];
+      k.sole[f] = Eigen::Vector2d(p[0], p[1]);
+    }
+    return k;
   }
 };
 
@@ -746,7 +796,7 @@ RunResult runScenario(const ScenarioSpec& spec, const RunOptions& options) {
   const std::unique_ptr<ow::sim::Harness> harness = buildHarness(spec, config);
   const double b = harness->dcmTimeConstant();
   const std::shared_ptr<const ow::walking::PlannedWalk> walk = startWalk(spec, *harness);
-  WalkTally walk_tally;
+  WalkTally walk_tally(walk.get(), *harness, spec.settle_s);
   result.mass = harness->world().model()->body_subtreemass[0];
   result.omega = 1.0 / b;
 
@@ -759,7 +809,7 @@ RunResult runScenario(const ScenarioSpec& spec, const RunOptions& options) {
   std::int64_t tick = 0;
   const auto on_step = [&](const ow::sim::StepRecord& r) {
     recorder.record(r, harness->world().model(), harness->world().data());
-    if (walk) walk_tally.record(*walk, *harness);
+    if (walk) walk_tally.record(*harness, recorder.lpfDcm());
     if (options.on_step) options.on_step(r, harness->world().model(), harness->world().data());
     if (options.progress && ++tick % 200 == 0) options.progress(r.t / spec.duration_s);
   };
@@ -777,7 +827,9 @@ RunResult runScenario(const ScenarioSpec& spec, const RunOptions& options) {
   }
   if (options.progress) options.progress(1.0);
 
-  // metrics, then the summary (the wall time last)
+  // metrics (the walk's first: computeMetrics evaluates the expectations), then the summary (the
+  // wall time last)
+  walk_tally.write(result.summary.metrics);
   computeMetrics(spec, recorder.errors(), recorder.comErrors(), result);
   fillSummary(spec, config, options.repo_root, result);
   result.summary.extra["dcm_est_rmse_per_minute_m"] = recorder.errors().perMinuteRms();
@@ -793,6 +845,7 @@ RunResult runScenario(const ScenarioSpec& spec, const RunOptions& options) {
         walk_tally.landed > 0 ? walk_tally.sum_landing_error / walk_tally.landed : 0.0;
     w["pelvis_drift_m"] = (walk_tally.pelvis_end - walk_tally.pelvis_start).norm();
     w["plan_end_s"] = walk->endTime();
+    w["touchdowns"] = walk_tally.gait.touchdowns();
   }
 
   // write
@@ -806,19 +859,19 @@ std::string formatRunReport(const RunResult& result) {
   const Summary& s = result.summary;
   char line[256];
   out << "scenario " << s.scenario << " (seed " << s.seed << ", model " << s.model << ")\n";
-  std::snprintf(line, sizeof(line), "  %-28s %14s  %s\n", "metric", "value", "unit");
+  std::snprintf(line, sizeof(line), "  %-34s %14s  %s\n", "metric", "value", "unit");
   out << line;
   for (const MetricInfo& info : metricCatalog()) {
     const auto it = s.metrics.find(info.name);
     const double v = it == s.metrics.end() ? kNaN : it->second;
     if (info.is_bool) {
-      std::snprintf(line, sizeof(line), "  %-28s %14s\n", info.name.c_str(),
+      std::snprintf(line, sizeof(line), "  %-34s %14s\n", info.name.c_str(),
                     v != 0.0 ? "true" : "false");
     } else if (std::isfinite(v)) {
-      std::snprintf(line, sizeof(line), "  %-28s %14.6g  %s\n", info.name.c_str(), v,
+      std::snprintf(line, sizeof(line), "  %-34s %14.6g  %s\n", info.name.c_str(), v,
                     info.unit.c_str());
     } else {
-      std::snprintf(line, sizeof(line), "  %-28s %14s  %s\n", info.name.c_str(), "-",
+      std::snprintf(line, sizeof(line), "  %-34s %14s  %s\n", info.name.c_str(), "-",
                     info.unit.c_str());
     }
     out << line;
@@ -826,7 +879,7 @@ std::string formatRunReport(const RunResult& result) {
   if (!s.expectations.empty()) {
     out << "expectations:\n";
     for (const ExpectationResult& e : s.expectations) {
-      std::snprintf(line, sizeof(line), "  %-4s %-28s %12.6g %-3s %-12.6g\n",
+      std::snprintf(line, sizeof(line), "  %-4s %-34s %12.6g %-3s %-12.6g\n",
                     e.pass ? "ok" : "FAIL", e.metric.c_str(), e.value, toString(e.op), e.threshold);
       out << line;
     }

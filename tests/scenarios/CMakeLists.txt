@@ -5,6 +5,7 @@ set(OWCOMM_SCENARIOS_TEST_SOURCES
   test_capture_region.cpp
   test_robot_compile.cpp
   test_walking.cpp
+  test_walk_metrics.cpp
   test_centroidal.cpp
   test_scenario_loader.cpp
   test_scenario_schema.cpp

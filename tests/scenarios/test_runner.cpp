@@ -4,14 +4,20 @@
 // points / shards / bisection behave.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "ow/scenarios/capturability.hpp"
+#include "ow/scenarios/footsteps.hpp"
 #include "ow/scenarios/runner.hpp"
 #include "ow/scenarios/scenario_loader.hpp"
 #include "ow/scenarios/sweep.hpp"
@@ -76,6 +82,15 @@ TEST(Runner, WritesTimeseriesAndSummaryWithEveryMetric) {
   }
   EXPECT_EQ(j["metrics"]["fell"], false);
   EXPECT_TRUE(j["metrics"]["max_recovered_impulse_ns"].is_null());
+  // the scenario does not walk: every metric of the gait is null, and there is no `walk`
+  int walk_metrics = 0;
+  for (const MetricInfo& info : metricCatalog()) {
+    if (info.name.rfind("walk_", 0) != 0) continue;
+    ++walk_metrics;
+    EXPECT_TRUE(j["metrics"][info.name].is_null()) << info.name;
+  }
+  EXPECT_EQ(walk_metrics, 23);
+  EXPECT_FALSE(j.contains("walk"));
   EXPECT_EQ(j["all_passed"], true);
   ASSERT_EQ(r.simulated_jumps.size(), 1u);
   // the simulated and analytic jumps point the same way (forward): the LIPM is the right yardstick
@@ -291,4 +306,116 @@ pushes:
   EXPECT_EQ(r.simulated_jumps.size(), 1u);
   EXPECT_EQ(r.summary.metrics.at("lipm_pushes_skipped"), 1.0);
   EXPECT_TRUE(std::isfinite(r.summary.metrics.at("lipm_dcm_jump_error_rel")));
+}
+
+namespace {
+
+/// The columns `names` of a timeseries.csv, by name.
+std::map<std::string, std::vector<double>> readColumns(const fs::path& path,
+                                                       const std::vector<std::string>& names) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  for (std::stringstream ss(line); std::getline(ss, line, ',');) header.push_back(line);
+  std::map<std::string, std::vector<double>> out;
+  std::vector<int> index;
+  for (const std::string& n : names) {
+    const auto it = std::find(header.begin(), header.end(), n);
+    EXPECT_NE(it, header.end()) << n;
+    index.push_back(static_cast<int>(it - header.begin()));
+  }
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
+    for (std::size_t c = 0; c < names.size(); ++c) {
+      out[names[c]].push_back(std::stod(cells[static_cast<std::size_t>(index[c])]));
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+// The gait metrics of the shipped walk in place: every one a number, plausible, and the single
+// support and whole-walk DCM RMS recomputed from timeseries.csv with the phases from the footsteps'
+// own timing (double support, then single support, per footstep, from walk.start_s)
+TEST(Runner, WalkInPlaceReportsTheGaitMetricsTheTimeseriesGives) {
+  const fs::path out = tempDir("walk");
+  const ScenarioSpec spec = loadScenarioFile(kRepo / "scenarios" / "walk_in_place.yaml");
+  ASSERT_TRUE(spec.walk.has_value());
+  const RunResult r = runScenario(spec, options(out));
+  const nlohmann::json j = nlohmann::json::parse(std::ifstream(out / "summary.json"));
+  const nlohmann::json& m = j["metrics"];
+  ASSERT_EQ(m["fell"], false);
+  for (const MetricInfo& info : metricCatalog()) {
+    if (info.name.rfind("walk_", 0) == 0) {
+      EXPECT_TRUE(m[info.name].is_number()) << info.name;
+    }
+  }
+  const std::vector<ow::walking::Footstep> steps =
+      spec.walk->generator.generate(ow::walking::Stance{});
+  EXPECT_EQ(m["walk_steps_missed"], 0.0);
+  EXPECT_EQ(j["walk"]["footsteps_planned"], steps.size());
+  EXPECT_EQ(m["walk_touchdowns_missed"], 0.0);
+  EXPECT_EQ(j["walk"]["touchdowns"], steps.size());
+  // plausible: errors of mm to cm, a slip below a centimetre, the landing error's mean below max
+  for (const char* k : {"walk_dcm_est_rmse_m", "walk_dcm_est_rmse_ds_m", "walk_dcm_est_rmse_ss_m",
+                        "walk_dcm_est_rmse_touchdown_m", "walk_dcm_lpf_rmse_m",
+                        "walk_com_est_rmse_ss_m", "walk_dcm_real_vs_cmd_rmse_m"}) {
+    EXPECT_GT(m[k].get<double>(), 1e-4) << k;
+    EXPECT_LT(m[k].get<double>(), 0.1) << k;
+  }
+  EXPECT_GT(m["walk_comvel_est_rmse_mps"].get<double>(), 1e-4);
+  EXPECT_LT(m["walk_comvel_est_rmse_mps"].get<double>(), 0.5);
+  EXPECT_GE(m["walk_foot_slip_max_m"].get<double>(), 0.0);
+  EXPECT_LT(m["walk_foot_slip_max_m"].get<double>(), 0.01);
+  EXPECT_LE(m["walk_landing_error_mean_m"].get<double>(), m["walk_landing_error_max_m"]);
+  EXPECT_EQ(m["walk_landing_error_max_m"], j["walk"]["landing_error_max_m"]);
+  // the phases, independently of the plan's segments
+  const double start = spec.walk->start_s;
+  std::vector<std::pair<double, double>> single;
+  double t = start;
+  for (const ow::walking::Footstep& s : steps) {
+    t += s.double_support_time;
+    single.emplace_back(t, t + s.step_time);
+    t += s.step_time;
+  }
+  const double end = t + spec.walk->final_double_support_s;
+  EXPECT_NEAR(j["walk"]["plan_end_s"].get<double>(), end, 1e-9);
+  const auto c = readColumns(out / "timeseries.csv",
+                             {"t", "dcm_true_x", "dcm_true_y", "dcm_est_x", "dcm_est_y"});
+  double sum_ss = 0.0, sum_all = 0.0;
+  std::size_t n_ss = 0, n_all = 0;
+  for (std::size_t i = 0; i < c.at("t").size(); ++i) {
+    // the tick's time (1 ms steps; the CSV's 9 digits are 1e-8 s off on 10 s), and the runner's
+    // convention on a boundary: it counts as after it
+    const double ti = std::round(c.at("t")[i] * 1e6) / 1e6 + 1e-9;
+    if (ti < std::max(start, spec.settle_s) || ti >= end) continue;
+    const double ex = c.at("dcm_est_x")[i] - c.at("dcm_true_x")[i];
+    const double ey = c.at("dcm_est_y")[i] - c.at("dcm_true_y")[i];
+    sum_all += ex * ex + ey * ey;
+    ++n_all;
+    for (const auto& [a, b] : single) {
+      if (ti >= a && ti < b) {
+        sum_ss += ex * ex + ey * ey;
+        ++n_ss;
+      }
+    }
+  }
+  ASSERT_GT(n_ss, 0u);
+  const double rms_ss = std::sqrt(sum_ss / static_cast<double>(n_ss));
+  const double rms_all = std::sqrt(sum_all / static_cast<double>(n_all));
+  std::cout << "walk_dcm_est_rmse_ss_m " << m["walk_dcm_est_rmse_ss_m"] << " from the csv "
+            << rms_ss << " (" << n_ss << " samples); whole walk " << m["walk_dcm_est_rmse_m"]
+            << " / " << rms_all << "\n";
+  // 1e-6: the CSV's 9 significant digits
+  double single_time = 0.0;
+  for (const auto& [a, b] : single) single_time += b - a;
+  EXPECT_EQ(static_cast<double>(n_ss), std::round(single_time / spec.timestep_s));
+  EXPECT_NEAR(m["walk_dcm_est_rmse_ss_m"].get<double>(), rms_ss, 1e-6 * rms_ss);
+  EXPECT_NEAR(m["walk_dcm_est_rmse_m"].get<double>(), rms_all, 1e-6 * rms_all);
+  EXPECT_EQ(r.summary.metrics.at("walk_dcm_est_rmse_ss_m"), m["walk_dcm_est_rmse_ss_m"]);
+  fs::remove_all(out);
 }
