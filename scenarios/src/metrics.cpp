@@ -117,7 +117,7 @@ std::vector<MetricInfo> walkMetrics() {
       {"walk_dcm_est_rmse_ss_m", "m", false, "the same over the plan's single supports"},
       {"walk_dcm_est_rmse_touchdown_m", "m", false,
        "the same over the 50 ms after each touchdown (the swing foot's true sole contact "
-       "beginning again after it left the ground)"},
+       "beginning again after it left the ground, before it swings again)"},
       {"walk_dcm_lpf_rmse_m", "m", false,
        "RMS horizontal error of the low-pass baseline DCM over the walk"},
       {"walk_dcm_lpf_rmse_ds_m", "m", false, "the same over the double supports"},
@@ -147,7 +147,7 @@ std::vector<MetricInfo> walkMetrics() {
        "stopped before the plan's last landing: a fall)"},
       {"walk_touchdowns_missed", "1", false,
        "footsteps planned minus touchdowns found (a swing foot that never left the ground, or "
-       "never came back to it before the next swing)"},
+       "never came back to it before it swung again)"},
       {"walk_landing_error_max_m", "m", false,
        "largest horizontal distance of a landed sole centre from its planned footstep, at the "
        "plan's landing time"},

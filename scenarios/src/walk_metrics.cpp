@@ -52,23 +52,27 @@ void WalkMetrics::add(const WalkTick& k) {
   real_vs_cmd_.add((k.dcm_est - k.dcm_cmd).head<2>().squaredNorm());
 }
 
-/// The footstep of the current single support is watched from its start until the next one's:
-/// its foot's true contact ends (lift-off), then begins again (the touchdown, once).
+/// Each swing foot is watched from its footstep's single support's start until it touches down
+/// or swings again: its true contact ends (lift-off, possibly already in the double support
+/// before), then begins again (the touchdown, once), also after the other foot's swing began.
 void WalkMetrics::trackTouchdown(const WalkTick& k, const ow::walking::DcmPlan::Segment& s) {
   const int steps = static_cast<int>(walk_->footsteps().size());
-  if (s.phase == Phase::kSingleSupport && s.step_index != watched_step_ && s.step_index < steps) {
-    watched_step_ = s.step_index;
-    lifted_ = false;
-    landed_ = false;
+  if (s.phase == Phase::kSingleSupport && s.step_index != last_swing_ && s.step_index < steps) {
+    last_swing_ = s.step_index;
+    const std::size_t f =
+        footIndex(walk_->footsteps()[static_cast<std::size_t>(s.step_index)].foot);
+    watching_[f] = true;
+    lifted_[f] = false;
   }
-  if (watched_step_ < 0 || landed_) return;
-  const Side foot = walk_->footsteps()[static_cast<std::size_t>(watched_step_)].foot;
-  if (!k.contact[footIndex(foot)]) {
-    lifted_ = true;
-  } else if (lifted_) {
-    landed_ = true;
-    ++touchdowns_;
-    window_end_ = k.t + kTouchdownWindow - 0.5 * dt_;
+  for (std::size_t f = 0; f < 2; ++f) {
+    if (!watching_[f]) continue;
+    if (!k.contact[f]) {
+      lifted_[f] = true;
+    } else if (lifted_[f]) {
+      watching_[f] = false;
+      ++touchdowns_;
+      window_end_ = k.t + kTouchdownWindow - 0.5 * dt_;
+    }
   }
 }
 

@@ -2,7 +2,8 @@
 // phase and a different one in the 50 ms after each touchdown give the RMS of each window by
 // hand; the touchdown is the swing foot's contact coming back after a lift-off (a foot leaving
 // late and landing late); the slip counts a stance foot's creep but not a swing foot's motion
-// nor a foot that lost its contact; a run without a walk reports NaN.
+// nor a foot that lost its contact; a landing after the other foot's swing began still counts; a
+// run without a walk reports NaN.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -137,6 +138,29 @@ TEST(WalkMetrics, AFootThatNeverLiftsHasNoTouchdown) {
   EXPECT_TRUE(std::isnan(m["walk_dcm_est_rmse_touchdown_m"]));
   EXPECT_EQ(m["walk_dcm_est_rmse_ss_m"], 0.0);
   EXPECT_EQ(m["walk_foot_slip_max_m"], 0.0);
+}
+
+// walking forward the feet lift during the double support before their swing and land after the
+// other foot's swing began (docs/walking.md): the touchdown still counts, its window from there
+TEST(WalkMetrics, ALandingAfterTheNextSwingBeganStillCounts) {
+  const ow::walking::PlannedWalk walk = synthWalk();
+  WalkMetrics metrics(&walk, 0.0, kDt);
+  const double ss0_end = kStart + 1.4, ss1_begin = ss0_end + 0.2;
+  const auto swing = static_cast<std::size_t>(walk.footsteps()[0].foot == Side::kLeft ? 0 : 1);
+  for (int i = 0; (i + 0.5) * kDt < walk.endTime(); ++i) {
+    WalkTick k;
+    k.t = (i + 0.5) * kDt;
+    k.contact = {true, true};
+    // the first swing foot: in the air from 50 ms before its swing to 30 ms into the next one;
+    // the error is 0.05 in the 50 ms after its landing, else 0
+    if (k.t >= kStart + 0.75 && k.t < ss1_begin + 0.03) k.contact[swing] = false;
+    if (k.t >= ss1_begin + 0.03 && k.t < ss1_begin + 0.08) k.dcm_est.x() = 0.05;
+    metrics.add(k);
+  }
+  MetricValues m;
+  metrics.write(m);
+  EXPECT_EQ(metrics.touchdowns(), 1);  // the others never lift
+  EXPECT_NEAR(m["walk_dcm_est_rmse_touchdown_m"], 0.05, 1e-12);
 }
 
 TEST(WalkMetrics, WithoutAWalkEveryMetricIsNaN) {

@@ -1,9 +1,10 @@
 // The metrics through the gait (issue 15, item 6): the estimator's errors per phase of the walk's
 // plan (double support, single support, the 50 ms after each touchdown), the real-vs-commanded
 // DCM difference, the stance feet's slip. Accumulated tick by tick in constant memory (sums and
-// counts, one pending touchdown, one anchor per foot), like online_metrics.hpp. The phase is the
-// plan's (what the controller tracks); a touchdown is the tick the swinging foot's true sole
-// contact begins again after it left the ground; the slip is from the true sole poses. Frames W,
+// counts, one watch and one anchor per foot), like online_metrics.hpp. The phase is the plan's
+// (what the controller tracks); a touchdown is the tick the swinging foot's true sole contact
+// begins again after it left the ground (watched until that foot swings again: a late landing
+// after the other foot's swing began counts); the slip is from the true sole poses. Frames W,
 // SI units. Nothing here needs MuJoCo: the runner fills a WalkTick from its StepRecord and mjData.
 #pragma once
 
@@ -77,9 +78,10 @@ class WalkMetrics {
   const ow::walking::PlannedWalk* walk_;
   double settle_s_, dt_;
   std::size_t segment_ = 0;
-  // touchdown: the footstep whose foot is watched, whether it left the ground, the window's end
-  int watched_step_ = -1;
-  bool lifted_ = false, landed_ = false;
+  // touchdown: the last single support's footstep; per foot, watched for its touchdown, left the
+  // ground; the end of the last touchdown's window
+  int last_swing_ = -1;
+  std::array<bool, 2> watching_{}, lifted_{};
   double window_end_ = -1.0;
   int touchdowns_ = 0;
   // slip: per foot, in stance now, where it entered stance, the largest displacement since
