@@ -39,29 +39,6 @@ std::vector<MetricInfo> estimatorMetrics() {
       {"dcm_est_to_raw_rmse_ratio", "1", false, "dcm_est_rmse_m / dcm_raw_rmse_m (< 1: better)"},
       {"dcm_lag_advantage_s", "s", false,
        "dcm_lpf_lag_s - dcm_est_lag_s (> 0: the estimate is less late than the baseline)"},
-      {"dcm_est_1sigma_fraction_x", "1", false,
-       "fraction of the samples whose estimated DCM x error is within 1 sigma of its reported "
-       "variance (about 0.68 for a right covariance)"},
-      {"dcm_est_1sigma_fraction_y", "1", false, "the same for y"},
-      {"dcm_est_2sigma_fraction_x", "1", false,
-       "fraction within 2 sigma in x (about 0.95 for a right covariance)"},
-      {"dcm_est_2sigma_fraction_y", "1", false, "the same for y"},
-      {"dcm_est_nees_x", "1", false,
-       "mean normalized estimation error squared of the estimated DCM in x, error^2 / variance "
-       "(about 1 for a right covariance; > 1 overconfident)"},
-      {"dcm_est_nees_y", "1", false, "the same for y"},
-      {"com_est_1sigma_fraction_x", "1", false,
-       "fraction of the samples whose estimated CoM x error is within 1 sigma of its reported "
-       "variance (about 0.68 for a right covariance)"},
-      {"com_est_1sigma_fraction_y", "1", false, "the same for y"},
-      {"com_est_1sigma_fraction_z", "1", false, "the same for z"},
-      {"com_est_2sigma_fraction_x", "1", false, "the same within 2 sigma (about 0.95)"},
-      {"com_est_2sigma_fraction_y", "1", false, "the same for y"},
-      {"com_est_2sigma_fraction_z", "1", false, "the same for z"},
-      {"com_est_nees_x", "1", false,
-       "mean normalized estimation error squared of the estimated CoM in x (about 1)"},
-      {"com_est_nees_y", "1", false, "the same for y"},
-      {"com_est_nees_z", "1", false, "the same for z"},
       {"com_offset_est_rmse_m", "m", false,
        "RMS of the horizontal distance between the robot side's CoM offset estimate and the "
        "true one (the true CoM minus the robot-side model's CoM at the true state)"},
@@ -103,6 +80,40 @@ std::vector<MetricInfo> estimatorMetrics() {
       {"recovery_time_s", "s", false,
        "worst over the sensor faults of the time from a fault's end until the estimated DCM's "
        "error stays below 2x its fault-free level (null if one never recovers)"},
+  };
+}
+
+/// The catalogue's metrics of the reported covariances and of the DCM against the feet.
+std::vector<MetricInfo> consistencyMetrics() {
+  return {
+      {"dcm_est_1sigma_fraction_x", "1", false,
+       "fraction of the samples whose estimated DCM x error is within 1 sigma of its reported "
+       "variance (about 0.68 for a right covariance)"},
+      {"dcm_est_1sigma_fraction_y", "1", false, "the same for y"},
+      {"dcm_est_2sigma_fraction_x", "1", false,
+       "fraction within 2 sigma in x (about 0.95 for a right covariance)"},
+      {"dcm_est_2sigma_fraction_y", "1", false, "the same for y"},
+      {"dcm_est_nees_x", "1", false,
+       "mean normalized estimation error squared of the estimated DCM in x, error^2 / variance "
+       "(about 1 for a right covariance; > 1 overconfident)"},
+      {"dcm_est_nees_y", "1", false, "the same for y"},
+      {"dcm_feet_est_rmse_m", "m", false,
+       "RMS horizontal error of the estimated DCM relative to the loaded feet (their origins "
+       "weighted by the F/T load shares; the robot side's kinematics for the estimate, MuJoCo's "
+       "for the truth) after settle_s: the leg odometry's drift in W cancels"},
+      {"dcm_feet_lpf_rmse_m", "m", false, "the same for the low-pass baseline DCM"},
+      {"com_est_1sigma_fraction_x", "1", false,
+       "fraction of the samples whose estimated CoM x error is within 1 sigma of its reported "
+       "variance (about 0.68 for a right covariance)"},
+      {"com_est_1sigma_fraction_y", "1", false, "the same for y"},
+      {"com_est_1sigma_fraction_z", "1", false, "the same for z"},
+      {"com_est_2sigma_fraction_x", "1", false, "the same within 2 sigma (about 0.95)"},
+      {"com_est_2sigma_fraction_y", "1", false, "the same for y"},
+      {"com_est_2sigma_fraction_z", "1", false, "the same for z"},
+      {"com_est_nees_x", "1", false,
+       "mean normalized estimation error squared of the estimated CoM in x (about 1)"},
+      {"com_est_nees_y", "1", false, "the same for y"},
+      {"com_est_nees_z", "1", false, "the same for z"},
   };
 }
 
@@ -160,6 +171,7 @@ std::vector<MetricInfo> walkMetrics() {
 const std::vector<MetricInfo>& metricCatalog() {
   static const std::vector<MetricInfo> catalog = [] {
     std::vector<MetricInfo> c = estimatorMetrics();
+    for (MetricInfo& m : consistencyMetrics()) c.push_back(std::move(m));
     for (MetricInfo& m : walkMetrics()) c.push_back(std::move(m));
     return c;
   }();

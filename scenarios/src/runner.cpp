@@ -192,6 +192,36 @@ struct Consistency {
   std::array<double, 3> nees_sum{}, inside_1sigma{}, inside_2sigma{};
 };
 
+/// The DCM's error relative to the feet that carry the robot, ‖(ξ̂ − ŝ) − (ξ − s)‖ horizontally,
+/// after settle_s: s = Σ wᵢ pᵢ over the feet's origins with the robot side's F/T load shares wᵢ,
+/// p̂ᵢ from the robot side's kinematics, pᵢ MuJoCo's. What a balance or walking controller acts
+/// on (the DCM against its feet); the leg odometry's drift in W (a foot that slipped, a re-anchored
+/// foot) is common to ξ̂ and p̂ and cancels. Estimate and low-pass baseline.
+struct DcmFeetErrors {
+  void add(double t, const ow::sim::StepRecord& r, const Eigen::Vector3d& xi_lpf) {
+    const double load = r.foot_load[0] + r.foot_load[1];
+    if (t < settle_s || !(load > 0.0)) return;
+    Eigen::Vector2d est_support = Eigen::Vector2d::Zero(), true_support = Eigen::Vector2d::Zero();
+    for (std::size_t i = 0; i < 2; ++i) {
+      est_support += (r.foot_load[i] / load) * r.est_feet[i].head<2>();
+      true_support += (r.foot_load[i] / load) * r.true_feet[i].head<2>();
+    }
+    const Eigen::Vector2d truth = r.truth.dcm.head<2>() - true_support;
+    if (!truth.allFinite() || !est_support.allFinite()) return;
+    est_ss += (r.est_dcm.head<2>() - est_support - truth).squaredNorm();
+    lpf_ss += (xi_lpf.head<2>() - est_support - truth).squaredNorm();
+    ++count;
+  }
+  void write(MetricValues& m) const {
+    const double n = count == 0 ? kNaN : static_cast<double>(count);
+    m["dcm_feet_est_rmse_m"] = std::sqrt(est_ss / n);
+    m["dcm_feet_lpf_rmse_m"] = std::sqrt(lpf_ss / n);
+  }
+  double settle_s;
+  std::size_t count = 0;
+  double est_ss = 0.0, lpf_ss = 0.0;
+};
+
 /// The CoM offset estimate against the robot-side model's true error, over the samples after
 /// settle_s: the RMS of ‖δ̂ − δ‖ and the mean ‖δ‖ (m, horizontal).
 struct ComOffsetErrors {
@@ -219,6 +249,7 @@ struct DcmErrors {
         raw(spec.settle_s, spec.max_lag_s, dt),
         lpf(spec.settle_s, spec.max_lag_s, dt),
         settle_s(spec.settle_s),
+        feet{spec.settle_s},
         keep_error_series(!spec.sensors.faults.empty()) {
     const auto minutes = static_cast<std::size_t>(std::ceil(spec.duration_s / 60.0));
     minute_sum.assign(minutes, 0.0);
@@ -255,6 +286,7 @@ struct DcmErrors {
   OnlineHorizontalError est, raw, lpf;
   Consistency consistency{"dcm_est", 2};
   double settle_s;
+  DcmFeetErrors feet;
   /// the estimate's horizontal error per tick, for recovery_time_s: kept only in a run with
   /// sensor faults (16 bytes per tick: 58 MB for an hour)
   bool keep_error_series;
@@ -336,6 +368,7 @@ class TickRecorder {
     const Eigen::Vector3d xi_lpf = r.raw_com + b_ * v_lpf;
     xi_lpf_ = xi_lpf;
     errors_.add(r.t, r.truth.dcm, r.est_dcm, r.raw_dcm, xi_lpf, r.est_dcm_covariance.diagonal());
+    errors_.feet.add(r.t, r, xi_lpf);
     com_errors_.add(r, v_lpf);
     recordPrePush(r);
     const Eigen::Vector3d xi_lipm = trackJumps(r, m, d);
@@ -558,6 +591,7 @@ void computeMetrics(const ScenarioSpec& spec, const DcmErrors& d, const ComError
   m["dcm_est_to_raw_rmse_ratio"] = m["dcm_est_rmse_m"] / m["dcm_raw_rmse_m"];
   m["dcm_lag_advantage_s"] = m["dcm_lpf_lag_s"] - m["dcm_est_lag_s"];
   d.consistency.write(m);
+  d.feet.write(m);
   com.write(m);
   m["lipm_dcm_jump_error_rel"] =
       result.simulated_jumps.empty()

@@ -229,6 +229,7 @@ void Harness::buildRobotSide() {
   pipeline_->setFootPoses(bodyPosition(d, lf), bodyRotation(d, lf), bodyPosition(d, rf),
                           bodyRotation(d, rf));
   ankle_anchor_ = {bodyPosition(d, lf), bodyPosition(d, rf)};
+  foot_body_ = {lf, rf};
 }
 
 void Harness::mapFaults() {
@@ -356,6 +357,11 @@ void Harness::recordRobotSide(const ow::RobotOutput& robot) {
   record_.est_com_offset_variance = robot.com_offset_covariance.diagonal();
   record_.est_com = robot.real->pose.head<3>();
   record_.est_com_covariance = robot.real->pose_covariance.topLeftCorner<3, 3>();
+  for (std::size_t i = 0; i < 2; ++i) {
+    record_.est_feet[i] = robot.feet[i].W_p;
+    record_.true_feet[i] = bodyPosition(world_.data(), foot_body_[i]);
+    record_.foot_load[i] = robot.feet[i].loaded ? robot.feet[i].load : 0.0;
+  }
   record_.est_com_velocity = robot.real->twist.head<3>();
   record_.est_dcm = robot.real->dcm;
   record_.est_dcm_covariance = robot.real->dcm_covariance;

@@ -419,3 +419,36 @@ TEST(Runner, WalkInPlaceReportsTheGaitMetricsTheTimeseriesGives) {
   EXPECT_EQ(r.summary.metrics.at("walk_dcm_est_rmse_ss_m"), m["walk_dcm_est_rmse_ss_m"]);
   fs::remove_all(out);
 }
+
+// dcm_feet_est_rmse_m recomputed tick by tick from the records: the DCM against the loaded feet,
+// the robot side's foot origins for the estimate and MuJoCo's for the truth. On seed 4 of the
+// large forward push the feet slip, so the leg odometry's feet drift in W by millimetres and the
+// estimate's error in W grows; relative to the feet it does not.
+TEST(Runner, DcmRelativeToTheFeetCancelsTheOdometryDrift) {
+  const fs::path file = kRepo / "scenarios" / "push_forward_large.yaml";
+  const ScenarioSpec spec = loadScenarioFile(file, {"seed=4"});
+  double ss = 0.0, start_gap = -1.0, drift = 0.0;
+  std::size_t n = 0;
+  RunOptions o = options();
+  o.on_step = [&](const ow::sim::StepRecord& r, const mjModel*, const mjData*) {
+    double gap = 0.0;
+    for (std::size_t i = 0; i < 2; ++i) {
+      gap = std::max(gap, (r.est_feet[i] - r.true_feet[i]).head<2>().norm());
+    }
+    if (start_gap < 0.0) start_gap = gap;
+    drift = std::max(drift, gap);
+    const double load = r.foot_load[0] + r.foot_load[1];
+    if (r.t < spec.settle_s || !(load > 0.0)) return;
+    const double wl = r.foot_load[0] / load, wr = r.foot_load[1] / load;
+    const Eigen::Vector2d s_est = wl * r.est_feet[0].head<2>() + wr * r.est_feet[1].head<2>();
+    const Eigen::Vector2d s_true = wl * r.true_feet[0].head<2>() + wr * r.true_feet[1].head<2>();
+    ss += ((r.est_dcm.head<2>() - s_est) - (r.truth.dcm.head<2>() - s_true)).squaredNorm();
+    ++n;
+  };
+  const RunResult r = runScenario(spec, o);
+  const double feet = r.summary.metrics.at("dcm_feet_est_rmse_m");
+  EXPECT_NEAR(feet, std::sqrt(ss / static_cast<double>(n)), 1e-12);
+  EXPECT_LT(start_gap, 1e-3);  // the anchors start where MuJoCo's feet are
+  EXPECT_GT(drift, 3e-3);      // and drift once the feet slip
+  EXPECT_LT(feet, 0.75 * r.summary.metrics.at("dcm_est_rmse_m"));
+}

@@ -463,6 +463,7 @@ void RobotPipeline::realOdometryStep(const RobotInput& in, const ImuChannels& im
   const Eigen::Matrix3d R = r.W_T_B.topLeftCorner<3, 3>();
   for (int i = 0; i < 2; ++i) {
     FootState& foot = out_.feet[static_cast<std::size_t>(i)];
+    foot.W_p = r.W_T_B.topRightCorner<3, 1>() + R * real_.B_p_foot(i);
     foot.W_p_cop = foot.loaded
                        ? Eigen::Vector3d(r.W_T_B.topRightCorner<3, 1>() +
                                          R * (real_.B_p_foot(i) + real_.B_R_foot(i) * foot.F_p_cop))

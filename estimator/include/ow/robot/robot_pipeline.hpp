@@ -185,6 +185,9 @@ struct FootState {
   /// margin, no torque saturated); rolling = loaded and not flat
   bool loaded = false;
   bool flat = false;
+  /// the foot link's origin in W through this tick's kinematics (the leg odometry's base pose and
+  /// the leg joints), loaded or not (m)
+  Eigen::Vector3d W_p = Eigen::Vector3d::Zero();
   /// CoP on the sole in the foot frame F and in W (m); zero while unloaded
   Eigen::Vector3d F_p_cop = Eigen::Vector3d::Zero();
   Eigen::Vector3d W_p_cop = Eigen::Vector3d::Zero();

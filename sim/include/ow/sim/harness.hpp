@@ -97,6 +97,11 @@ struct StepRecord {
   /// (m²)
   Eigen::Vector3d est_com = Eigen::Vector3d::Zero();
   Eigen::Matrix3d est_com_covariance = Eigen::Matrix3d::Zero();
+  /// {left, right} foot link origins: the robot side's (its kinematics, so its odometry's drift)
+  /// and MuJoCo's (m, W), and the robot side's F/T normal loads (N, 0 while unloaded)
+  std::array<Eigen::Vector3d, 2> est_feet{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  std::array<Eigen::Vector3d, 2> true_feet{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  std::array<double, 2> foot_load{};
   Eigen::Vector3d est_com_velocity = Eigen::Vector3d::Zero();
   Eigen::Vector3d est_dcm = Eigen::Vector3d::Zero();
   Eigen::Matrix3d est_dcm_covariance = Eigen::Matrix3d::Zero();
@@ -240,6 +245,7 @@ class Harness {
   Eigen::VectorXd posture_, limits_;  // the hinges' start posture (rad) and torque limits (N m)
   Eigen::VectorXd q_true_, q_cmd_, q_cmd_prev_;
   std::array<Eigen::Vector3d, 2> ankle_anchor_{};
+  std::array<int, 2> foot_body_{-1, -1};    // the feet's MuJoCo body ids
   std::unique_ptr<FaultInjector> faults_;   // the configured sensor faults
   Eigen::VectorXd q_sensed_;                // true angles with glitched / stuck joints
   Eigen::VectorXd q_control_, dq_control_;  // the encoders as the joint controllers read them
