@@ -452,3 +452,21 @@ TEST(Runner, DcmRelativeToTheFeetCancelsTheOdometryDrift) {
   EXPECT_GT(drift, 3e-3);      // and drift once the feet slip
   EXPECT_LT(feet, 0.75 * r.summary.metrics.at("dcm_est_rmse_m"));
 }
+
+// Before: the commanded robot's leg odometry never re-anchored a landing foot, so walking 2 m
+// forward its CoM and DCM stayed within 0.2 m of the start (walk_dcm_real_vs_cmd_rmse_m 1.16 m).
+// Now each foot that lands is anchored where the commanded kinematics put it.
+TEST(Runner, CommandedRobotWalksWithTheRealOne) {
+  const fs::path file = kRepo / "scenarios" / "walk_forward.yaml";
+  Eigen::Vector3d last_true = Eigen::Vector3d::Zero(), last_cmd = Eigen::Vector3d::Zero();
+  RunOptions o = options();
+  o.on_step = [&](const ow::sim::StepRecord& r, const mjModel*, const mjData*) {
+    last_true = r.truth.dcm;
+    last_cmd = r.cmd_dcm;
+  };
+  const RunResult r = runScenario(loadScenarioFile(file, {"seed=1"}), o);
+  ASSERT_FALSE(r.sim.fell);
+  EXPECT_GT(last_true.x(), 1.5);                            // it walked
+  EXPECT_LT((last_cmd - last_true).head<2>().norm(), 0.3);  // 0.13 m: the landings are off the plan
+  EXPECT_LT(r.summary.metrics.at("walk_dcm_real_vs_cmd_rmse_m"), 0.2);
+}

@@ -493,6 +493,15 @@ void RobotPipeline::correctAttitude(const ImuChannels& imu) noexcept {
 }
 
 void RobotPipeline::commandedOdometryStep(const RobotInput& in) noexcept {
+  // a foot that lands again is anchored where the commanded kinematics put it now (last tick's
+  // pass, through the other foot): without it the commanded robot's feet stayed where they
+  // started, and walking 2 m forward its CoM stayed within 0.2 m of the start (walk_forward)
+  for (std::size_t i = 0; i < 2; ++i) {
+    if (weight_[i] > 0.0 && commanded_last_weight_[i] <= 0.0) {
+      commanded_.reanchorFoot(static_cast<int>(i));
+    }
+    commanded_last_weight_[i] = weight_[i];
+  }
   // the command being applied, through the same stance weights
   const LegOdometryOutput& c =
       commanded_.update(in.q_cmd, in.dq_cmd, weight_, OdometryOrientation::kStanceFoot);

@@ -353,9 +353,10 @@ class RobotPipeline {
   bool feet_given_ = false;        // setFootPoses() was called
   bool joints_ok_ = false;         // this tick's measured angles are finite
   bool last_odometry_ok_ = false;  // the last real odometry pass was finite
-  std::array<double, 2> last_weight_{1.0, 1.0};         // stance weights of the last tick
-  std::array<bool, 2> level_pending_{false, false};     // landed, not yet flat (kFused)
-  std::array<bool, 2> reanchor_pending_{false, false};  // landed on suspect kinematics (kFused)
+  std::array<double, 2> last_weight_{1.0, 1.0};            // stance weights of the last tick
+  std::array<double, 2> commanded_last_weight_{1.0, 1.0};  // the same, for the commanded feet
+  std::array<bool, 2> level_pending_{false, false};        // landed, not yet flat (kFused)
+  std::array<bool, 2> reanchor_pending_{false, false};     // landed on suspect kinematics (kFused)
   // kImu: the last valid IMU attitude as a base orientation, and its rate in W
   Eigen::Matrix3d last_W_R_B_ = Eigen::Matrix3d::Identity();
   Eigen::Vector3d last_W_omega_ = Eigen::Vector3d::Zero();
