@@ -394,21 +394,25 @@ void Harness::control(double dt) {
     controlWalking(dt);
     return;
   }
-  switch (config_.dcm_source) {
-    case DcmSource::kTrue:
-      record_.controller_dcm = record_.truth.dcm;
-      break;
-    case DcmSource::kEstimated:
-      record_.controller_dcm = record_.est_dcm;
-      break;
-    case DcmSource::kRaw:
-      record_.controller_dcm = record_.raw_dcm;
-      break;
-  }
+  record_.controller_dcm = *controllerFeedback().dcm;
   const std::array<double, 2> load = {pipeline_->output().feet[0].load,
                                       pipeline_->output().feet[1].load};
-  const ControllerOutput& u =
-      controller_->update(q_control_, dq_control_, record_.controller_dcm, load, dt);
+  actuate(controller_->update(q_control_, dq_control_, record_.controller_dcm, load, dt));
+}
+
+Harness::ControllerFeedback Harness::controllerFeedback() const noexcept {
+  switch (config_.dcm_source) {
+    case DcmSource::kEstimated:
+      return {&record_.est_dcm, &record_.est_com};
+    case DcmSource::kRaw:
+      return {&record_.raw_dcm, &record_.raw_com};
+    case DcmSource::kTrue:
+      break;
+  }
+  return {&record_.truth.dcm, &record_.truth.com};
+}
+
+void Harness::actuate(const ControllerOutput& u) {
   mjData* d = world_.data();
   for (int i = 0; i < n_joints_; ++i) {
     const auto k = static_cast<std::size_t>(i);
@@ -491,20 +495,9 @@ void Harness::controlWalking(double dt) {
   WalkingInput in;
   in.dt = dt;
   in.reference = &walk_reference_;
-  switch (config_.dcm_source) {
-    case DcmSource::kTrue:
-      in.dcm = record_.truth.dcm;
-      in.com = record_.truth.com;
-      break;
-    case DcmSource::kEstimated:
-      in.dcm = record_.est_dcm;
-      in.com = record_.est_com;
-      break;
-    case DcmSource::kRaw:
-      in.dcm = record_.raw_dcm;
-      in.com = record_.raw_com;
-      break;
-  }
+  const ControllerFeedback feedback = controllerFeedback();
+  in.dcm = *feedback.dcm;
+  in.com = *feedback.com;
   record_.controller_dcm = in.dcm;
   in.foot_load = {pipeline_->output().feet[0].load, pipeline_->output().feet[1].load};
   if (gravity_) {
@@ -517,16 +510,7 @@ void Harness::controlWalking(double dt) {
     const double yaw = 0.5 * (feet[0].land_yaw + feet[1].land_yaw);
     if (gravity_->compute(q_control_, yaw, w, feedforward_)) in.feedforward = &feedforward_;
   }
-  const ControllerOutput& u = walking_->update(q_control_, dq_control_, in);
-  mjData* d = world_.data();
-  for (int i = 0; i < n_joints_; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    d->ctrl[actuator_of_[k]] = u.torque[i] / gear_[k];
-  }
-  q_cmd_prev_ = q_cmd_;
-  q_cmd_ = u.q_command;
-  record_.cop_desired = u.cop_desired;
-  record_.cop_clamped = u.cop_clamped;
+  actuate(walking_->update(q_control_, dq_control_, in));
 }
 
 void Harness::detectFall() {

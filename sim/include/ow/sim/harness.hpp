@@ -209,6 +209,14 @@ class Harness {
   void recordModelComOffset();
   void control(double dt);
   void controlWalking(double dt);
+  // the DCM and CoM the controllers are given: the configured source's (truth, estimate, raw)
+  struct ControllerFeedback {
+    const Eigen::Vector3d* dcm;
+    const Eigen::Vector3d* com;
+  };
+  ControllerFeedback controllerFeedback() const noexcept;
+  // a controller's output into the actuators, the commanded joints and the record
+  void actuate(const ControllerOutput& u);
   LegChains legChains() const;
   void detectFall();
 
