@@ -244,6 +244,17 @@ void ComEstimator::clear() noexcept {
   clock_back_.clear();
 }
 
+void ComEstimator::translate(const Eigen::Vector3d& W_d) noexcept {
+  if (!initialized_ || !W_d.allFinite()) return;
+  for (int i = 0; i < 3; ++i) {
+    AxisKf::State x = axes_[i].state();
+    x(0) += W_d(i);
+    axes_[i].reset(x, axes_[i].covariance());
+  }
+  out_.pose.head<3>() += W_d;
+  out_.dcm += W_d;
+}
+
 UpdateStatus ComEstimator::update(double stamp, const HomogeneousTransformation& W_T_M,
                                   const CartesianVelocity& W_v_M, const ImuSensor& imu) noexcept {
   ComInput in;

@@ -168,7 +168,11 @@ void bindComEstimator(py::module_& m) {
            py::arg("imu"),
            "a recording, tick by tick (GIL released): stamps (N), W_T_M (N, 4, 4), W_v_M (N, 6), "
            "imu (N, 10) → dict of pose, twist, dcm, dcm_velocity, dcm_covariance, status (bits)")
-      .def("clear", [](PyComEstimator& e) { e.estimator.clear(); });
+      .def("clear", [](PyComEstimator& e) { e.estimator.clear(); })
+      .def(
+          "translate",
+          [](PyComEstimator& e, const Eigen::Vector3d& W_d) { e.estimator.translate(W_d); },
+          py::arg("W_d"), "moves the CoM estimate by W_d (m): the kinematics' frame moved");
 }
 
 /// One tick of the module, copied out (the C++ output points into the module).
@@ -196,7 +200,9 @@ void bindComModule(py::module_& m) {
           },
           py::arg("stamp"), py::arg("W_T_M"), py::arg("W_v_M"), py::arg("W_T_Mc"),
           py::arg("W_v_Mc"), py::arg("imu"))
-      .def("clear", &ComModule::clear);
+      .def("clear", &ComModule::clear)
+      .def("translate_real", &ComModule::translateReal, py::arg("W_d"),
+           "moves the real robot's CoM estimate by W_d (m): its odometry's frame moved");
 }
 
 }  // namespace

@@ -360,6 +360,35 @@ TEST_F(WarmEstimator, OutlierIsGatedThenRepeatedOutliersReset) {
   EXPECT_TRUE(stateFinite(est));
 }
 
+// A kinematics frame moved by a known amount (a re-anchored foot put on the floor): translate()
+// moves the estimate with it, so the jumped kinematics are neither gated nor taken for motion,
+// and the filter goes on as an untranslated one fed the unshifted kinematics, shifted.
+TEST_F(WarmEstimator, TranslateMovesTheEstimateWithTheKinematicsFrame) {
+  ComEstimator twin(model);
+  for (int k = 0; k < 500; ++k) twin.update(standing(1e-3 * k));
+  ASSERT_EQ(twin.estimate().pose, est.estimate().pose);
+  const Eigen::Vector3d d(0.0, 0.0, -0.014);  // far outside the position gate
+  const Eigen::Vector3d before = est.estimate().pose.head<3>();
+  est.translate(d);
+  EXPECT_LT((est.estimate().pose.head<3>() - before - d).norm(), 1e-15);
+  for (int k = 0; k < 200; ++k) {
+    ComInput shifted = standing(t()), plain = standing(t());
+    shifted.W_T_M.topRightCorner<3, 1>() += d;
+    const UpdateStatus st = est.update(shifted);
+    ++tick;
+    ASSERT_TRUE(st.clean()) << k;
+    twin.update(plain);
+    ASSERT_LT((est.estimate().pose.head<3>() - twin.estimate().pose.head<3>() - d).norm(), 1e-12);
+    ASSERT_LT((est.estimate().dcm - twin.estimate().dcm - d).norm(), 1e-9) << k;
+    ASSERT_LT((est.estimate().twist - twin.estimate().twist).norm(), 1e-12) << k;
+  }
+  // not finite: ignored
+  const ow::ComEstimate kept = est.estimate();
+  est.translate(Eigen::Vector3d(kNaN, 0.0, 0.0));
+  EXPECT_EQ(est.estimate().pose, kept.pose);
+  EXPECT_TRUE(stateFinite(est));
+}
+
 // Between the gate and gate × gate_downweight_factor a position is used with its noise inflated
 // so that its NIS sits on the gate: the state moves toward it, by less than an ordinary update,
 // and by exactly what the Kalman gain of the inflated noise gives.

@@ -81,6 +81,19 @@ def test_a_nan_sample_is_flagged_and_leaves_no_nan():
     assert not late.accepted() and late.has(owcomm.UpdateFlag.timestamp_not_increasing)
 
 
+def test_translate_moves_the_estimate_with_the_kinematics_frame():
+    est = owcomm.ComEstimator()
+    c = np.array([0.0, 0.0, 0.85])
+    for k in range(300):
+        est.update(k * 1e-3, com_pose(c), np.zeros(6), standing_imu())
+    d = np.array([0.0, 0.0, -0.014])
+    est.translate(d)
+    assert np.allclose(est.estimate.pose[:3], c + d, atol=1e-6)
+    # the kinematics in the moved frame are not an outlier
+    status = est.update(0.3, com_pose(c + d), np.zeros(6), standing_imu())
+    assert status.bits == 0, status.names
+
+
 def test_module_outputs_both_robots():
     module = owcomm.ComModule(owcomm.ComModuleConfig())
     c, cc = np.array([0.0, 0.0, 0.85]), np.array([0.01, 0.0, 0.85])

@@ -138,6 +138,12 @@ class ComEstimator {
   /// Forgets everything; the next valid update re-initializes.
   void clear() noexcept;
 
+  /// Moves the CoM estimate by W_d (m): the kinematics' frame moved by that much (a foot anchor
+  /// put back on the floor, a position fix), so the kinematic CoM's jump is not taken for motion
+  /// (or gated as an outlier). Velocity, biases and covariances are kept; the position outputs
+  /// and the DCM move with it. Nothing happens before initialization or for a non-finite W_d.
+  void translate(const Eigen::Vector3d& W_d) noexcept;
+
   /// latest outputs (meaningful once initialized())
   const ComEstimate& estimate() const noexcept { return out_; }
   /// true once a valid tick initialized the state

@@ -51,6 +51,10 @@ class ComModule {
   const ComEstimator& real() const noexcept { return real_; }
   const ComEstimator& commanded() const noexcept { return commanded_; }
 
+  /// Moves the real robot's CoM estimate by W_d (m): its odometry's frame moved (ComEstimator::
+  /// translate). The commanded robot's kinematics have no such correction.
+  void translateReal(const Eigen::Vector3d& W_d) noexcept { real_.translate(W_d); }
+
  private:
   ComEstimatorModel real_model_;
   ComEstimatorModel commanded_model_;
