@@ -62,6 +62,7 @@ void bindDescription(py::module_& m) {
       .def_readwrite("joint_angle_variance", &RobotPipelineConfig::joint_angle_variance)
       .def_readwrite("joint_velocity_variance", &RobotPipelineConfig::joint_velocity_variance)
       .def_readwrite("joint_limit_margin", &RobotPipelineConfig::joint_limit_margin)
+      .def_readwrite("level_floor", &RobotPipelineConfig::level_floor)
       .def_readwrite("com_offset", &RobotPipelineConfig::com_offset);
 }
 

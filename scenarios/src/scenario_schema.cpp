@@ -520,7 +520,10 @@ const Table<ow::RobotPipelineConfig>& fkmTable() {
             [](auto& p) -> auto& { return p.contacts.sole_compliance.y(); },
             Range::closed(0.0, 0.1), "rad/(N·m)", "the same about the foot's y axis")
         .number("sole_time_constant_s", contacts(&ow::ContactConfig::sole_time_constant),
-                Range::closed(0.0, 10.0), "s", "the tilt follows c·M through this first-order lag");
+                Range::closed(0.0, 10.0), "s", "the tilt follows c·M through this first-order lag")
+        .boolean("level_floor", &P::level_floor,
+                 "`fused`: a re-anchored foot, once flat, is put on the level floor the feet "
+                 "started on; false for stairs, slopes, uneven ground");
     return t;
   }();
   return t;

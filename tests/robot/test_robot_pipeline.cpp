@@ -13,9 +13,10 @@ namespace ow {
 namespace {
 
 RobotPipelineConfig bipedConfig(BaseOrientationSource source = BaseOrientationSource::kFused,
-                                bool com_offset = false) {
+                                bool com_offset = false, bool level_floor = true) {
   RobotPipelineConfig c;
   c.base_orientation = source;
+  c.level_floor = level_floor;
   c.com_offset.enabled = com_offset;
   c.comm.estimator.nominal_com_height = 0.85;
   // 12-bit encoders: LSB²/12, finite differences at 1 kHz
@@ -28,9 +29,9 @@ RobotPipelineConfig bipedConfig(BaseOrientationSource source = BaseOrientationSo
 /// A biped standing still on both feet, IMU level: the pipeline, its input and the tick count.
 struct Standing {
   explicit Standing(BaseOrientationSource source = BaseOrientationSource::kFused,
-                    bool com_offset = false)
+                    bool com_offset = false, bool level_floor = true)
       : model(test::bipedModel(), test::bipedDescription(), test::bipedJoints(),
-              bipedConfig(source, com_offset)),
+              bipedConfig(source, com_offset, level_floor)),
         pipeline(model),
         in(model.makeInput()) {
     setLoads(0.5, 0.5);
@@ -338,10 +339,14 @@ struct Landing {
   int reanchored_at = -1000;
   Eigen::Vector3d anchor = Eigen::Vector3d::Zero();
   Eigen::Vector3d kinematic = Eigen::Vector3d::Zero();  // where the kinematics put it on landing
+  // at the end: the right sole's centre in W and its anchored orientation
+  Eigen::Vector3d sole_centre = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d orientation = Eigen::Matrix3d::Identity();
+  bool gated_after_landing = false;  // the real CoMM gated the kinematic position after landing
 };
 
-Landing landRightFoot(double glitch) {
-  Standing s;
+Landing landRightFoot(double glitch, bool level_floor = true) {
+  Standing s(BaseOrientationSource::kFused, false, level_floor);
   s.run(300);
   const int land = 300, swing_ticks = 200;
   Landing out;
@@ -362,6 +367,7 @@ Landing landRightFoot(double glitch) {
       out.reanchored_at = k - land;
       out.anchor = s.pipeline.realOdometry().footPosition(1);
     }
+    if (k > land && o.real_status.has(UpdateFlag::kPositionGated)) out.gated_after_landing = true;
     if (k == land + 10) {
       const Eigen::Matrix4d& T = o.W_T_B;
       out.kinematic = T.topLeftCorner<3, 3>() * s.pipeline.realOdometry().B_p_foot(1) +
@@ -369,16 +375,38 @@ Landing landRightFoot(double glitch) {
     }
     expectFinite(s.pipeline);
   }
+  const LegOdometry& odometry = s.pipeline.realOdometry();
+  out.orientation = odometry.footOrientation(1);
+  out.sole_centre =
+      odometry.footPosition(1) + out.orientation * test::bipedDescription().feet[1].soleCentre();
   return out;
 }
 
 TEST(RobotPipeline, LandedFootIsReanchoredWhereTheKinematicsPutIt) {
-  const Landing l = landRightFoot(0.0);
+  // without level_floor: the re-anchoring alone (the next test puts the foot on the floor)
+  const Landing l = landRightFoot(0.0, false);
   EXPECT_EQ(l.reanchored_at, 0);
   // it landed 0.2 rad of hip and 0.1 of knee ahead of where it lifted (≈ 12 cm): there it is
   // anchored
   EXPECT_GT(l.anchor.x(), 0.05);
   EXPECT_LT((l.anchor - l.kinematic).norm(), 1e-6);
+}
+
+TEST(RobotPipeline, LandedFootIsLevelledOntoTheFloorItStartedOn) {
+  // the foot lands where the swung leg puts it, tilted and off the floor; once it is flat it is
+  // levelled and, with level_floor, its sole put back on the floor (z = 0); without, the height
+  // it was re-anchored with stays
+  const Landing on_floor = landRightFoot(0.0, true);
+  const Landing kept = landRightFoot(0.0, false);
+  EXPECT_NEAR(on_floor.orientation.col(2).z(), 1.0, 1e-12);
+  EXPECT_NEAR(kept.orientation.col(2).z(), 1.0, 1e-12);
+  EXPECT_NEAR(on_floor.sole_centre.z(), 0.0, 1e-12);
+  EXPECT_GT(std::abs(kept.sole_centre.z()), 2e-3);
+  // only the height changes
+  EXPECT_LT((on_floor.sole_centre - kept.sole_centre).head<2>().norm(), 1e-12);
+  // the CoMM's estimate moved with the anchor: the kinematic CoM's jump was not gated
+  EXPECT_FALSE(on_floor.gated_after_landing);
+  EXPECT_FALSE(kept.gated_after_landing);
 }
 
 TEST(RobotPipeline, ReanchoringWaitsUntilTheCoMMAcceptsTheKinematics) {

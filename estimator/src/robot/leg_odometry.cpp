@@ -74,6 +74,12 @@ void LegOdometry::levelFoot(int i) noexcept {
   R = levelled(R);
 }
 
+void LegOdometry::setFootHeight(int i, const Eigen::Vector3d& F_p, double z) noexcept {
+  if (i < 0 || i > 1 || !std::isfinite(z)) return;
+  Foot& f = feet_[static_cast<std::size_t>(i)];
+  f.W_p.z() = z - (f.W_R * F_p).z();
+}
+
 const LegOdometryOutput& LegOdometry::update(const Eigen::Ref<const Eigen::VectorXd>& q,
                                              const Eigen::Ref<const Eigen::VectorXd>& dq,
                                              const std::array<double, 2>& weights,

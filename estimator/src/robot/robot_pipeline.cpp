@@ -215,6 +215,9 @@ void RobotPipeline::setFootPoses(const Eigen::Vector3d& W_p_left, const Eigen::M
                                  const Eigen::Matrix3d& W_R_right) noexcept {
   real_.setFootAnchors(W_p_left, W_R_left, W_p_right, W_R_right);
   commanded_.setFootAnchors(W_p_left, W_R_left, W_p_right, W_R_right);
+  const auto& feet = model_->description().feet;
+  floor_z_ = 0.5 * ((W_p_left + W_R_left * feet[0].soleCentre()).z() +
+                    (W_p_right + W_R_right * feet[1].soleCentre()).z());
   feet_given_ = true;
 }
 
@@ -363,11 +366,10 @@ void RobotPipeline::placeFeet(const RobotInput& in, const ImuChannels& imu) noex
   std::array<Eigen::Vector3d, 2> p, sole_centre;
   std::array<Eigen::Matrix3d, 2> F;
   for (int i = 0; i < 2; ++i) {
-    const FootDescription& fd = model_->description().feet[static_cast<std::size_t>(i)];
     p[i] = R * real_.B_p_foot(i);
     F[i] = levelled(R * real_.B_R_foot(i));  // the sole horizontal, heading kept
-    const Eigen::Vector3d F_c(0.5 * (fd.x_min + fd.x_max), 0.5 * (fd.y_min + fd.y_max), fd.z);
-    sole_centre[i] = p[i] + F[i] * F_c;
+    sole_centre[i] =
+        p[i] + F[i] * model_->description().feet[static_cast<std::size_t>(i)].soleCentre();
   }
   // origin midway between the sole centres, on the floor
   const Eigen::Vector3d shift = -0.5 * (sole_centre[0] + sole_centre[1]);
@@ -382,6 +384,7 @@ void RobotPipeline::updateAnchors() noexcept {
   // an encoder glitch had been re-anchored through the glitch and kept it for good
   // (fault_encoder_glitch: 13 of 20 seeds ended 5-9 mm off)
   const bool suspect = out_.real_status.kinematicsDoubted() || !last_odometry_ok_;
+  std::array<double, 2> lowered{0.0, 0.0};  // how far each foot's anchor was put down (m)
   for (std::size_t i = 0; i < 2; ++i) {
     if (weight_[i] > 0.0 && last_weight_[i] <= 0.0 && attitude_.initialized()) {
       reanchor_pending_[i] = true;
@@ -392,7 +395,7 @@ void RobotPipeline::updateAnchors() noexcept {
       level_pending_[i] = true;
       out_.status.set(RobotFlag::kFootReanchored);
     } else if (level_pending_[i] && out_.feet[i].flat) {
-      real_.levelFoot(static_cast<int>(i));
+      lowered[i] = levelFoot(static_cast<int>(i));
       level_pending_[i] = false;
       out_.status.set(RobotFlag::kFootLevelled);
     }
@@ -405,6 +408,22 @@ void RobotPipeline::updateAnchors() noexcept {
   for (std::size_t i = 0; i < 2; ++i) {
     if (reanchor_pending_[i] && weight_[1 - i] > 0.0) odometry_weight_[i] = 0.0;
   }
+  // a foot put down on the floor moves the kinematic CoM by its share of the anchoring at once;
+  // the real CoMM's estimate moves with it (that is the odometry's frame, not the robot, moving)
+  const double w_sum = odometry_weight_[0] + odometry_weight_[1];
+  const double w_left = w_sum > 0.0 ? odometry_weight_[0] / w_sum : 0.5;
+  const double down = w_left * lowered[0] + (1.0 - w_left) * lowered[1];
+  if (down != 0.0) comm_.translateReal(Eigen::Vector3d(0.0, 0.0, -down));
+}
+
+double RobotPipeline::levelFoot(int i) noexcept {
+  // levelled on its first flat tick; with level_floor also put on the floor the soles started on
+  real_.levelFoot(i);
+  if (!model_->config().level_floor) return 0.0;
+  const double z_before = real_.footPosition(i).z();
+  real_.setFootHeight(i, model_->description().feet[static_cast<std::size_t>(i)].soleCentre(),
+                      floor_z_);
+  return z_before - real_.footPosition(i).z();
 }
 
 void RobotPipeline::propagateAttitude(const RobotInput& in, const ImuChannels& imu) noexcept {

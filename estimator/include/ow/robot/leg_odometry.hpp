@@ -115,6 +115,11 @@ class LegOdometry {
   /// its toe, say).
   void levelFoot(int i) noexcept;
 
+  /// Moves foot `i`'s anchor vertically so that the point `F_p` of its sole (in the foot link's
+  /// frame) is at height `z` in W, its orientation unchanged: a levelled foot put on a floor of
+  /// known height.
+  void setFootHeight(int i, const Eigen::Vector3d& F_p, double z) noexcept;
+
   const LegOdometryOutput& output() const noexcept { return out_; }
   /// anchored position W_p_F (m) and orientation W_R_F of foot i (0 left, 1 right)
   const Eigen::Vector3d& footPosition(int i) const noexcept { return feet_[i & 1].W_p; }

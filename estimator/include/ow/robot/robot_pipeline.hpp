@@ -54,6 +54,10 @@ struct FootDescription {
 
   /// the sole rectangle in S and the sensor's height above the sole, as footContact() takes it
   SoleGeometry soleGeometry() const noexcept;
+  /// the centre of the sole's bottom face in F (m)
+  Eigen::Vector3d soleCentre() const noexcept {
+    return {0.5 * (x_min + x_max), 0.5 * (y_min + y_max), z};
+  }
 };
 
 /// What the robot side needs to know about the robot beyond its URDF. Defaults: the project
@@ -116,6 +120,13 @@ struct RobotPipelineConfig {
   /// measurement (a corrupt encoder word, a wrong offset): the tick's kinematics are rejected.
   /// MuJoCo's soft limits and a real joint's compliance stay well within it
   double joint_limit_margin = 0.1;
+  /// the floor is one level plane at the height the soles stood at on the first tick (0 after
+  /// placeFeet, the given soles' mean after setFootPoses): a re-anchored foot levelled on its first
+  /// flat tick is also put on it, its sole centre at that height. Leg odometry has no height
+  /// reference of its own: a foot re-anchored after a hop or a step carries the error of the
+  /// kinematics it was anchored through (push_forward_large: 14 mm). false for stairs, slopes or
+  /// uneven ground, where the re-anchored height is kept
+  bool level_floor = true;
   /// the real robot's CoM offset from the ankle CoP (com_offset.hpp)
   ComOffsetConfig com_offset;
 };
@@ -322,6 +333,8 @@ class RobotPipeline {
   void classifyContacts(const RobotInput& in) noexcept;
   void placeFeet(const RobotInput& in, const ImuChannels& imu) noexcept;
   void updateAnchors() noexcept;
+  // levels a landed foot once flat (and puts it on the floor); returns how far it went down (m)
+  double levelFoot(int i) noexcept;
   void propagateAttitude(const RobotInput& in, const ImuChannels& imu) noexcept;
   void realOdometryStep(const RobotInput& in, const ImuChannels& imu) noexcept;
   void correctAttitude(const ImuChannels& imu) noexcept;
@@ -351,6 +364,7 @@ class RobotPipeline {
   ClockBackRun clock_back_;        // stamps behind the last accepted one (the CoMM's rule)
   bool started_ = false;           // a tick was accepted
   bool feet_given_ = false;        // setFootPoses() was called
+  double floor_z_ = 0.0;           // the soles' mean height when the feet were placed (m)
   bool joints_ok_ = false;         // this tick's measured angles are finite
   bool last_odometry_ok_ = false;  // the last real odometry pass was finite
   std::array<double, 2> last_weight_{1.0, 1.0};            // stance weights of the last tick
