@@ -6,7 +6,7 @@ controller: {dcm_source: true}
 pushes:
   - {body: pelvis, start_s: 1.0, duration_s: 0.1, impulse_ns: [30, 0, 0]}
 expect:
-  dcm_est_rmse_m: {max: 0.011}  # target 8 mm NOT met on 1 of 8 seeds since the true DCM (in the loop) takes b from the true CoM height: mean 6.1, worst 9.2 mm (gate: worst + 20 %); with the nominal true b seeds 1-24 reached 8.5 mm too
+  dcm_est_rmse_m: {max: 0.008}  # target 8 mm met since level_floor: mean 5.75, worst 7.48 mm (before 6.08 / 9.16, gated then at worst + 20 %)
   dcm_est_to_raw_rmse_ratio: {max: 0.333}  # >= 3x better than raw; measured 0.055
   dcm_est_to_lpf_rmse_ratio: {max: 1.0}  # beats the low-pass baseline; measured 0.611
   dcm_est_lag_s: {min: -0.0100, max: 0.005}  # target |lag| <= 5 ms NOT met on 3 of 8 seeds: mean -3.1, worst -8.3 ms (gate: worst + 20 %)
