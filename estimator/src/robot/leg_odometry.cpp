@@ -59,6 +59,12 @@ void LegOdometry::reanchorFoot(int i) noexcept {
   f.W_R = R * data_.W_R_L[static_cast<std::size_t>(f.link)];
 }
 
+std::array<double, 2> normalizedWeights(const std::array<double, 2>& weights) noexcept {
+  const double w_sum = weights[0] + weights[1];
+  const double left = w_sum > 0.0 ? weights[0] / w_sum : 0.5;
+  return {left, 1.0 - left};
+}
+
 Eigen::Matrix3d levelled(const Eigen::Matrix3d& W_R_F) noexcept {
   // the smallest rotation that takes the sole's normal to the vertical (about a horizontal axis)
   const Eigen::Vector3d n = W_R_F.col(2);
@@ -91,11 +97,8 @@ const LegOdometryOutput& LegOdometry::update(const Eigen::Ref<const Eigen::Vecto
 
   // stance weights normalized; the heavier stance foot's orientation through the leg joints
   // (exact while it is flat)
-  const double w_sum = weights[0] + weights[1];
-  const double wl = w_sum > 0.0 ? weights[0] / w_sum : 0.5;
-  const double wr = 1.0 - wl;
-  const std::array<double, 2> w = {wl, wr};
-  const int stance = wl >= wr ? 0 : 1;
+  const std::array<double, 2> w = normalizedWeights(weights);
+  const int stance = w[0] >= w[1] ? 0 : 1;
   const Foot& sf = feet_[static_cast<std::size_t>(stance)];
   out_.stance_foot = stance;
   out_.W_R_B_stance = sf.W_R * data_.W_R_L[static_cast<std::size_t>(sf.link)].transpose();

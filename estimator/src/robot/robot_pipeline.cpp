@@ -410,9 +410,8 @@ void RobotPipeline::updateAnchors() noexcept {
   }
   // a foot put down on the floor moves the kinematic CoM by its share of the anchoring at once;
   // the real CoMM's estimate moves with it (that is the odometry's frame, not the robot, moving)
-  const double w_sum = odometry_weight_[0] + odometry_weight_[1];
-  const double w_left = w_sum > 0.0 ? odometry_weight_[0] / w_sum : 0.5;
-  const double down = w_left * lowered[0] + (1.0 - w_left) * lowered[1];
+  const std::array<double, 2> w = normalizedWeights(odometry_weight_);
+  const double down = w[0] * lowered[0] + w[1] * lowered[1];
   if (down != 0.0) comm_.translateReal(Eigen::Vector3d(0.0, 0.0, -down));
 }
 

@@ -77,6 +77,10 @@ struct LegOdometryOutput {
       Eigen::Matrix<double, 6, 6>::Constant(std::numeric_limits<double>::quiet_NaN());
 };
 
+/// Stance weights {left, right} (≥ 0) normalized to sum 1, as LegOdometry::update() anchors with
+/// them; both 0 (no foot loaded): {0.5, 0.5}.
+std::array<double, 2> normalizedWeights(const std::array<double, 2>& weights) noexcept;
+
 /// `W_R_F` turned by the smallest rotation (about a horizontal axis) that makes its z axis — a
 /// sole's normal — vertical: the heading about the vertical is kept.
 Eigen::Matrix3d levelled(const Eigen::Matrix3d& W_R_F) noexcept;
