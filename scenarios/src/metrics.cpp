@@ -83,38 +83,41 @@ std::vector<MetricInfo> estimatorMetrics() {
   };
 }
 
+/// The reported covariance's metrics of one estimate (`prefix` "dcm_est", `what` "DCM") over its
+/// first `axes` axes, named as runner.cpp's Consistency writes them: the fractions of the samples
+/// inside 1 and 2 sigma and the mean NEES per axis.
+void addConsistencyMetrics(std::vector<MetricInfo>& c, const std::string& prefix,
+                           const std::string& what, int axes) {
+  const char* axis[3] = {"x", "y", "z"};
+  const std::pair<const char*, std::string> kinds[3] = {
+      {"_1sigma_fraction_", "fraction of the samples whose estimated " + what +
+                                " x error is within 1 sigma of its reported variance (about "
+                                "0.68 for a right covariance)"},
+      {"_2sigma_fraction_", "fraction within 2 sigma of the estimated " + what +
+                                " in x (about 0.95 for a right covariance)"},
+      {"_nees_", "mean normalized estimation error squared of the estimated " + what +
+                     " in x, error^2 / variance (about 1 for a right covariance; > 1 "
+                     "overconfident)"}};
+  for (const auto& [infix, description] : kinds) {
+    for (int a = 0; a < axes; ++a) {
+      c.push_back({prefix + infix + axis[a], "1", false,
+                   a == 0 ? description : std::string("the same for ") + axis[a]});
+    }
+  }
+}
+
 /// The catalogue's metrics of the reported covariances and of the DCM against the feet.
 std::vector<MetricInfo> consistencyMetrics() {
-  return {
-      {"dcm_est_1sigma_fraction_x", "1", false,
-       "fraction of the samples whose estimated DCM x error is within 1 sigma of its reported "
-       "variance (about 0.68 for a right covariance)"},
-      {"dcm_est_1sigma_fraction_y", "1", false, "the same for y"},
-      {"dcm_est_2sigma_fraction_x", "1", false,
-       "fraction within 2 sigma in x (about 0.95 for a right covariance)"},
-      {"dcm_est_2sigma_fraction_y", "1", false, "the same for y"},
-      {"dcm_est_nees_x", "1", false,
-       "mean normalized estimation error squared of the estimated DCM in x, error^2 / variance "
-       "(about 1 for a right covariance; > 1 overconfident)"},
-      {"dcm_est_nees_y", "1", false, "the same for y"},
-      {"dcm_feet_est_rmse_m", "m", false,
-       "RMS horizontal error of the estimated DCM relative to the loaded feet (their origins "
-       "weighted by the F/T load shares; the robot side's kinematics for the estimate, MuJoCo's "
-       "for the truth) after settle_s: the leg odometry's drift in W cancels"},
-      {"dcm_feet_lpf_rmse_m", "m", false, "the same for the low-pass baseline DCM"},
-      {"com_est_1sigma_fraction_x", "1", false,
-       "fraction of the samples whose estimated CoM x error is within 1 sigma of its reported "
-       "variance (about 0.68 for a right covariance)"},
-      {"com_est_1sigma_fraction_y", "1", false, "the same for y"},
-      {"com_est_1sigma_fraction_z", "1", false, "the same for z"},
-      {"com_est_2sigma_fraction_x", "1", false, "the same within 2 sigma (about 0.95)"},
-      {"com_est_2sigma_fraction_y", "1", false, "the same for y"},
-      {"com_est_2sigma_fraction_z", "1", false, "the same for z"},
-      {"com_est_nees_x", "1", false,
-       "mean normalized estimation error squared of the estimated CoM in x (about 1)"},
-      {"com_est_nees_y", "1", false, "the same for y"},
-      {"com_est_nees_z", "1", false, "the same for z"},
-  };
+  std::vector<MetricInfo> c;
+  addConsistencyMetrics(c, "dcm_est", "DCM", 2);
+  c.push_back({"dcm_feet_est_rmse_m", "m", false,
+               "RMS horizontal error of the estimated DCM relative to the loaded feet (their "
+               "origins weighted by the F/T load shares; the robot side's kinematics for the "
+               "estimate, MuJoCo's for the truth) after settle_s: the leg odometry's drift in W "
+               "cancels"});
+  c.push_back({"dcm_feet_lpf_rmse_m", "m", false, "the same for the low-pass baseline DCM"});
+  addConsistencyMetrics(c, "com_est", "CoM", 3);
+  return c;
 }
 
 /// The catalogue's metrics through the gait (walk_metrics.hpp, runner.cpp's WalkTally).
