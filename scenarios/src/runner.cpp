@@ -197,7 +197,37 @@ struct Consistency {
 /// p̂ᵢ from the robot side's kinematics, pᵢ MuJoCo's. What a balance or walking controller acts
 /// on (the DCM against its feet); the leg odometry's drift in W (a foot that slipped, a re-anchored
 /// foot) is common to ξ̂ and p̂ and cancels. Estimate and low-pass baseline.
+/// The RMS of a horizontal error per minute of simulated time ([0, 60) s, [60, 120) s, …),
+/// over the samples after settle_s; null for a minute without samples (summary.json's
+/// *_per_minute_m: the soak's drift check, scripts/soak.sh)
+struct PerMinuteRms {
+  PerMinuteRms(double settle, double duration_s)
+      : settle_s(settle),
+        sum(static_cast<std::size_t>(std::ceil(duration_s / 60.0)), 0.0),
+        count(sum.size(), 0) {}
+  void add(double t, double squared_error) {
+    const auto minute = static_cast<std::size_t>(std::max(0.0, t) / 60.0);
+    if (t < settle_s || minute >= sum.size()) return;
+    sum[minute] += squared_error;
+    ++count[minute];
+  }
+  nlohmann::ordered_json write() const {
+    nlohmann::ordered_json out = nlohmann::ordered_json::array();
+    for (std::size_t k = 0; k < sum.size(); ++k) {
+      out.push_back(count[k] == 0 ? nlohmann::ordered_json(nullptr)
+                                  : nlohmann::ordered_json(
+                                        std::sqrt(sum[k] / static_cast<double>(count[k]))));
+    }
+    return out;
+  }
+  double settle_s;
+  std::vector<double> sum;
+  std::vector<std::size_t> count;
+};
+
 struct DcmFeetErrors {
+  DcmFeetErrors(double settle, double duration_s)
+      : settle_s(settle), per_minute(settle, duration_s) {}
   void add(double t, const ow::sim::StepRecord& r, const Eigen::Vector3d& xi_lpf) {
     const double load = r.foot_load[0] + r.foot_load[1];
     if (t < settle_s || !(load > 0.0)) return;
@@ -208,7 +238,9 @@ struct DcmFeetErrors {
     }
     const Eigen::Vector2d truth = r.truth.dcm.head<2>() - true_support;
     if (!truth.allFinite() || !est_support.allFinite()) return;
-    est_ss += (r.est_dcm.head<2>() - est_support - truth).squaredNorm();
+    const double est_error = (r.est_dcm.head<2>() - est_support - truth).squaredNorm();
+    est_ss += est_error;
+    per_minute.add(t, est_error);
     lpf_ss += (xi_lpf.head<2>() - est_support - truth).squaredNorm();
     ++count;
   }
@@ -218,6 +250,8 @@ struct DcmFeetErrors {
     m["dcm_feet_lpf_rmse_m"] = std::sqrt(lpf_ss / n);
   }
   double settle_s;
+  /// the estimate's error per minute (dcm_feet_est_rmse_per_minute_m)
+  PerMinuteRms per_minute;
   std::size_t count = 0;
   double est_ss = 0.0, lpf_ss = 0.0;
 };
@@ -249,12 +283,9 @@ struct DcmErrors {
         raw(spec.settle_s, spec.max_lag_s, dt),
         lpf(spec.settle_s, spec.max_lag_s, dt),
         settle_s(spec.settle_s),
-        feet{spec.settle_s},
-        keep_error_series(!spec.sensors.faults.empty()) {
-    const auto minutes = static_cast<std::size_t>(std::ceil(spec.duration_s / 60.0));
-    minute_sum.assign(minutes, 0.0);
-    minute_count.assign(minutes, 0);
-  }
+        feet(spec.settle_s, spec.duration_s),
+        per_minute(spec.settle_s, spec.duration_s),
+        keep_error_series(!spec.sensors.faults.empty()) {}
   void add(double t, const Eigen::Vector3d& truth, const Eigen::Vector3d& xi_est,
            const Eigen::Vector3d& xi_raw, const Eigen::Vector3d& xi_lpf,
            const Eigen::Vector3d& est_variance) {
@@ -266,33 +297,18 @@ struct DcmErrors {
       error_t.push_back(t);
       error.push_back((xi_est - truth).head<2>().norm());
     }
-    const auto minute = static_cast<std::size_t>(std::max(0.0, t) / 60.0);
-    if (t < settle_s || minute >= minute_sum.size()) return;
-    minute_sum[minute] += (xi_est - truth).head<2>().squaredNorm();
-    ++minute_count[minute];
-  }
-  /// RMS of the estimate's horizontal error per minute of simulated time (after settle_s; null
-  /// for a minute without samples)
-  nlohmann::ordered_json perMinuteRms() const {
-    nlohmann::ordered_json out = nlohmann::ordered_json::array();
-    for (std::size_t k = 0; k < minute_sum.size(); ++k) {
-      out.push_back(minute_count[k] == 0
-                        ? nlohmann::ordered_json(nullptr)
-                        : nlohmann::ordered_json(
-                              std::sqrt(minute_sum[k] / static_cast<double>(minute_count[k]))));
-    }
-    return out;
+    per_minute.add(t, (xi_est - truth).head<2>().squaredNorm());
   }
   OnlineHorizontalError est, raw, lpf;
   Consistency consistency{"dcm_est", 2};
   double settle_s;
   DcmFeetErrors feet;
+  /// the estimate's horizontal error per minute (dcm_est_rmse_per_minute_m)
+  PerMinuteRms per_minute;
   /// the estimate's horizontal error per tick, for recovery_time_s: kept only in a run with
   /// sensor faults (16 bytes per tick: 58 MB for an hour)
   bool keep_error_series;
   std::vector<double> error_t, error;
-  std::vector<double> minute_sum;
-  std::vector<std::size_t> minute_count;
 };
 
 /// The CoM's position and velocity errors of the estimate, the raw kinematics and the low-pass
@@ -866,7 +882,9 @@ RunResult runScenario(const ScenarioSpec& spec, const RunOptions& options) {
   walk_tally.write(result.summary.metrics);
   computeMetrics(spec, recorder.errors(), recorder.comErrors(), result);
   fillSummary(spec, config, options.repo_root, result);
-  result.summary.extra["dcm_est_rmse_per_minute_m"] = recorder.errors().perMinuteRms();
+  result.summary.extra["dcm_est_rmse_per_minute_m"] = recorder.errors().per_minute.write();
+  result.summary.extra["dcm_feet_est_rmse_per_minute_m"] =
+      recorder.errors().feet.per_minute.write();
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   result.summary.extra["wall_time_s"] = result.wall_time_s;

@@ -448,6 +448,13 @@ TEST(Runner, DcmRelativeToTheFeetCancelsTheOdometryDrift) {
   const RunResult r = runScenario(spec, o);
   const double feet = r.summary.metrics.at("dcm_feet_est_rmse_m");
   EXPECT_NEAR(feet, std::sqrt(ss / static_cast<double>(n)), 1e-12);
+  // a 4 s run is one minute: its per-minute series (the soak's drift check) is the whole RMS
+  const auto& minutes = r.summary.extra.at("dcm_feet_est_rmse_per_minute_m");
+  ASSERT_EQ(minutes.size(), 1u);
+  EXPECT_NEAR(minutes[0].get<double>(), feet, 1e-12);
+  const auto& w_minutes = r.summary.extra.at("dcm_est_rmse_per_minute_m");
+  ASSERT_EQ(w_minutes.size(), 1u);
+  EXPECT_NEAR(w_minutes[0].get<double>(), r.summary.metrics.at("dcm_est_rmse_m"), 1e-9);
   EXPECT_LT(start_gap, 1e-3);  // the anchors start where MuJoCo's feet are
   EXPECT_GT(drift, 3e-3);      // and drift once the feet slip
   EXPECT_LT(feet, 0.75 * r.summary.metrics.at("dcm_est_rmse_m"));
