@@ -30,15 +30,15 @@ echo "peak RSS: $((rss_kb / 1024)) MB ($rss_kb kB); wall time $wall"
 jq -r '"simulated: \(.duration_s) s, \(.pushes | length) pushes, fell: \(.metrics.fell), " +
        "DCM est RMS \(.metrics.dcm_est_rmse_m * 1000 | . * 1000 | round / 1000) mm, " +
        "max \(.metrics.dcm_est_max_m * 1000 | . * 100 | round / 100) mm"' "$summary"
-# per_minute KEY LABEL: one line on summary.json's per-minute series KEY (mm); the slope is the
+# per_minute KEY WHAT: one line on summary.json's per-minute series KEY (mm); the slope is the
 # least-squares line through the finite minutes (minute index k, RMS y)
 per_minute() {
-  jq -r --arg key "$1" --arg label "$2" '
+  jq -r --arg key "$1" --arg what "$2" '
     def mm: . * 1000 | . * 1000 | round / 1000;
     .[$key] as $m | [range(0; $m | length) | select($m[.] != null) | [., $m[.]]] as $p |
     ($p | length) as $n | ($p | map(.[0]) | add / $n) as $kx | ($p | map(.[1]) | add / $n) as $ky |
     ($p | map((.[0] - $kx) * (.[1] - $ky)) | add) as $sxy | ($p | map((.[0] - $kx) * (.[0] - $kx)) | add) as $sxx |
-    "per-minute DCM est RMS, \($label) (mm): \($m | length) minutes, mean \($ky | mm), " +
+    "per-minute DCM est RMS, \($what) (mm): \($m | length) minutes, mean \($ky | mm), " +
     "first \($m[0] | mm), last \($m[-1] | mm), max \($p | map(.[1]) | max | mm), " +
     "slope \(if $sxx > 0 then $sxy / $sxx | mm else null end) per minute, " +
     "non-finite minutes \(($m | length) - $n)"' "$summary"
