@@ -1,9 +1,9 @@
 name: walk_forward
-description: Walking forward, 12 steps of 0.16 m in 0.6 s + 0.2 s double support (0.20 m/s), DCM plan as the reference, TRUE DCM in the loop (with the estimated DCM it falls after about 7 steps)
+description: Walking forward, 12 steps of 0.16 m in 0.6 s + 0.2 s double support (0.20 m/s), DCM plan as the reference, estimated DCM in the loop (relative to the feet)
 duration_s: 14.0
 check_seeds: 8
 controller:
-  dcm_source: true  # NOT the estimate: walking forward its DCM is cm off and the robot falls
+  dcm_source: estimated
 walk:
   steps: 12
   stride: 0.16
@@ -14,4 +14,4 @@ walk:
   final_double_support_time: 0.8
   start_s: 0.5
 expect:
-  fell: false  # seeds 1-8 pass; seeds 1-32: 2 fall (fragile: 0.2 m strides fall on 4 of 16, the estimated DCM on 5 of 16)
+  fell: false  # seeds 1-8 pass; seeds 1-32: 2 fall (10, 22); 12 fell with the DCM fed back in W (walk.dcm_relative_to_feet: false)

@@ -690,6 +690,10 @@ const Table<WalkSpec>& walkTable() {
         .boolean(
             "swing_from_stance", c(&C::swing_from_stance),
             "aim the swing foot from the stance foot's measured pose, not the commanded pelvis")
+        .boolean("dcm_relative_to_feet", c(&C::dcm_relative_to_feet),
+                 "feed back the DCM and CoM relative to the standing feet, placed on the plan's "
+                 "(the odometry's drift and the landing errors cancel)")
+
         .number("stride", g(&G::stride), Range::closed(-0.45, 0.45), "m",
                 "forward advance per step; 0 = stepping in place")
         .number("lateral", g(&G::lateral), Range::closed(-0.3, 0.3), "m", "sideways per step")

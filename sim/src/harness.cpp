@@ -500,6 +500,7 @@ void Harness::controlWalking(double dt) {
   in.com = *feedback.com;
   record_.controller_dcm = in.dcm;
   in.foot_load = {pipeline_->output().feet[0].load, pipeline_->output().feet[1].load};
+  in.feet = config_.dcm_source == DcmSource::kTrue ? record_.true_feet : record_.est_feet;
   if (gravity_) {
     // the weight on the standing feet: by their loads, all on the stance foot in single support
     const auto& feet = walk_reference_.feet;

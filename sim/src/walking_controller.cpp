@@ -102,6 +102,22 @@ void WalkingController::start(const Eigen::Ref<const Eigen::VectorXd>& q,
   started_ = true;
 }
 
+Eigen::Vector2d WalkingController::feetShift(const WalkingInput& in) const noexcept {
+  Eigen::Vector2d shift = Eigen::Vector2d::Zero();
+  if (!config_.dcm_relative_to_feet) return shift;
+  // the plan's standing feet, weighted by their loads (as the gravity feed-forward's)
+  double sum = 0.0;
+  for (int side = 0; side < 2; ++side) {
+    const auto k = static_cast<std::size_t>(side);
+    const FootReference& f = in.reference->feet[k];
+    if (f.swinging) continue;
+    const double w = std::max(in.foot_load[k], 1.0);
+    shift += w * (ankleTarget(side, f.land_position, f.land_yaw, 0.0) - in.feet[k]).head<2>();
+    sum += w;
+  }
+  return sum > 0.0 && shift.allFinite() ? Eigen::Vector2d(shift / sum) : Eigen::Vector2d::Zero();
+}
+
 void WalkingController::trackDcm(const WalkingInput& in) noexcept {
   const WalkReference& ref = *in.reference;
   const Eigen::Vector2d xi = in.dcm.head<2>();
@@ -207,22 +223,27 @@ void WalkingController::ankleStrategy(const WalkReference& ref, const WalkingInp
 const ControllerOutput& WalkingController::update(const Eigen::Ref<const Eigen::VectorXd>& q,
                                                   const Eigen::Ref<const Eigen::VectorXd>& dq,
                                                   const WalkingInput& in) noexcept {
+  // the feedback in the plan's frame
+  WalkingInput fb = in;
+  const Eigen::Vector2d shift = feetShift(in);
+  fb.dcm.head<2>() += shift;
+  fb.com.head<2>() += shift;
   // low-passed encoder velocities for the D terms
   const double alpha = 1.0 - std::exp(-2.0 * kPi * velocity_cutoff_hz_ * in.dt);
   if (!started_) {
     dq_filtered_ = dq;
-    start(q, in);
+    start(q, fb);
   } else {
     dq_filtered_ += alpha * (dq - dq_filtered_);
   }
   // DCM feedback → CoM command; feet and pelvis → leg joint targets
-  trackDcm(in);
+  trackDcm(fb);
   legTargets(q, *in.reference);
   // joint PD about the targets, the ankle strategy, the actuator limits
   out_.q_command = target_;
   out_.torque = kp_.cwiseProduct(target_ - q) - kd_.cwiseProduct(dq_filtered_);
   if (in.feedforward) out_.torque += *in.feedforward;
-  ankleStrategy(*in.reference, in);
+  ankleStrategy(*in.reference, fb);
   out_.torque = out_.torque.cwiseMax(-limits_).cwiseMin(limits_);
   return out_;
 }

@@ -360,7 +360,9 @@ TEST(Runner, WalkInPlaceReportsTheGaitMetricsTheTimeseriesGives) {
   EXPECT_EQ(j["walk"]["footsteps_planned"], steps.size());
   EXPECT_EQ(m["walk_touchdowns_missed"], 0.0);
   EXPECT_EQ(j["walk"]["touchdowns"], steps.size());
-  // plausible: errors of mm to cm, a slip below a centimetre, the landing error's mean below max
+  // plausible: errors of mm to cm, a slip of millimetres (seed 1: 14.5 mm since the feedback is
+  // relative to the feet, 4 mm before; 32 seeds: mean 8.1, worst 26 mm), the landing error's
+  // mean below its max
   for (const char* k : {"walk_dcm_est_rmse_m", "walk_dcm_est_rmse_ds_m", "walk_dcm_est_rmse_ss_m",
                         "walk_dcm_est_rmse_touchdown_m", "walk_dcm_lpf_rmse_m",
                         "walk_com_est_rmse_ss_m", "walk_dcm_real_vs_cmd_rmse_m"}) {
@@ -370,7 +372,7 @@ TEST(Runner, WalkInPlaceReportsTheGaitMetricsTheTimeseriesGives) {
   EXPECT_GT(m["walk_comvel_est_rmse_mps"].get<double>(), 1e-4);
   EXPECT_LT(m["walk_comvel_est_rmse_mps"].get<double>(), 0.5);
   EXPECT_GE(m["walk_foot_slip_max_m"].get<double>(), 0.0);
-  EXPECT_LT(m["walk_foot_slip_max_m"].get<double>(), 0.01);
+  EXPECT_LT(m["walk_foot_slip_max_m"].get<double>(), 0.03);
   EXPECT_LE(m["walk_landing_error_mean_m"].get<double>(), m["walk_landing_error_max_m"]);
   EXPECT_EQ(m["walk_landing_error_max_m"], j["walk"]["landing_error_max_m"]);
   // the phases, independently of the plan's segments

@@ -9,6 +9,7 @@ add_executable(owcomm-test-sim
   test_world.cpp
   test_controller.cpp
   test_leg_ik.cpp
+  test_walking_controller.cpp
   test_fault_injector.cpp
   test_harness.cpp
   test_base_attitude.cpp

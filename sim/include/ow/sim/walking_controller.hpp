@@ -91,6 +91,12 @@ struct WalkingConfig {
   /// aim the swing foot relative to the stance foot's measured pose (leg FK) instead of the
   /// commanded pelvis
   bool swing_from_stance = true;
+  /// feed back the source's DCM and CoM relative to the source's standing feet, placed on the
+  /// plan's: ξ_fb = ξ + s_plan − s, s the load-weighted feet the plan has standing (foot link
+  /// origins: the robot side's for the estimated and raw sources, MuJoCo's for the true one).
+  /// The leg odometry's drift in W (slipped, re-anchored feet) is common to ξ and s and cancels,
+  /// and so does a foot landed off its footstep
+  bool dcm_relative_to_feet = true;
 };
 
 /// The legs' joints and geometry, from the model.
@@ -114,6 +120,9 @@ struct WalkingInput {
   Eigen::Vector3d com = Eigen::Vector3d::Zero();
   /// vertical loads {left, right} from the ankle F/T (N)
   std::array<double, 2> foot_load{0.0, 0.0};
+  /// the feet {left, right} in the frame of `dcm` and `com` (foot link origins, m), for
+  /// WalkingConfig::dcm_relative_to_feet
+  std::array<Eigen::Vector3d, 2> feet{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   /// feed-forward joint torques (N m, controller order), or null
   const Eigen::VectorXd* feedforward = nullptr;
 };
@@ -140,6 +149,8 @@ class WalkingController {
 
  private:
   void start(const Eigen::Ref<const Eigen::VectorXd>& q, const WalkingInput& in) noexcept;
+  /// the shift s_plan − s of WalkingConfig::dcm_relative_to_feet (zero when off or unknown)
+  Eigen::Vector2d feetShift(const WalkingInput& in) const noexcept;
   void trackDcm(const WalkingInput& in) noexcept;
   void legTargets(const Eigen::Ref<const Eigen::VectorXd>& q, const WalkReference& ref) noexcept;
   void ankleStrategy(const WalkReference& ref, const WalkingInput& in) noexcept;
