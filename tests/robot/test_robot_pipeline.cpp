@@ -333,7 +333,8 @@ TEST(RobotPipeline, StalledClockIsRejectedWithoutARestart) {
 
 /// Lifts the right foot for 300 ticks, swinging it 0.2 rad forward at the hip and 0.1 rad at the
 /// knee (the left foot carries the robot), then lands it there; `glitch` adds a knee encoder
-/// glitch of that size from 3 ticks before the landing to 5 after. Returns the tick the foot was
+/// glitch of that size from 3 ticks before the landing to 5 after; from `left_lifts` ticks after
+/// the landing on (if ≥ 0) the left foot carries nothing. Returns the tick the foot was
 /// re-anchored at (relative to the landing) and the right foot's anchor then.
 struct Landing {
   int reanchored_at = -1000;
@@ -345,7 +346,7 @@ struct Landing {
   bool gated_after_landing = false;  // the real CoMM gated the kinematic position after landing
 };
 
-Landing landRightFoot(double glitch, bool level_floor = true) {
+Landing landRightFoot(double glitch, bool level_floor = true, int left_lifts = -1) {
   Standing s(BaseOrientationSource::kFused, false, level_floor);
   s.run(300);
   const int land = 300, swing_ticks = 200;
@@ -360,7 +361,8 @@ Landing landRightFoot(double glitch, bool level_floor = true) {
     s.in.q[1] = 0.1 * phase;   // right knee
     s.in.dq[0] = -0.2 * rate;
     s.in.dq[1] = 0.1 * rate;
-    s.setLoads(1.0, k < land ? 0.0 : 0.4);
+    const bool left_lifted = left_lifts >= 0 && k >= land + left_lifts;
+    s.setLoads(left_lifted ? 0.0 : 1.0, k < land ? 0.0 : 0.4);
     if (k >= land - 3 && k <= land + 5) s.in.q[1] += glitch;
     const RobotOutput& o = s.tick();
     if (o.status.has(RobotFlag::kFootReanchored) && out.reanchored_at == -1000) {
@@ -416,6 +418,20 @@ TEST(RobotPipeline, ReanchoringWaitsUntilTheCoMMAcceptsTheKinematics) {
   const Landing glitched = landRightFoot(0.3);
   EXPECT_GT(glitched.reanchored_at, 5);
   EXPECT_LT((glitched.anchor - clean.anchor).norm(), 1e-3);
+}
+
+TEST(RobotPipeline, SwungFootLeftAloneIsReanchoredThoughTheKinematicsAreDoubted) {
+  // the same glitched landing, then the left foot lifts 7 ticks after it, the glitch over (the
+  // re-anchoring uses the last tick's kinematics) but the CoMM still doubting: the right foot,
+  // which swung 0.3 s, is re-anchored at once, where the true angles put it. Before, its anchor from before the swing (12 cm back) carried the base
+  // alone, the CoMM gated the jump, and the doubt kept the re-anchoring waiting (walk_forward
+  // seed 10 fell so)
+  const Landing clean = landRightFoot(0.0);
+  const Landing waiting = landRightFoot(0.3);
+  ASSERT_GT(waiting.reanchored_at, 7);  // still doubted when the left foot lifts
+  const Landing alone = landRightFoot(0.3, true, 7);
+  EXPECT_EQ(alone.reanchored_at, 7);
+  EXPECT_LT((alone.anchor - clean.anchor).norm(), 1e-3);
 }
 
 TEST(RobotPipelineModel, BadDescriptionOrSettingIsNamed) {

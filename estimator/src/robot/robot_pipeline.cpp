@@ -9,6 +9,11 @@ namespace ow {
 
 namespace {
 
+// a foot without weight for this long has swung (a step; a hop's flight or a bounce lasts
+// milliseconds, a humanoid's swing tenths of a second): its old anchor is no guide to where it
+// landed (s)
+constexpr double kStepTime = 0.1;
+
 constexpr FlagName kRobotFlagNames[] = {
     {static_cast<std::uint32_t>(RobotFlag::kTimestampRejected), "timestamp_rejected"},
     {static_cast<std::uint32_t>(RobotFlag::kJointPositionRejected), "joint_position_rejected"},
@@ -387,9 +392,18 @@ void RobotPipeline::updateAnchors() noexcept {
   std::array<double, 2> lowered{0.0, 0.0};  // how far each foot's anchor was put down (m)
   for (std::size_t i = 0; i < 2; ++i) {
     if (weight_[i] > 0.0 && last_weight_[i] <= 0.0 && attitude_.initialized()) {
+      // (a bounce of a foot still waiting keeps what its first touchdown ended)
+      stepped_[i] = (reanchor_pending_[i] && stepped_[i]) || unloaded_time_[i] >= kStepTime;
       reanchor_pending_[i] = true;
     }
-    if (reanchor_pending_[i] && weight_[i] > 0.0 && !suspect) {
+    unloaded_time_[i] = weight_[i] > 0.0 ? 0.0 : unloaded_time_[i] + dt_;
+    // (or at once, doubted or not, when a foot that swung is the only one with weight: its stale
+    // anchor, where it stood before its swing, would then be the base pose's only source, a
+    // stride or two off — walk_forward seed 10 jumped 0.33 m back, the CoMM gated that, and the
+    // doubt kept the re-anchoring waiting to the fall. After a hop or a bounce the foot is near
+    // its old anchor, and the doubt, an impact's, is worth waiting for)
+    const bool alone = weight_[1 - i] <= 0.0;
+    if (reanchor_pending_[i] && weight_[i] > 0.0 && (!suspect || (alone && stepped_[i]))) {
       real_.reanchorFoot(static_cast<int>(i));
       reanchor_pending_[i] = false;
       level_pending_[i] = true;

@@ -371,6 +371,8 @@ class RobotPipeline {
   std::array<double, 2> commanded_last_weight_{1.0, 1.0};  // the same, for the commanded feet
   std::array<bool, 2> level_pending_{false, false};        // landed, not yet flat (kFused)
   std::array<bool, 2> reanchor_pending_{false, false};     // landed on suspect kinematics (kFused)
+  std::array<double, 2> unloaded_time_{0.0, 0.0};  // how long each foot has had no weight (s)
+  std::array<bool, 2> stepped_{false, false};      // the pending landing ended a swing (kStepTime)
   // kImu: the last valid IMU attitude as a base orientation, and its rate in W
   Eigen::Matrix3d last_W_R_B_ = Eigen::Matrix3d::Identity();
   Eigen::Vector3d last_W_omega_ = Eigen::Vector3d::Zero();
