@@ -14,4 +14,4 @@ walk:
   final_double_support_time: 0.8
   start_s: 0.5
 expect:
-  fell: false  # seeds 1-8 pass; seeds 1-32: 2 fall (10, 22); 12 fell with the DCM fed back in W (walk.dcm_relative_to_feet: false)
+  fell: false  # seeds 1-8 pass; seeds 1-32: 1 falls (22); 7 with the DCM fed back in W (walk.dcm_relative_to_feet: false), 12 before stop 27

@@ -14,4 +14,4 @@ walk:
   final_double_support_time: 0.8
   start_s: 0.5
 expect:
-  fell: false  # seeds 1-32: none falls (2 did with the DCM fed back in W, walk.dcm_relative_to_feet: false)
+  fell: false  # seeds 1-32: none falls (2 with the DCM fed back in W, walk.dcm_relative_to_feet: false)

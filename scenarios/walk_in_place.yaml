@@ -14,4 +14,4 @@ walk:
   final_double_support_time: 0.8
   start_s: 0.5
 expect:
-  fell: false  # seeds 1-32: no fall on any (13 footsteps landed, 1.3-3.4 cm mean landing error, seeds 1-8)
+  fell: false  # seeds 1-32: no fall on any (1 with the DCM fed back in W); 13 footsteps landed, 1.1-5.2 cm mean landing error, seeds 1-8
