@@ -440,7 +440,7 @@ void expectSteadyStateMatchesDare(const Eigen::Matrix<double, N, N>& F,
   // F (I − K H); run long enough for ρ^(2k) < 1e-16, so what is left is rounding
   const Eigen::Matrix<double, N, M> K_ss = X * H.transpose() * Sx.inverse();
   const MatN closed_loop = F * (MatN::Identity() - K_ss * H);
-  const double rho = closed_loop.eigenvalues().cwiseAbs().maxCoeff();
+  const double rho = Eigen::MatrixXd(closed_loop).eigenvalues().cwiseAbs().maxCoeff();
   ASSERT_LT(rho, 1.0);
   const int steps = static_cast<int>(std::ceil(std::log(1e-16) / (2.0 * std::log(rho)))) + 10;
   ASSERT_LT(steps, 100000);

@@ -29,6 +29,10 @@ struct Continuous {
   }
 };
 
+// the matrix exponential of a dynamic-size copy: one instantiation of Eigen's Padé code serves
+// every size below (five fixed sizes had taken most of this file's compile time)
+Eigen::MatrixXd expm(const Eigen::MatrixXd& a) { return a.exp(); }
+
 struct Discrete {
   Mat9 F, Q;
   Eigen::Matrix<double, 9, 3> B;
@@ -39,17 +43,17 @@ struct Discrete {
 Discrete byMatrixExponential(const Continuous& c, double dt) {
   Discrete d;
   const Mat9 Adt = c.A * dt;
-  d.F = Adt.exp();
+  d.F = expm(Adt);
   Eigen::Matrix<double, 12, 12> aug = Eigen::Matrix<double, 12, 12>::Zero();
   aug.topLeftCorner<9, 9>() = c.A * dt;
   aug.topRightCorner<9, 3>() = c.Bc * dt;
-  const Eigen::Matrix<double, 12, 12> aug_exp = aug.exp();
+  const Eigen::Matrix<double, 12, 12> aug_exp = expm(aug);
   d.B = aug_exp.topRightCorner<9, 3>();
   Eigen::Matrix<double, 18, 18> vl = Eigen::Matrix<double, 18, 18>::Zero();
   vl.topLeftCorner<9, 9>() = -c.A * dt;
   vl.topRightCorner<9, 9>() = c.GQcGt * dt;
   vl.bottomRightCorner<9, 9>() = c.A.transpose() * dt;
-  const Eigen::Matrix<double, 18, 18> C = vl.exp();
+  const Eigen::Matrix<double, 18, 18> C = expm(vl);
   const Mat9 F_vl = C.bottomRightCorner<9, 9>().transpose();
   d.Q = F_vl * C.topRightCorner<9, 9>();
   // Van Loan's F must be the same F
@@ -151,12 +155,12 @@ TEST(ComProcessModel, AxisModelMatchesMatrixExponential) {
       Eigen::Matrix4d aug = Eigen::Matrix4d::Zero();
       aug.topLeftCorner<3, 3>() = A * dt;
       aug(1, 3) = dt;
-      const Eigen::Vector3d B_ref = aug.exp().topRightCorner<3, 1>();
+      const Eigen::Vector3d B_ref = expm(aug).topRightCorner<3, 1>();
       Eigen::Matrix<double, 6, 6> vl = Eigen::Matrix<double, 6, 6>::Zero();
       vl.topLeftCorner<3, 3>() = -A * dt;
       vl.topRightCorner<3, 3>() = W * dt;
       vl.bottomRightCorner<3, 3>() = A.transpose() * dt;
-      const Eigen::Matrix<double, 6, 6> C = vl.exp();
+      const Eigen::Matrix<double, 6, 6> C = expm(vl);
       const Eigen::Matrix3d F_ref = C.bottomRightCorner<3, 3>().transpose();
       const Eigen::Matrix3d Q_ref = F_ref * C.topRightCorner<3, 3>();
       ow::ComAxisProcessMatrices m;
