@@ -192,11 +192,6 @@ struct Consistency {
   std::array<double, 3> nees_sum{}, inside_1sigma{}, inside_2sigma{};
 };
 
-/// The DCM's error relative to the feet that carry the robot, ‖(ξ̂ − ŝ) − (ξ − s)‖ horizontally,
-/// after settle_s: s = Σ wᵢ pᵢ over the feet's origins with the robot side's F/T load shares wᵢ,
-/// p̂ᵢ from the robot side's kinematics, pᵢ MuJoCo's. What a balance or walking controller acts
-/// on (the DCM against its feet); the leg odometry's drift in W (a foot that slipped, a re-anchored
-/// foot) is common to ξ̂ and p̂ and cancels. Estimate and low-pass baseline.
 /// The RMS of a horizontal error per minute of simulated time ([0, 60) s, [60, 120) s, …),
 /// over the samples after settle_s; null for a minute without samples (summary.json's
 /// *_per_minute_m: the soak's drift check, scripts/soak.sh)
@@ -225,6 +220,11 @@ struct PerMinuteRms {
   std::vector<std::size_t> count;
 };
 
+/// The DCM's error relative to the feet that carry the robot, ‖(ξ̂ − ŝ) − (ξ − s)‖ horizontally,
+/// after settle_s: s = Σ wᵢ pᵢ over the feet's origins with the robot side's F/T load shares wᵢ,
+/// p̂ᵢ from the robot side's kinematics, pᵢ MuJoCo's. What a balance or walking controller acts
+/// on (the DCM against its feet); the leg odometry's drift in W (a foot that slipped, a re-anchored
+/// foot) is common to ξ̂ and p̂ and cancels. Estimate and low-pass baseline.
 struct DcmFeetErrors {
   DcmFeetErrors(double settle, double duration_s)
       : settle_s(settle), per_minute(settle, duration_s) {}

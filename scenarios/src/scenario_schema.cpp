@@ -693,7 +693,6 @@ const Table<WalkSpec>& walkTable() {
         .boolean("dcm_relative_to_feet", c(&C::dcm_relative_to_feet),
                  "feed back the DCM and CoM relative to the standing feet, placed on the plan's "
                  "(the odometry's drift and the landing errors cancel)")
-
         .number("stride", g(&G::stride), Range::closed(-0.45, 0.45), "m",
                 "forward advance per step; 0 = stepping in place")
         .number("lateral", g(&G::lateral), Range::closed(-0.3, 0.3), "m", "sideways per step")

@@ -12,8 +12,10 @@
 //   joints        legs by closed-form IK of the feet relative to the pelvis (leg_ik.hpp), the
 //                 rest at the posture; joint PD to those targets plus, on each loaded foot, the
 //                 ankle torques that move its CoP toward r (BalanceController's ankle strategy)
-// Contact switching follows the plan's timing. Uses what a robot has: encoders, a DCM and CoM
-// estimate, ankle loads, and the model's leg geometry. Frames W (world) and P (pelvis); SI units.
+// The DCM ξ and CoM fed back are the source's, taken relative to the standing feet and placed on
+// the plan's footsteps (WalkingConfig::dcm_relative_to_feet). Contact switching follows the plan's
+// timing. Uses what a robot has: encoders, a DCM and CoM estimate, ankle loads, and the model's
+// leg geometry. Frames W (world) and P (pelvis); SI units.
 #pragma once
 
 #include <Eigen/Core>
