@@ -504,8 +504,7 @@ void Harness::controlWalking(double dt) {
   if (gravity_) {
     // the weight on the standing feet: by their loads, all on the stance foot in single support
     const auto& feet = walk_reference_.feet;
-    std::array<double, 2> w = {feet[0].swinging ? 0.0 : std::max(in.foot_load[0], 1.0),
-                               feet[1].swinging ? 0.0 : std::max(in.foot_load[1], 1.0)};
+    std::array<double, 2> w = standingFootWeights(walk_reference_, in.foot_load);
     const double sum = w[0] + w[1];
     w = {w[0] / sum, w[1] / sum};
     const double yaw = 0.5 * (feet[0].land_yaw + feet[1].land_yaw);

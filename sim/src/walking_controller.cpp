@@ -102,18 +102,24 @@ void WalkingController::start(const Eigen::Ref<const Eigen::VectorXd>& q,
   started_ = true;
 }
 
+std::array<double, 2> standingFootWeights(const WalkReference& ref,
+                                          const std::array<double, 2>& load) noexcept {
+  return {ref.feet[0].swinging ? 0.0 : std::max(load[0], 1.0),
+          ref.feet[1].swinging ? 0.0 : std::max(load[1], 1.0)};
+}
+
 Eigen::Vector2d WalkingController::feetShift(const WalkingInput& in) const noexcept {
   Eigen::Vector2d shift = Eigen::Vector2d::Zero();
   if (!config_.dcm_relative_to_feet) return shift;
-  // the plan's standing feet, weighted by their loads (as the gravity feed-forward's)
+  // the plan's standing feet, weighted by their loads
+  const std::array<double, 2> w = standingFootWeights(*in.reference, in.foot_load);
   double sum = 0.0;
   for (int side = 0; side < 2; ++side) {
     const auto k = static_cast<std::size_t>(side);
     const FootReference& f = in.reference->feet[k];
     if (f.swinging) continue;
-    const double w = std::max(in.foot_load[k], 1.0);
-    shift += w * (ankleTarget(side, f.land_position, f.land_yaw, 0.0) - in.feet[k]).head<2>();
-    sum += w;
+    shift += w[k] * (ankleTarget(side, f.land_position, f.land_yaw, 0.0) - in.feet[k]).head<2>();
+    sum += w[k];
   }
   return sum > 0.0 && shift.allFinite() ? Eigen::Vector2d(shift / sum) : Eigen::Vector2d::Zero();
 }

@@ -113,6 +113,12 @@ struct LegChains {
   std::array<double, 2> sole_depth{0.08, 0.08};
 };
 
+/// Each foot's share of the weight in `ref`, not normalized: 0 for a foot the plan swings, its
+/// ankle load (N) otherwise, at least 1 N. The gravity feed-forward's shares and the feedback
+/// relative to the feet (WalkingConfig::dcm_relative_to_feet) both weigh the feet so.
+std::array<double, 2> standingFootWeights(const WalkReference& ref,
+                                          const std::array<double, 2>& load) noexcept;
+
 /// What update() reads.
 struct WalkingInput {
   double dt = 1e-3;
