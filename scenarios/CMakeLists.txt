@@ -25,6 +25,7 @@ set(OWCOMM_SCENARIOS_SOURCES
   src/footsteps.cpp
   src/dcm_plan.cpp
   src/planned_walk.cpp
+  src/step_recovery.cpp
   src/walk_metrics.cpp
 )
 

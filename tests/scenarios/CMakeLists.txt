@@ -3,6 +3,7 @@
 set(OWCOMM_SCENARIOS_TEST_SOURCES
   test_lipm.cpp
   test_capture_region.cpp
+  test_step_recovery.cpp
   test_robot_compile.cpp
   test_walking.cpp
   test_walk_metrics.cpp
