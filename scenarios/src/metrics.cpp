@@ -169,6 +169,23 @@ std::vector<MetricInfo> walkMetrics() {
   };
 }
 
+/// The catalogue's metrics of the recovery step (step_recovery.hpp, runner.cpp's StepTally).
+std::vector<MetricInfo> steppingMetrics() {
+  return {
+      {"steps_taken", "1", false,
+       "recovery steps taken (0 or 1; null if the scenario has no `stepping`)"},
+      {"step_trigger_time_s", "s", false,
+       "when the ICP (the controller's DCM source) left the support polygon and the step began"},
+      {"step_in_capture_region", "1", false,
+       "1 if the footstep was placed inside the one-step capture region computed at the "
+       "trigger, 0 if the region was empty (the landing then the reachable point nearest the "
+       "touchdown ICP)"},
+      {"step_landing_error_m", "m", false,
+       "horizontal distance of the landed sole centre (true pose) from the chosen footstep, at "
+       "the plan's landing time"},
+  };
+}
+
 }  // namespace
 
 const std::vector<MetricInfo>& metricCatalog() {
@@ -176,6 +193,7 @@ const std::vector<MetricInfo>& metricCatalog() {
     std::vector<MetricInfo> c = estimatorMetrics();
     for (MetricInfo& m : consistencyMetrics()) c.push_back(std::move(m));
     for (MetricInfo& m : walkMetrics()) c.push_back(std::move(m));
+    for (MetricInfo& m : steppingMetrics()) c.push_back(std::move(m));
     return c;
   }();
   return catalog;

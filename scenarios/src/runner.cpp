@@ -21,6 +21,7 @@
 #include "ow/scenarios/online_metrics.hpp"
 #include "ow/scenarios/planned_walk.hpp"
 #include "ow/scenarios/scenario_loader.hpp"
+#include "ow/scenarios/step_recovery.hpp"
 #include "ow/scenarios/walk_metrics.hpp"
 #include "ow/sim/sensors/rng.hpp"
 
@@ -798,6 +799,134 @@ struct WalkTally {
   }
 };
 
+/// The recovery step of a standing scenario with `stepping:` (step_recovery.hpp): watches the
+/// ICP of the controller's DCM source each tick and, when it leaves the two soles' support, plans
+/// one footstep from the source's CoM and DCM and hands it to the harness (the walking controller
+/// then replaces the balancer); re-chooses the landing while the foot swings. The stance is the
+/// soles' poses at the decision (MuJoCo's, as a walk's plan starts from them; the feedback
+/// relative to the feet absorbs the odometry's few mm).
+class StepTally {
+ public:
+  StepTally(const ScenarioSpec& spec, const ow::sim::Harness& h) : spec_(spec) {
+    const mjModel* m = h.world().model();
+    for (std::size_t f = 0; f < 2; ++f) {
+      geoms_[f] = h.config().robot_spec.feet[f].sole_geom;
+      const int g = mj_name2id(m, mjOBJ_GEOM, geoms_[f].c_str());
+      soles_[f] = Eigen::Vector2d(m->geom_size[3 * g], m->geom_size[3 * g + 1]);
+    }
+  }
+
+  /// After each tick: steps when the ICP has left the support, adjusts the landing while the
+  /// foot swings, checks the landing.
+  void record(ow::sim::Harness& h) {
+    if (!spec_.stepping) return;
+    const ow::sim::StepRecord& r = h.record();
+    const Eigen::Vector2d icp = r.controller_dcm.head<2>();
+    if (!walk_) {
+      const ow::walking::Stance stance = stanceNow(h);
+      if (std::isnan(trigger_time_) &&
+          ow::walking::needsStep(ow::walking::supportPolygon(stance, soles_), icp,
+                                 *spec_.stepping)) {
+        trigger_time_ = r.t;
+      }
+      if (r.t >= trigger_time_ + spec_.stepping->decision_delay - 0.5 * h.world().timestep()) {
+        step(h, stance, icp);
+      }
+      return;
+    }
+    if (h.walkReference().steps_landed < 1) {
+      adjust(h, icp);
+      return;
+    }
+    if (landed_) return;
+    landed_ = true;
+    const std::string& geom = geoms_[choice_.footstep.foot == ow::walking::Side::kLeft ? 0 : 1];
+    landing_error_ =
+        (solePose(h.world().model(), h.world().data(), geom).position - choice_.footstep.position)
+            .norm();
+  }
+
+  /// steps_taken, step_trigger_time_s, step_in_capture_region, step_landing_error_m into `m`,
+  /// the step's details into `extra` ("step")
+  void write(MetricValues& m, nlohmann::ordered_json& extra) const {
+    if (!spec_.stepping) return;
+    m["steps_taken"] = walk_ ? 1.0 : 0.0;
+    if (!walk_) return;
+    m["step_trigger_time_s"] = trigger_time_;
+    m["step_in_capture_region"] = choice_.in_region ? 1.0 : 0.0;
+    m["step_landing_error_m"] = landed_ ? landing_error_ : kNaN;
+    const auto point = [](const Eigen::Vector2d& v) {
+      return nlohmann::ordered_json{v.x(), v.y()};
+    };
+    nlohmann::ordered_json region = nlohmann::ordered_json::array();
+    for (const Eigen::Vector2d& v : choice_.region.region) region.push_back(point(v));
+    const ow::walking::Footstep& f = choice_.footstep;
+    extra["step"] = {{"foot", ow::walking::sideName(f.foot)},
+                     {"decided_s", walk_->startTime()},
+                     {"icp_at_decision", point(icp_)},
+                     {"first_position", point(first_position_)},
+                     {"position", point(f.position)},
+                     {"yaw", f.yaw},
+                     {"icp_at_touchdown", point(choice_.icp_at_touchdown)},
+                     {"capture_region_status", ow::lipm::statusName(choice_.region.status)},
+                     {"capture_region", region}};
+  }
+
+ private:
+  ow::walking::Stance stanceNow(const ow::sim::Harness& h) const {
+    ow::walking::Stance stance;
+    stance.left = solePose(h.world().model(), h.world().data(), geoms_[0]);
+    stance.right = solePose(h.world().model(), h.world().data(), geoms_[1]);
+    return stance;
+  }
+
+  /// Plans the recovery footstep for the ICP `icp` and hands it to the harness.
+  void step(ow::sim::Harness& h, const ow::walking::Stance& stance, const Eigen::Vector2d& icp) {
+    const ow::sim::StepRecord& r = h.record();
+    const double b = h.dcmTimeConstant();
+    const double omega = 1.0 / b;
+    choice_ =
+        ow::walking::chooseRecoveryStep(stance, soles_, icp, omega, r.foot_load, *spec_.stepping);
+    // the reference starts from the source's CoM and DCM
+    const Eigen::Vector3d com = spec_.dcm_source == DcmSource::kTrue  ? r.truth.com
+                                : spec_.dcm_source == DcmSource::kRaw ? r.raw_com
+                                                                      : r.est_com;
+    walk_ = std::make_shared<ow::walking::RecoveryWalk>(
+        stance, choice_.footstep, icp, com, choice_.cop, omega,
+        spec_.stepping->final_double_support_time, r.t);
+    h.setWalk(walk_, spec_.stepping->controller);
+    stance_ = stance;
+    icp_ = icp;
+    first_position_ = choice_.footstep.position;
+  }
+
+  /// While the foot swings, until freeze_time before touchdown: the landing for the ICP now.
+  void adjust(const ow::sim::Harness& h, const Eigen::Vector2d& icp) {
+    const double left = walk_->landingTime() - h.record().t;
+    if (left < spec_.stepping->freeze_time || !icp.allFinite()) return;
+    const ow::walking::RecoveryStep now = ow::walking::landingFor(
+        stance_, soles_, icp, 1.0 / h.dcmTimeConstant(), choice_.footstep.foot,
+        std::min(left, spec_.stepping->swing_time), *spec_.stepping);
+    choice_ = now;
+    // a re-plan when the landing moved by a millimetre
+    if ((now.footstep.position - walk_->footstep().position).norm() > 1e-3) {
+      walk_->moveLanding(now.footstep.position);
+    }
+  }
+
+  const ScenarioSpec& spec_;
+  std::array<std::string, 2> geoms_;
+  std::array<ow::walking::SoleHalfSize, 2> soles_{};
+  std::shared_ptr<ow::walking::RecoveryWalk> walk_;
+  ow::walking::Stance stance_;
+  ow::walking::RecoveryStep choice_;
+  Eigen::Vector2d icp_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d first_position_ = Eigen::Vector2d::Zero();
+  double trigger_time_ = kNaN;
+  bool landed_ = false;
+  double landing_error_ = kNaN;
+};
+
 }  // namespace
 
 ow::sim::HarnessConfig toHarnessConfig(const ScenarioSpec& spec, const fs::path& repo_root) {
@@ -847,6 +976,7 @@ RunResult runScenario(const ScenarioSpec& spec, const RunOptions& options) {
   const double b = harness->dcmTimeConstant();
   const std::shared_ptr<const ow::walking::PlannedWalk> walk = startWalk(spec, *harness);
   WalkTally walk_tally(walk.get(), *harness, spec.settle_s);
+  StepTally step_tally(spec, *harness);
   result.mass = harness->world().model()->body_subtreemass[0];
   result.omega = 1.0 / b;
 
@@ -860,6 +990,7 @@ RunResult runScenario(const ScenarioSpec& spec, const RunOptions& options) {
   const auto on_step = [&](const ow::sim::StepRecord& r) {
     recorder.record(r, harness->world().model(), harness->world().data());
     if (walk) walk_tally.record(*harness, recorder.lpfDcm());
+    step_tally.record(*harness);
     if (options.on_step) options.on_step(r, harness->world().model(), harness->world().data());
     if (options.progress && ++tick % 200 == 0) options.progress(r.t / spec.duration_s);
   };
@@ -880,6 +1011,7 @@ RunResult runScenario(const ScenarioSpec& spec, const RunOptions& options) {
   // metrics (the walk's first: computeMetrics evaluates the expectations), then the summary (the
   // wall time last)
   walk_tally.write(result.summary.metrics);
+  step_tally.write(result.summary.metrics, result.summary.extra);
   computeMetrics(spec, recorder.errors(), recorder.comErrors(), result);
   fillSummary(spec, config, options.repo_root, result);
   result.summary.extra["dcm_est_rmse_per_minute_m"] = recorder.errors().per_minute.write();

@@ -731,6 +731,48 @@ void readWalk(Reader& r, const Node& node, const std::string& path, ScenarioSpec
 }
 
 // ---------------------------------------------------------------------------------------------
+// stepping
+
+const Table<ow::walking::SteppingSpec>& steppingTable() {
+  using S = ow::walking::SteppingSpec;
+  static const Table<S> t = [] {
+    Table<S> t;
+    t.number("trigger_margin", &S::trigger_margin, Range::closed(-0.1, 0.5), "m",
+             "step once the ICP is this far outside the support polygon of both soles "
+             "(negative: inside)")
+        .number("decision_delay", &S::decision_delay, Range::closed(0.0, 1.0), "s",
+                "the balancer goes on this long after the trigger; then the step is chosen for "
+                "the ICP then, and the plan starts")
+        .number("weight_shift_time", &S::weight_shift_time, Range::openClosed(0.0, 2.0), "s",
+                "the plan's double support before lift-off")
+        .number("swing_time", &S::swing_time, Range::openClosed(0.0, 2.0), "s",
+                "single support: the swing")
+        .number("final_double_support_time", &S::final_double_support_time,
+                Range::openClosed(0.0, 5.0), "s",
+                "after the landing, the DCM brought to rest over the mid-feet point")
+        .number("freeze_time", &S::freeze_time, Range::closed(0.0, 2.0), "s",
+                "while the foot swings the landing is re-chosen every tick until this long "
+                "before touchdown")
+        .number("reach", &S::reach, Range::openClosed(0.0, 1.0), "m",
+                "largest distance of the landing sole centre from the stance sole centre")
+        .number("min_width", &S::min_width, Range::closed(0.0, 0.5), "m",
+                "least distance of the landing sole centre from the stance sole's centre line")
+        .number("dcm_gain", member(&S::controller, &ow::sim::WalkingConfig::dcm_gain),
+                Range::closed(0.0, 100.0), "1/s", "the walking controller's DCM feedback gain")
+        .number("swing_height", member(&S::controller, &ow::sim::WalkingConfig::swing_height),
+                Range::closed(0.0, 0.2), "m", "swing foot apex above the ground");
+    return t;
+  }();
+  return t;
+}
+
+void readStepping(Reader& r, const Node& node, const std::string& path, ScenarioSpec& s) {
+  ow::walking::SteppingSpec stepping;
+  readSection(r, node, path, steppingTable(), stepping);
+  s.stepping = stepping;
+}
+
+// ---------------------------------------------------------------------------------------------
 // the whole document
 
 void readDescription(Reader& r, const Node& v, const std::string& p, ScenarioSpec& s) {
@@ -800,7 +842,11 @@ const Table<ScenarioSpec>& topTable() {
         .custom("sweep", "map", "", "absent", "", "present = the run is a sweep: `sweep` below",
                 readSweep)
         .custom("walk", "map", "", "absent", "",
-                "present = the robot walks (walking controller, DCM plan): `walk` below", readWalk);
+                "present = the robot walks (walking controller, DCM plan): `walk` below", readWalk)
+        .custom("stepping", "map", "", "absent", "not with `walk`",
+                "present = the standing robot steps once its ICP leaves the support: `stepping` "
+                "below",
+                readStepping);
     return t;
   }();
   return t;
@@ -880,6 +926,13 @@ void checkSweep(const Reader& r, const ScenarioSpec& s) {
   }
 }
 
+void checkStepping(const Reader& r, const ScenarioSpec& s) {
+  // a recovery step while walking (the plan re-made around it) is not built
+  if (s.stepping && s.walk) {
+    failAt(r, "stepping", "no `walk` (a recovery step is taken from standing)", "both");
+  }
+}
+
 /// The estimator's own validation, with nominal_period from the control period.
 void checkEstimator(const Reader& r, const ScenarioSpec& s) {
   ComEstimatorConfig c = s.robot.comm.estimator;
@@ -918,6 +971,7 @@ ScenarioSpec readScenario(Reader& r, const Node& root, const std::string& defaul
   checkTiming(r, s);
   checkEvents(r, s);
   checkSweep(r, s);
+  checkStepping(r, s);
   checkEstimator(r, s);
   return s;
 }
@@ -942,6 +996,7 @@ const std::vector<SectionDoc>& scenarioSchema() {
         expectBoundsTable().doc("expect.<metric>", ExpectBounds{}),
         sweepTable().doc("sweep", SweepSpec{}),
         walkTable().doc("walk", WalkSpec{}),
+        steppingTable().doc("stepping", ow::walking::SteppingSpec{}),
     };
   }();
   return sections;

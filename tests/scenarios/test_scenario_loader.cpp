@@ -235,6 +235,21 @@ TEST(ScenarioLoader, ControlPeriodDefaultsToTheTimestep) {
   EXPECT_DOUBLE_EQ(loadScenarioString("timestep_s: 0.002\n", "s.yaml").control_period_s, 0.002);
 }
 
+TEST(ScenarioLoader, SteppingIsReadAndRefusedBesideAWalk) {
+  const ow::scenarios::ScenarioSpec s =
+      loadScenarioString("stepping: {swing_time: 0.4, trigger_margin: -0.01}\n", "s.yaml");
+  ASSERT_TRUE(s.stepping.has_value());
+  EXPECT_DOUBLE_EQ(s.stepping->swing_time, 0.4);
+  EXPECT_DOUBLE_EQ(s.stepping->trigger_margin, -0.01);
+  EXPECT_DOUBLE_EQ(s.stepping->reach, ow::walking::SteppingSpec{}.reach);
+  EXPECT_FALSE(loadScenarioString("duration_s: 2\n", "s.yaml").stepping.has_value());
+  EXPECT_EQ(errorOf("walk: {steps: 2}\nstepping: {}\n"),
+            "s.yaml:2:11: stepping: expected no `walk` (a recovery step is taken from standing), "
+            "got both");
+  EXPECT_TRUE(startsWith(errorOf("stepping:\n  swing_time: 0\n"),
+                         "s.yaml:2:15: stepping.swing_time: expected"));
+}
+
 TEST(ScenarioLoader, UnknownKeyAtDepthNamesLineColumnAndPath) {
   const std::string text =
       "duration_s: 2\nsensors:\n  imu:\n    preset: bmi088\n"

@@ -28,6 +28,7 @@
 #include "ow/sim/sensors/encoder_model.hpp"
 #include "ow/sim/sensors/force_torque_model.hpp"
 #include "ow/sim/sensors/imu_presets.hpp"
+#include "ow/scenarios/step_recovery.hpp"
 #include "ow/sim/walking_controller.hpp"
 
 namespace ow::scenarios {
@@ -216,6 +217,8 @@ struct ScenarioSpec {
   std::optional<SweepSpec> sweep;
   /// present iff the robot walks (walking controller instead of the balancer)
   std::optional<WalkSpec> walk;
+  /// present iff the standing robot steps when the ICP leaves its support (step_recovery.hpp)
+  std::optional<ow::walking::SteppingSpec> stepping;
 
   // provenance (filled by the loader)
   /// the scenario file, empty for a string
