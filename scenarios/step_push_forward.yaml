@@ -4,7 +4,7 @@ duration_s: 5.0
 check_seeds: 8
 pushes:
   - {body: pelvis, start_s: 1.0, duration_s: 0.1, impulse_ns: [40, 0, 0]}
-stepping: {}  # swing_time 0.5 s was chosen on this push, seeds 1-8 (0.3 s: 0/8 recover at 40 N s)
+stepping: {}  # swing_time 0.5 s was chosen on this push, seeds 1-8 (0.3 s: 2/8 recover at 40 N s; docs/walking.md)
 expect:
   fell: false  # seeds 1-8 recover; without stepping (stepping: null) all 8 fall
   steps_taken: {min: 1}
