@@ -742,14 +742,15 @@ const Table<ow::walking::SteppingSpec>& steppingTable() {
              "(negative: inside)")
         .number("decision_delay", &S::decision_delay, Range::closed(0.0, 1.0), "s",
                 "the balancer goes on this long after the trigger; then the step is chosen for "
-                "the ICP then, and the plan starts")
+                "the ICP then, and the walking controller takes over")
         .number("weight_shift_time", &S::weight_shift_time, Range::openClosed(0.0, 2.0), "s",
-                "the plan's double support before lift-off")
+                "double support before lift-off")
         .number("swing_time", &S::swing_time, Range::openClosed(0.0, 2.0), "s",
                 "single support: the swing")
         .number("final_double_support_time", &S::final_double_support_time,
                 Range::openClosed(0.0, 5.0), "s",
-                "after the landing, the DCM brought to rest over the mid-feet point")
+                "after the landing the reference DCM decays to the mid-feet point with time "
+                "constant half this")
         .number("freeze_time", &S::freeze_time, Range::closed(0.0, 2.0), "s",
                 "while the foot swings the landing is re-chosen every tick until this long "
                 "before touchdown")

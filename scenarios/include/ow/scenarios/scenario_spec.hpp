@@ -22,13 +22,13 @@
 #include "ow/robot/robot_pipeline.hpp"
 #include "ow/scenarios/footsteps.hpp"
 #include "ow/scenarios/robot_description.hpp"
+#include "ow/scenarios/step_recovery.hpp"
 #include "ow/sim/controller.hpp"
 #include "ow/sim/harness.hpp"
 #include "ow/sim/push.hpp"
 #include "ow/sim/sensors/encoder_model.hpp"
 #include "ow/sim/sensors/force_torque_model.hpp"
 #include "ow/sim/sensors/imu_presets.hpp"
-#include "ow/scenarios/step_recovery.hpp"
 #include "ow/sim/walking_controller.hpp"
 
 namespace ow::scenarios {

@@ -36,14 +36,15 @@ struct SteppingSpec {
   /// step once the ICP is this far outside the two soles' support polygon (m); negative = inside
   double trigger_margin = 0.0;
   /// after the trigger the balancer goes on for this long (s) before the step is chosen and the
-  /// plan starts: a push still acting at the trigger has mostly ended by then, and the step is
-  /// chosen for the ICP it left (chosen at the trigger, steps fell short: step_push_forward)
+  /// walking controller takes over (0: at once; 0.05 s lets a push still acting at the trigger
+  /// end first: step_push_forward 7/8 recover at 40 N s and 5/8 at 42, against 8/8 and 8/8)
   double decision_delay = 0.0;
-  /// double support of the plan before lift-off (s), > 0
+  /// double support before lift-off (s), > 0
   double weight_shift_time = 0.02;
   /// single support: the swing (s), > 0
   double swing_time = 0.5;
-  /// double support after the landing, the DCM brought to rest over the mid-feet point (s), > 0
+  /// after the landing the reference DCM decays to the mid-feet point with time constant half
+  /// this (s), > 0
   double final_double_support_time = 0.8;
   /// while the foot swings, the landing is re-chosen every tick for the ICP then and the time
   /// left, until this long before touchdown (s); the swing time then stays (step adjustment)
