@@ -177,9 +177,9 @@ std::vector<MetricInfo> steppingMetrics() {
       {"step_trigger_time_s", "s", false,
        "when the ICP (the controller's DCM source) left the support polygon and the step began"},
       {"step_in_capture_region", "1", false,
-       "1 if the footstep was placed inside the one-step capture region computed at the "
-       "trigger, 0 if the region was empty (the landing then the reachable point nearest the "
-       "touchdown ICP)"},
+       "1 if the footstep was placed inside the one-step capture region computed at its last "
+       "choice (the landing is re-chosen while the foot swings), 0 if that region was empty "
+       "(the landing then the reachable point nearest the touchdown ICP)"},
       {"step_landing_error_m", "m", false,
        "horizontal distance of the landed sole centre (true pose) from the chosen footstep, at "
        "the plan's landing time"},

@@ -908,7 +908,7 @@ class StepTally {
         stance_, soles_, icp, 1.0 / h.dcmTimeConstant(), choice_.footstep.foot,
         std::min(left, spec_.stepping->swing_time), *spec_.stepping);
     choice_ = now;
-    // a re-plan when the landing moved by a millimetre
+    // the reference's landing moves when the choice moved by more than a millimetre
     if ((now.footstep.position - walk_->footstep().position).norm() > 1e-3) {
       walk_->moveLanding(now.footstep.position);
     }
