@@ -662,6 +662,10 @@ const Table<SweepSpec>& sweepTable() {
 }
 
 void readSweep(Reader& r, const Node& node, const std::string& path, ScenarioSpec& s) {
+  if (node.IsNull()) {  // `sweep: null` (`--set sweep=null`): absent
+    s.sweep.reset();
+    return;
+  }
   SweepSpec sweep;
   readSection(r, node, path, sweepTable(), sweep);
   s.sweep = sweep;
@@ -725,6 +729,10 @@ const Table<WalkSpec>& walkTable() {
 }
 
 void readWalk(Reader& r, const Node& node, const std::string& path, ScenarioSpec& s) {
+  if (node.IsNull()) {  // `walk: null` (`--set walk=null`): absent
+    s.walk.reset();
+    return;
+  }
   WalkSpec walk;
   readSection(r, node, path, walkTable(), walk);
   s.walk = walk;
@@ -768,6 +776,10 @@ const Table<ow::walking::SteppingSpec>& steppingTable() {
 }
 
 void readStepping(Reader& r, const Node& node, const std::string& path, ScenarioSpec& s) {
+  if (node.IsNull()) {  // `stepping: null` (`--set stepping=null`): absent
+    s.stepping.reset();
+    return;
+  }
   ow::walking::SteppingSpec stepping;
   readSection(r, node, path, steppingTable(), stepping);
   s.stepping = stepping;
@@ -840,13 +852,15 @@ const Table<ScenarioSpec>& topTable() {
         .integer("check_seeds", &S::check_seeds, 1, 64, "",
                  "`owcomm check` runs the scenario on seeds 1..N when N > 1 (`max`/`min` gate each "
                  "seed, `mean_max`/`mean_min` their mean)")
-        .custom("sweep", "map", "", "absent", "", "present = the run is a sweep: `sweep` below",
-                readSweep)
-        .custom("walk", "map", "", "absent", "",
-                "present = the robot walks (walking controller, DCM plan): `walk` below", readWalk)
+        .custom("sweep", "map", "", "absent", "",
+                "present = the run is a sweep: `sweep` below; null = absent", readSweep)
+        .custom(
+            "walk", "map", "", "absent", "",
+            "present = the robot walks (walking controller, DCM plan): `walk` below; null = absent",
+            readWalk)
         .custom("stepping", "map", "", "absent", "not with `walk`",
                 "present = the standing robot steps once its ICP leaves the support: `stepping` "
-                "below",
+                "below; null = absent",
                 readStepping);
     return t;
   }();

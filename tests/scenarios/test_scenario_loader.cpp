@@ -243,6 +243,9 @@ TEST(ScenarioLoader, SteppingIsReadAndRefusedBesideAWalk) {
   EXPECT_DOUBLE_EQ(s.stepping->trigger_margin, -0.01);
   EXPECT_DOUBLE_EQ(s.stepping->reach, ow::walking::SteppingSpec{}.reach);
   EXPECT_FALSE(loadScenarioString("duration_s: 2\n", "s.yaml").stepping.has_value());
+  // null is absent, so --set stepping=null turns a file's recovery step off
+  EXPECT_FALSE(loadScenarioString("stepping: {}\n", "s.yaml", {"stepping=null"}).stepping);
+  EXPECT_FALSE(loadScenarioString("walk: {steps: 2}\n", "s.yaml", {"walk=null"}).walk);
   EXPECT_EQ(errorOf("walk: {steps: 2}\nstepping: {}\n"),
             "s.yaml:2:11: stepping: expected no `walk` (a recovery step is taken from standing), "
             "got both");
