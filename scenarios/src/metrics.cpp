@@ -173,16 +173,17 @@ std::vector<MetricInfo> walkMetrics() {
 std::vector<MetricInfo> steppingMetrics() {
   return {
       {"steps_taken", "1", false,
-       "recovery steps taken (0 or 1; null if the scenario has no `stepping`)"},
+       "recovery steps taken, 0 ... stepping.max_steps (null if the scenario has no "
+       "`stepping`)"},
       {"step_trigger_time_s", "s", false,
-       "when the ICP (the controller's DCM source) left the support polygon and the step began"},
+       "when the ICP (the controller's DCM source) first left the support polygon"},
       {"step_in_capture_region", "1", false,
-       "1 if the footstep was placed inside the one-step capture region computed at its last "
-       "choice (the landing is re-chosen while the foot swings), 0 if that region was empty "
-       "(the landing then the reachable point nearest the touchdown ICP)"},
+       "1 if every footstep was placed inside the one-step capture region computed at its "
+       "last choice (the landing is re-chosen while the foot swings), 0 if one such region was "
+       "empty (the landing then the reachable point nearest the touchdown ICP)"},
       {"step_landing_error_m", "m", false,
-       "horizontal distance of the landed sole centre (true pose) from the chosen footstep, at "
-       "the plan's landing time"},
+       "the largest horizontal distance of a landed sole centre (true pose) from its chosen "
+       "footstep, at the landing time"},
   };
 }
 

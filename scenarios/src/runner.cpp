@@ -799,10 +799,11 @@ struct WalkTally {
   }
 };
 
-/// The recovery step of a standing scenario with `stepping:` (step_recovery.hpp): watches the
+/// The recovery steps of a standing scenario with `stepping:` (step_recovery.hpp): watches the
 /// ICP of the controller's DCM source each tick and, when it leaves the two soles' support, plans
 /// one footstep from the source's CoM and DCM and hands it to the harness (the walking controller
-/// then replaces the balancer); re-chooses the landing while the foot swings. The stance is the
+/// then replaces the balancer); re-chooses the landing while the foot swings. Once the foot has
+/// landed the watch begins again on the new stance, up to max_steps steps. The stance is the
 /// soles' poses at the decision (MuJoCo's, as a walk's plan starts from them; the feedback
 /// relative to the feet absorbs the odometry's few mm).
 class StepTally {
@@ -822,57 +823,77 @@ class StepTally {
     if (!spec_.stepping) return;
     const ow::sim::StepRecord& r = h.record();
     const Eigen::Vector2d icp = r.controller_dcm.head<2>();
-    if (!walk_) {
-      const ow::walking::Stance stance = stanceNow(h);
-      if (std::isnan(trigger_time_) &&
-          ow::walking::needsStep(ow::walking::supportPolygon(stance, soles_), icp,
-                                 *spec_.stepping)) {
-        trigger_time_ = r.t;
-      }
-      if (r.t >= trigger_time_ + spec_.stepping->decision_delay - 0.5 * h.world().timestep()) {
-        step(h, stance, icp);
+    if (!steps_.empty() && !steps_.back().landed) {
+      if (h.walkReference().steps_landed < 1) {
+        adjust(h, icp);
+      } else {
+        land(h);
       }
       return;
     }
-    if (h.walkReference().steps_landed < 1) {
-      adjust(h, icp);
-      return;
+    if (static_cast<int>(steps_.size()) >= spec_.stepping->max_steps) return;
+    const ow::walking::Stance stance = stanceNow(h);
+    if (std::isnan(trigger_time_) &&
+        ow::walking::needsStep(ow::walking::supportPolygon(stance, soles_), icp, *spec_.stepping)) {
+      trigger_time_ = r.t;
     }
-    if (landed_) return;
-    landed_ = true;
-    const std::string& geom = geoms_[choice_.footstep.foot == ow::walking::Side::kLeft ? 0 : 1];
-    landing_error_ =
-        (solePose(h.world().model(), h.world().data(), geom).position - choice_.footstep.position)
-            .norm();
+    if (r.t >= trigger_time_ + spec_.stepping->decision_delay - 0.5 * h.world().timestep()) {
+      step(h, stance, icp);
+    }
   }
 
-  /// steps_taken, step_trigger_time_s, step_in_capture_region, step_landing_error_m into `m`,
-  /// the step's details into `extra` ("step")
+  /// steps_taken, step_trigger_time_s (the first step's), step_in_capture_region (every step's),
+  /// step_landing_error_m (the largest) into `m`, each step's details into `extra` ("recovery_steps")
   void write(MetricValues& m, nlohmann::ordered_json& extra) const {
     if (!spec_.stepping) return;
-    m["steps_taken"] = walk_ ? 1.0 : 0.0;
-    if (!walk_) return;
-    m["step_trigger_time_s"] = trigger_time_;
-    m["step_in_capture_region"] = choice_.in_region ? 1.0 : 0.0;
-    m["step_landing_error_m"] = landed_ ? landing_error_ : kNaN;
-    const auto point = [](const Eigen::Vector2d& v) {
-      return nlohmann::ordered_json{v.x(), v.y()};
-    };
-    nlohmann::ordered_json region = nlohmann::ordered_json::array();
-    for (const Eigen::Vector2d& v : choice_.region.region) region.push_back(point(v));
-    const ow::walking::Footstep& f = choice_.footstep;
-    extra["step"] = {{"foot", ow::walking::sideName(f.foot)},
-                     {"decided_s", walk_->startTime()},
-                     {"icp_at_decision", point(icp_)},
-                     {"first_position", point(first_position_)},
-                     {"position", point(f.position)},
-                     {"yaw", f.yaw},
-                     {"icp_at_touchdown", point(choice_.icp_at_touchdown)},
-                     {"capture_region_status", ow::lipm::statusName(choice_.region.status)},
-                     {"capture_region", region}};
+    m["steps_taken"] = static_cast<double>(steps_.size());
+    if (steps_.empty()) return;
+    m["step_trigger_time_s"] = steps_.front().trigger_time;
+    double in_region = 1.0, landing_error = kNaN;
+    nlohmann::ordered_json all = nlohmann::ordered_json::array();
+    for (const Step& k : steps_) {
+      in_region = std::min(in_region, k.choice.in_region ? 1.0 : 0.0);
+      if (k.landed && !(k.landing_error <= landing_error)) landing_error = k.landing_error;
+      all.push_back(k.json());
+    }
+    m["step_in_capture_region"] = in_region;
+    m["step_landing_error_m"] = landing_error;
+    extra["recovery_steps"] = all;
   }
 
  private:
+  /// One recovery step: its walk, its choice (the last), what the runner saw.
+  struct Step {
+    std::shared_ptr<ow::walking::RecoveryWalk> walk;
+    ow::walking::Stance stance;
+    ow::walking::RecoveryStep choice;
+    Eigen::Vector2d icp = Eigen::Vector2d::Zero();
+    Eigen::Vector2d first_position = Eigen::Vector2d::Zero();
+    double trigger_time = kNaN;
+    bool landed = false;
+    double landing_error = kNaN;
+
+    nlohmann::ordered_json json() const {
+      const auto point = [](const Eigen::Vector2d& v) {
+        return nlohmann::ordered_json{v.x(), v.y()};
+      };
+      nlohmann::ordered_json region = nlohmann::ordered_json::array();
+      for (const Eigen::Vector2d& v : choice.region.region) region.push_back(point(v));
+      const ow::walking::Footstep& f = choice.footstep;
+      return {{"foot", ow::walking::sideName(f.foot)},
+              {"trigger_s", trigger_time},
+              {"decided_s", walk->startTime()},
+              {"icp_at_decision", point(icp)},
+              {"first_position", point(first_position)},
+              {"position", point(f.position)},
+              {"yaw", f.yaw},
+              {"icp_at_touchdown", point(choice.icp_at_touchdown)},
+              {"capture_region_status", ow::lipm::statusName(choice.region.status)},
+              {"capture_region", region},
+              {"landing_error_m", landed ? nlohmann::ordered_json(landing_error) : nullptr}};
+    }
+  };
+
   ow::walking::Stance stanceNow(const ow::sim::Harness& h) const {
     ow::walking::Stance stance;
     stance.left = solePose(h.world().model(), h.world().data(), geoms_[0]);
@@ -885,46 +906,54 @@ class StepTally {
     const ow::sim::StepRecord& r = h.record();
     const double b = h.dcmTimeConstant();
     const double omega = 1.0 / b;
-    choice_ =
+    Step k;
+    k.choice =
         ow::walking::chooseRecoveryStep(stance, soles_, icp, omega, r.foot_load, *spec_.stepping);
     // the reference starts from the source's CoM and DCM
     const Eigen::Vector3d com = spec_.dcm_source == DcmSource::kTrue  ? r.truth.com
                                 : spec_.dcm_source == DcmSource::kRaw ? r.raw_com
                                                                       : r.est_com;
-    walk_ = std::make_shared<ow::walking::RecoveryWalk>(
-        stance, choice_.footstep, icp, com, choice_.cop, omega,
+    k.walk = std::make_shared<ow::walking::RecoveryWalk>(
+        stance, k.choice.footstep, icp, com, k.choice.cop, omega,
         spec_.stepping->final_double_support_time, r.t);
-    h.setWalk(walk_, spec_.stepping->controller);
-    stance_ = stance;
-    icp_ = icp;
-    first_position_ = choice_.footstep.position;
+    h.setWalk(k.walk, spec_.stepping->controller);
+    k.stance = stance;
+    k.icp = icp;
+    k.first_position = k.choice.footstep.position;
+    k.trigger_time = trigger_time_;
+    trigger_time_ = kNaN;
+    steps_.push_back(std::move(k));
   }
 
   /// While the foot swings, until freeze_time before touchdown: the landing for the ICP now.
   void adjust(const ow::sim::Harness& h, const Eigen::Vector2d& icp) {
-    const double left = walk_->landingTime() - h.record().t;
+    Step& k = steps_.back();
+    const double left = k.walk->landingTime() - h.record().t;
     if (left < spec_.stepping->freeze_time || !icp.allFinite()) return;
-    const ow::walking::RecoveryStep now = ow::walking::landingFor(
-        stance_, soles_, icp, 1.0 / h.dcmTimeConstant(), choice_.footstep.foot,
-        std::min(left, spec_.stepping->swing_time), *spec_.stepping);
-    choice_ = now;
+    k.choice = ow::walking::landingFor(k.stance, soles_, icp, 1.0 / h.dcmTimeConstant(),
+                                       k.choice.footstep.foot,
+                                       std::min(left, spec_.stepping->swing_time), *spec_.stepping);
     // the reference's landing moves when the choice moved by more than a millimetre
-    if ((now.footstep.position - walk_->footstep().position).norm() > 1e-3) {
-      walk_->moveLanding(now.footstep.position);
+    if ((k.choice.footstep.position - k.walk->footstep().position).norm() > 1e-3) {
+      k.walk->moveLanding(k.choice.footstep.position);
     }
+  }
+
+  /// The step's landing: its sole against the chosen footstep.
+  void land(const ow::sim::Harness& h) {
+    Step& k = steps_.back();
+    k.landed = true;
+    const std::string& geom = geoms_[k.choice.footstep.foot == ow::walking::Side::kLeft ? 0 : 1];
+    k.landing_error =
+        (solePose(h.world().model(), h.world().data(), geom).position - k.choice.footstep.position)
+            .norm();
   }
 
   const ScenarioSpec& spec_;
   std::array<std::string, 2> geoms_;
   std::array<ow::walking::SoleHalfSize, 2> soles_{};
-  std::shared_ptr<ow::walking::RecoveryWalk> walk_;
-  ow::walking::Stance stance_;
-  ow::walking::RecoveryStep choice_;
-  Eigen::Vector2d icp_ = Eigen::Vector2d::Zero();
-  Eigen::Vector2d first_position_ = Eigen::Vector2d::Zero();
+  std::vector<Step> steps_;
   double trigger_time_ = kNaN;
-  bool landed_ = false;
-  double landing_error_ = kNaN;
 };
 
 }  // namespace

@@ -766,6 +766,9 @@ const Table<ow::walking::SteppingSpec>& steppingTable() {
                 "largest distance of the landing sole centre from the stance sole centre")
         .number("min_width", &S::min_width, Range::closed(0.0, 0.5), "m",
                 "least distance of the landing sole centre from the stance sole's centre line")
+        .integer("max_steps", &S::max_steps, 1, 10, "",
+                 "once a step has landed the ICP is watched again on the new stance: at most "
+                 "this many steps")
         .number("dcm_gain", member(&S::controller, &ow::sim::WalkingConfig::dcm_gain),
                 Range::closed(0.0, 100.0), "1/s", "the walking controller's DCM feedback gain")
         .number("swing_height", member(&S::controller, &ow::sim::WalkingConfig::swing_height),

@@ -236,11 +236,12 @@ TEST(ScenarioLoader, ControlPeriodDefaultsToTheTimestep) {
 }
 
 TEST(ScenarioLoader, SteppingIsReadAndRefusedBesideAWalk) {
-  const ow::scenarios::ScenarioSpec s =
-      loadScenarioString("stepping: {swing_time: 0.4, trigger_margin: -0.01}\n", "s.yaml");
+  const ow::scenarios::ScenarioSpec s = loadScenarioString(
+      "stepping: {swing_time: 0.4, trigger_margin: -0.01, max_steps: 3}\n", "s.yaml");
   ASSERT_TRUE(s.stepping.has_value());
   EXPECT_DOUBLE_EQ(s.stepping->swing_time, 0.4);
   EXPECT_DOUBLE_EQ(s.stepping->trigger_margin, -0.01);
+  EXPECT_EQ(s.stepping->max_steps, 3);
   EXPECT_DOUBLE_EQ(s.stepping->reach, ow::walking::SteppingSpec{}.reach);
   EXPECT_FALSE(loadScenarioString("duration_s: 2\n", "s.yaml").stepping.has_value());
   // null is absent, so --set stepping=null turns a file's recovery step off

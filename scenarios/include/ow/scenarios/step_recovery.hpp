@@ -54,6 +54,8 @@ struct SteppingSpec {
   /// least distance of the landing sole centre from the stance sole's centre line (m): the
   /// footstep limits' (footsteps.hpp), a 0.10 m sole and 2 cm between the soles
   double min_width = 0.12;
+  /// once a step has landed, the ICP is watched again on the new stance: at most this many steps
+  int max_steps = 1;
   /// the walking controller's gains
   ow::sim::WalkingConfig controller;
 };
