@@ -12,9 +12,8 @@
 //             and on the swing side) when ξ_T is outside it
 //   execution a reference for that one footstep (RecoveryWalk) from the measured CoM and DCM,
 //             tracked by the walking controller (Harness::setWalk) in place of the balancer;
-//             while the foot swings the
-//             landing is re-chosen every tick for the ICP then and the time left (step
-//             adjustment), until `freeze_time` before touchdown
+//             while the foot swings the landing is re-chosen every tick for the ICP then and the
+//             time left (step adjustment), until `freeze_time` before touchdown
 //
 // All points are 2-D in W (x, y; z up), SI units. Eigen and the LIPM library; nothing needs
 // MuJoCo. Allocates (harness side).
@@ -22,7 +21,6 @@
 
 #include <Eigen/Core>
 #include <array>
-#include <optional>
 #include <vector>
 
 #include "ow/scenarios/capture_region.hpp"
