@@ -831,7 +831,7 @@ class StepTally {
       }
       return;
     }
-    if (static_cast<int>(steps_.size()) >= spec_.stepping->max_steps) return;
+    if (static_cast<int>(steps_.size()) >= spec_.stepping->max_steps || declined_) return;
     const ow::walking::Stance stance = stanceNow(h);
     if (std::isnan(trigger_time_) &&
         ow::walking::needsStep(ow::walking::supportPolygon(stance, soles_), icp, *spec_.stepping)) {
@@ -843,10 +843,13 @@ class StepTally {
   }
 
   /// steps_taken, step_trigger_time_s (the first step's), step_in_capture_region (every step's),
-  /// step_landing_error_m (the largest) into `m`, each step's details into `extra` ("recovery_steps")
+  /// step_landing_error_m (the largest) into `m`, each step's details into `extra`
+  /// ("recovery_steps")
   void write(MetricValues& m, nlohmann::ordered_json& extra) const {
     if (!spec_.stepping) return;
     m["steps_taken"] = static_cast<double>(steps_.size());
+    if (declined_)
+      extra["recovery_declined"] = {{"t", declined_time_}, {"status", declined_status_}};
     if (steps_.empty()) return;
     m["step_trigger_time_s"] = steps_.front().trigger_time;
     double in_region = 1.0, landing_error = kNaN;
@@ -909,6 +912,14 @@ class StepTally {
     Step k;
     k.choice =
         ow::walking::chooseRecoveryStep(stance, soles_, icp, omega, r.foot_load, *spec_.stepping);
+    if (k.choice.region.empty()) {
+      // no step captures this ICP: the balancer's ankles go on (a step sideways from the far
+      // foot, out of reach, fell at 42 N s where the ankles alone stood: docs/walking.md)
+      declined_ = true;
+      declined_status_ = ow::lipm::statusName(k.choice.region.status);
+      declined_time_ = r.t;
+      return;
+    }
     // the reference starts from the source's CoM and DCM
     const Eigen::Vector3d com = spec_.dcm_source == DcmSource::kTrue  ? r.truth.com
                                 : spec_.dcm_source == DcmSource::kRaw ? r.raw_com
@@ -954,6 +965,10 @@ class StepTally {
   std::array<ow::walking::SoleHalfSize, 2> soles_{};
   std::vector<Step> steps_;
   double trigger_time_ = kNaN;
+  /// a step that no capture region allowed (the first such ends the watch)
+  bool declined_ = false;
+  std::string declined_status_;
+  double declined_time_ = kNaN;
 };
 
 }  // namespace

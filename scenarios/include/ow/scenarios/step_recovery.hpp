@@ -9,7 +9,8 @@
 //   landing   ξ_T = c + (ξ − c) e^{ωT}: the ICP at touchdown with the CoP held at the stance sole's
 //             point c nearest to ξ (the ankles' utmost), T = weight shift + swing time; the nearest
 //             point of the capture region (the stance sole's corners projected by T, within reach
-//             and on the swing side) when ξ_T is outside it
+//             and on the swing side) when ξ_T is outside it; no step when that region is empty
+//             (the runner's choice: the ankles go on)
 //   execution a reference for that one footstep (RecoveryWalk) from the measured CoM and DCM,
 //             tracked by the walking controller (Harness::setWalk) in place of the balancer;
 //             while the foot swings the landing is re-chosen every tick for the ICP then and the
