@@ -479,3 +479,28 @@ TEST(Runner, CommandedRobotWalksWithTheRealOne) {
   EXPECT_LT((last_cmd - last_true).head<2>().norm(), 0.3);  // 0.13 m: the landings are off the plan
   EXPECT_LT(r.summary.metrics.at("walk_dcm_real_vs_cmd_rmse_m"), 0.2);
 }
+
+// The recovery step (stepping:), seed 1 of the shipped step_push_forward: forward, the step is
+// taken into its capture region and lands near it, while the same push without it falls; to the
+// left, where the capture region from the far foot is empty, the step is declined and the ankles
+// stand (a step there fell at 42 N s, docs/walking.md)
+TEST(Runner, RecoveryStepIsTakenForwardAndDeclinedWhenNoStepCaptures) {
+  const fs::path file = kRepo / "scenarios" / "step_push_forward.yaml";
+  const RunResult step = runScenario(loadScenarioFile(file), options());
+  EXPECT_EQ(step.summary.metrics.at("fell"), 0.0);
+  EXPECT_EQ(step.summary.metrics.at("steps_taken"), 1.0);
+  EXPECT_EQ(step.summary.metrics.at("step_in_capture_region"), 1.0);
+  EXPECT_LT(step.summary.metrics.at("step_landing_error_m"), 0.08);
+  ASSERT_EQ(step.summary.extra["recovery_steps"].size(), 1u);
+  EXPECT_EQ(step.summary.extra["recovery_steps"][0]["capture_region_status"], "ok");
+  const RunResult ankles = runScenario(loadScenarioFile(file, {"stepping=null"}), options());
+  EXPECT_EQ(ankles.summary.metrics.at("fell"), 1.0);
+  const auto taken = ankles.summary.metrics.find("steps_taken");
+  EXPECT_TRUE(taken == ankles.summary.metrics.end() || std::isnan(taken->second));
+
+  const RunResult left =
+      runScenario(loadScenarioFile(file, {"pushes[0].impulse_ns=[0,42,0]"}), options());
+  EXPECT_EQ(left.summary.metrics.at("fell"), 0.0);
+  EXPECT_EQ(left.summary.metrics.at("steps_taken"), 0.0);
+  EXPECT_EQ(left.summary.extra["recovery_declined"]["status"], "out_of_reach");
+}
