@@ -52,7 +52,7 @@ void PlannedWalk::sample(double t, ow::sim::WalkReference& out) const noexcept {
   out.steps_landed = static_cast<int>(k);
   if (p.phase == Phase::kSingleSupport && k < steps_.size()) {
     const Footstep& step = steps_[k];
-    ow::sim::FootReference& f = out.feet[step.foot == Side::kLeft ? 0 : 1];
+    ow::sim::FootReference& f = out.feet[footIndex(step.foot)];
     f.land_position = step.position;
     f.land_yaw = step.yaw;
     f.swinging = true;

@@ -751,7 +751,7 @@ struct WalkTally {
     // the footstep just landed: its sole against the plan
     const ow::walking::Footstep& step = walk->footsteps()[static_cast<std::size_t>(now - 1)];
     const std::string& geom =
-        h.config().robot_spec.feet[step.foot == ow::walking::Side::kLeft ? 0 : 1].sole_geom;
+        h.config().robot_spec.feet[ow::walking::footIndex(step.foot)].sole_geom;
     const double e = (solePose(m, d, geom).position - step.position).norm();
     max_landing_error = std::max(max_landing_error, e);
     sum_landing_error += e;
@@ -920,10 +920,8 @@ class StepTally {
       declined_time_ = r.t;
       return;
     }
-    // the reference starts from the source's CoM and DCM
-    const Eigen::Vector3d com = spec_.dcm_source == DcmSource::kTrue  ? r.truth.com
-                                : spec_.dcm_source == DcmSource::kRaw ? r.raw_com
-                                                                      : r.est_com;
+    // the reference starts from the source's CoM and DCM (the ones the controller is fed)
+    const Eigen::Vector3d& com = *h.controllerFeedback().com;
     k.walk = std::make_shared<ow::walking::RecoveryWalk>(
         stance, k.choice.footstep, icp, com, k.choice.cop, omega,
         spec_.stepping->final_double_support_time, r.t);
@@ -954,7 +952,7 @@ class StepTally {
   void land(const ow::sim::Harness& h) {
     Step& k = steps_.back();
     k.landed = true;
-    const std::string& geom = geoms_[k.choice.footstep.foot == ow::walking::Side::kLeft ? 0 : 1];
+    const std::string& geom = geoms_[ow::walking::footIndex(k.choice.footstep.foot)];
     k.landing_error =
         (solePose(h.world().model(), h.world().data(), geom).position - k.choice.footstep.position)
             .norm();

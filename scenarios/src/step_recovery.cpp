@@ -107,16 +107,15 @@ RecoveryStep landingFor(const Stance& stance, const std::array<SoleHalfSize, 2>&
   reach.swing_side =
       swing == Side::kLeft ? ow::lipm::SwingSide::kLeft : ow::lipm::SwingSide::kRight;
   reach.min_width = spec.min_width;
-  const ow::lipm::ConvexPolygon sole(
-      soleCorners(stance_foot, soles[support == Side::kLeft ? 0 : 1]));
+  const SoleHalfSize& half = soles[footIndex(support)];
+  const ow::lipm::ConvexPolygon sole(soleCorners(stance_foot, half));
   out.region = ow::lipm::oneStepCaptureRegion(sole, icp, omega, t, reach);
 
   // the landing: the touchdown ICP with the CoP held at the sole's point nearest to the ICP (the
   // ankles' utmost), or the region's point nearest to it (the reachable polygon's when the
   // region is empty)
   const double margin = spec.controller.cop_margin;
-  const SoleHalfSize inner =
-      (soles[support == Side::kLeft ? 0 : 1].array() - margin).cwiseMax(0.0).matrix();
+  const SoleHalfSize inner = (half.array() - margin).cwiseMax(0.0).matrix();
   out.cop = nearestPoint(soleCorners(stance_foot, inner), icp);
   out.icp_at_touchdown = out.cop + (icp - out.cop) * std::exp(omega * t);
   const std::vector<Eigen::Vector2d>& where =

@@ -14,12 +14,9 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 /// it a tick on a boundary would fall on either side by chance
 constexpr double kBoundaryTolerance = 1e-9;
 
+using ow::walking::footIndex;
 using ow::walking::Phase;
 using ow::walking::Side;
-
-std::size_t footIndex(Side side) {
-  return side == Side::kLeft ? 0 : 1;
-}
 
 }  // namespace
 

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,11 @@ constexpr Side opposite(Side side) noexcept {
 
 /// "left" or "right".
 const char* sideName(Side side) noexcept;
+
+/// The index of `side` in {left, right} arrays: 0 for the left foot, 1 for the right.
+constexpr std::size_t footIndex(Side side) noexcept {
+  return side == Side::kLeft ? 0 : 1;
+}
 
 /// Pose of a sole on the ground.
 struct FootPose {

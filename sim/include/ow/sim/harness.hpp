@@ -181,6 +181,13 @@ class Harness {
   /// instead of the balancer holding the posture. Throws std::invalid_argument if the legs are
   /// not 6-DoF chains with intersecting hip and ankle axes (leg_ik.hpp).
   void setWalk(std::shared_ptr<const WalkReferenceSource> source, const WalkingConfig& config);
+  /// The DCM and CoM the controllers are given: the configured source's (truth, estimate, raw)
+  /// in the latest record; valid while the harness lives.
+  struct ControllerFeedback {
+    const Eigen::Vector3d* dcm;
+    const Eigen::Vector3d* com;
+  };
+  ControllerFeedback controllerFeedback() const noexcept;
   /// the walking controller (null unless setWalk) and the reference of the latest tick
   const WalkingController* walkingController() const noexcept { return walking_.get(); }
   const WalkReference& walkReference() const noexcept { return walk_reference_; }
@@ -209,12 +216,6 @@ class Harness {
   void recordModelComOffset();
   void control(double dt);
   void controlWalking(double dt);
-  // the DCM and CoM the controllers are given: the configured source's (truth, estimate, raw)
-  struct ControllerFeedback {
-    const Eigen::Vector3d* dcm;
-    const Eigen::Vector3d* com;
-  };
-  ControllerFeedback controllerFeedback() const noexcept;
   // a controller's output into the actuators, the commanded joints and the record
   void actuate(const ControllerOutput& u);
   LegChains legChains() const;
