@@ -27,6 +27,7 @@ set(OWCOMM_SCENARIOS_SOURCES
   src/planned_walk.cpp
   src/step_recovery.cpp
   src/walk_metrics.cpp
+  src/footstep_log.cpp
 )
 
 add_library(owcomm_scenarios ${OWCOMM_SCENARIOS_SOURCES})

@@ -9,8 +9,9 @@ namespace {
 
 constexpr std::array<Source, 5> kComSources{Source::kTrue, Source::kEst, Source::kRaw, Source::kLpf,
                                             Source::kCmd};
-constexpr std::array<Source, 6> kDcmSources{Source::kTrue, Source::kEst, Source::kRaw,
-                                            Source::kLpf,  Source::kCmd, Source::kLipm};
+constexpr std::array<Source, 7> kDcmSources{Source::kTrue, Source::kEst, Source::kRaw,
+                                            Source::kLpf,  Source::kCmd, Source::kLipm,
+                                            Source::kPlan};
 constexpr std::array<const char*, 3> kAxes{"x", "y", "z"};
 /// the integer columns at the end of the standard ones: status_est, status_cmd
 constexpr std::size_t kStatusColumns = 2;
@@ -85,6 +86,8 @@ const char* name(Source source) {
       return "cmd";
     case Source::kLipm:
       return "lipm";
+    case Source::kPlan:
+      return "plan";
   }
   return "?";
 }

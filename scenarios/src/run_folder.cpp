@@ -15,9 +15,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr std::array<const char*, 8> kRunFiles{
-    "timeseries.csv",      "summary.json", "trajectory.bin", "model.xml",
-    "support_polygon.csv", "report.html",  "video.mp4",      "video.mp4.ffmpeg.log",
+constexpr std::array<const char*, 9> kRunFiles{
+    "timeseries.csv", "summary.json",        "trajectory.bin",
+    "model.xml",      "support_polygon.csv", "footsteps.csv",
+    "report.html",    "video.mp4",           "video.mp4.ffmpeg.log",
 };
 
 [[noreturn]] void fail(const fs::path& p, const std::string& what) {

@@ -17,6 +17,7 @@
 #include "ow/models/mjcf_to_urdf.hpp"
 #include "ow/scenarios/butterworth.hpp"
 #include "ow/scenarios/centroidal.hpp"
+#include "ow/scenarios/footstep_log.hpp"
 #include "ow/scenarios/lipm.hpp"
 #include "ow/scenarios/online_metrics.hpp"
 #include "ow/scenarios/planned_walk.hpp"
@@ -506,6 +507,7 @@ class TickRecorder {
     row_.dcmOf(Source::kLpf) = xi_lpf;
     row_.dcmOf(Source::kCmd) = r.cmd_dcm;
     row_.dcmOf(Source::kLipm) = xi_lipm;
+    row_.dcmOf(Source::kPlan) = r.plan_dcm;
     row_.cop_true = r.truth.cop.head<2>();
     row_.push_force = r.push_force;
     row_.dcm_est_var = r.est_dcm_covariance.diagonal();
@@ -726,6 +728,63 @@ std::shared_ptr<const ow::walking::PlannedWalk> startWalk(const ScenarioSpec& sp
   return walk;
 }
 
+/// The half length and half width of each sole box {left, right} (m).
+std::array<ow::walking::SoleHalfSize, 2> soleHalfSizes(const ow::sim::Harness& h) {
+  const mjModel* m = h.world().model();
+  std::array<ow::walking::SoleHalfSize, 2> half{};
+  for (std::size_t f = 0; f < 2; ++f) {
+    const int g = mj_name2id(m, mjOBJ_GEOM, h.config().robot_spec.feet[f].sole_geom.c_str());
+    half[f] = Eigen::Vector2d(m->geom_size[3 * g], m->geom_size[3 * g + 1]);
+  }
+  return half;
+}
+
+/// A footsteps.csv row of kind `kind` for `foot`, planned at `plan`, its sole `half`.
+FootstepRecord footstepRecord(const char* kind, int index, ow::walking::Side foot,
+                              const ow::walking::FootPose& plan,
+                              const ow::walking::SoleHalfSize& half) {
+  FootstepRecord r;
+  r.kind = kind;
+  r.index = index;
+  r.foot = foot;
+  r.plan = plan;
+  r.sole_half_length = half.x();
+  r.sole_half_width = half.y();
+  return r;
+}
+
+/// The two soles of `stance` as footsteps.csv's stance rows (landed where they stand, at `t`).
+void appendStance(const ow::walking::Stance& stance,
+                  const std::array<ow::walking::SoleHalfSize, 2>& half, double t,
+                  std::vector<FootstepRecord>& out) {
+  for (const ow::walking::Side side : {ow::walking::Side::kLeft, ow::walking::Side::kRight}) {
+    const std::size_t f = ow::walking::footIndex(side);
+    FootstepRecord r =
+        footstepRecord("stance", static_cast<int>(f), side, stance.foot(side), half[f]);
+    r.landed = true;
+    r.landed_s = t;
+    r.actual = r.plan;
+    out.push_back(r);
+  }
+}
+
+/// footsteps.csv's rows of `walk` before it is walked: its stance, then its footsteps as planned.
+std::vector<FootstepRecord> plannedFootsteps(const ow::walking::PlannedWalk& walk,
+                                             const std::array<ow::walking::SoleHalfSize, 2>& half) {
+  std::vector<FootstepRecord> out;
+  appendStance(walk.stance(), half, walk.startTime(), out);
+  for (std::size_t k = 0; k < walk.footsteps().size(); ++k) {
+    const ow::walking::Footstep& step = walk.footsteps()[k];
+    FootstepRecord r =
+        footstepRecord("walk", static_cast<int>(k), step.foot, {step.position, step.yaw},
+                       half[ow::walking::footIndex(step.foot)]);
+    r.lift_s = walk.liftTime(k);
+    r.land_s = r.lift_s + step.step_time;
+    out.push_back(r);
+  }
+  return out;
+}
+
 /// What a walk did: footsteps landed, each landing's sole error against the plan, the pelvis
 /// drift from the start, the metrics through the gait (true poses; for the report, not for the
 /// controller). For a run that does not walk (walk null) every walk_* metric is NaN.
@@ -736,6 +795,7 @@ struct WalkTally {
     for (std::size_t f = 0; f < 2; ++f) {
       sole_geoms[f] = mj_name2id(m, mjOBJ_GEOM, h.config().robot_spec.feet[f].sole_geom.c_str());
     }
+    if (walk) footsteps = plannedFootsteps(*walk, soleHalfSizes(h));
   }
 
   /// Records the harness's tick; `xi_lpf` its low-pass baseline DCM.
@@ -752,10 +812,15 @@ struct WalkTally {
     const ow::walking::Footstep& step = walk->footsteps()[static_cast<std::size_t>(now - 1)];
     const std::string& geom =
         h.config().robot_spec.feet[ow::walking::footIndex(step.foot)].sole_geom;
-    const double e = (solePose(m, d, geom).position - step.position).norm();
+    const ow::walking::FootPose sole = solePose(m, d, geom);
+    const double e = (sole.position - step.position).norm();
     max_landing_error = std::max(max_landing_error, e);
     sum_landing_error += e;
     landed = now;
+    FootstepRecord& record = footsteps[2 + static_cast<std::size_t>(now - 1)];
+    record.landed = true;
+    record.landed_s = r.t;
+    record.actual = sole;
   }
 
   /// The gait metrics and the footstep counts (walk_steps_missed, …) into `m`.
@@ -776,6 +841,8 @@ struct WalkTally {
   double sum_landing_error = 0.0;
   Eigen::Vector2d pelvis_start = Eigen::Vector2d::Constant(kNaN);
   Eigen::Vector2d pelvis_end = Eigen::Vector2d::Zero();
+  /// footsteps.csv's rows: the two stance soles, then the plan's footsteps
+  std::vector<FootstepRecord> footsteps;
 
  private:
   WalkTick tickOf(const ow::sim::StepRecord& r, const Eigen::Vector3d& xi_lpf,
@@ -808,13 +875,9 @@ struct WalkTally {
 /// relative to the feet absorbs the odometry's few mm).
 class StepTally {
  public:
-  StepTally(const ScenarioSpec& spec, const ow::sim::Harness& h) : spec_(spec) {
-    const mjModel* m = h.world().model();
-    for (std::size_t f = 0; f < 2; ++f) {
-      geoms_[f] = h.config().robot_spec.feet[f].sole_geom;
-      const int g = mj_name2id(m, mjOBJ_GEOM, geoms_[f].c_str());
-      soles_[f] = Eigen::Vector2d(m->geom_size[3 * g], m->geom_size[3 * g + 1]);
-    }
+  StepTally(const ScenarioSpec& spec, const ow::sim::Harness& h)
+      : spec_(spec), soles_(soleHalfSizes(h)) {
+    for (std::size_t f = 0; f < 2; ++f) geoms_[f] = h.config().robot_spec.feet[f].sole_geom;
   }
 
   /// After each tick: steps when the ICP has left the support, adjusts the landing while the
@@ -864,6 +927,27 @@ class StepTally {
     extra["recovery_steps"] = all;
   }
 
+  /// footsteps.csv's rows: the soles where the first step was decided, then each step, its
+  /// landing as last chosen
+  void appendFootsteps(std::vector<FootstepRecord>& out) const {
+    if (steps_.empty()) return;
+    appendStance(steps_.front().stance, soles_, steps_.front().walk->startTime(), out);
+    for (std::size_t i = 0; i < steps_.size(); ++i) {
+      const Step& k = steps_[i];
+      const ow::walking::Footstep& f = k.choice.footstep;
+      FootstepRecord r =
+          footstepRecord("recovery", static_cast<int>(i), f.foot, {f.position, f.yaw},
+                         soles_[ow::walking::footIndex(f.foot)]);
+      // the times are the walk's (a re-chosen landing's step_time is the swing time left)
+      r.lift_s = k.walk->startTime() + k.walk->footstep().double_support_time;
+      r.land_s = k.walk->landingTime();
+      r.landed = k.landed;
+      r.landed_s = k.landed_s;
+      r.actual = k.actual;
+      out.push_back(r);
+    }
+  }
+
  private:
   /// One recovery step: its walk, its choice (the last), what the runner saw.
   struct Step {
@@ -875,6 +959,9 @@ class StepTally {
     double trigger_time = kNaN;
     bool landed = false;
     double landing_error = kNaN;
+    /// when it landed and the true sole then
+    double landed_s = kNaN;
+    ow::walking::FootPose actual;
 
     nlohmann::ordered_json json() const {
       const auto point = [](const Eigen::Vector2d& v) {
@@ -953,9 +1040,9 @@ class StepTally {
     Step& k = steps_.back();
     k.landed = true;
     const std::string& geom = geoms_[ow::walking::footIndex(k.choice.footstep.foot)];
-    k.landing_error =
-        (solePose(h.world().model(), h.world().data(), geom).position - k.choice.footstep.position)
-            .norm();
+    k.actual = solePose(h.world().model(), h.world().data(), geom);
+    k.landed_s = h.record().t;
+    k.landing_error = (k.actual.position - k.choice.footstep.position).norm();
   }
 
   const ScenarioSpec& spec_;
@@ -1074,8 +1161,13 @@ RunResult runScenario(const ScenarioSpec& spec, const RunOptions& options) {
     w["touchdowns"] = walk_tally.gait.touchdowns();
   }
 
-  // write
+  // write (footsteps.csv only for a run that stepped)
+  result.footsteps = std::move(walk_tally.footsteps);
+  step_tally.appendFootsteps(result.footsteps);
   if (csv) csv->commit();
+  if (!options.out_dir.empty() && !result.footsteps.empty()) {
+    writeFootstepsCsv(options.out_dir / "footsteps.csv", result.footsteps);
+  }
   if (!options.out_dir.empty()) writeSummaryJson(options.out_dir / "summary.json", result.summary);
   return result;
 }

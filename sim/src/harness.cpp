@@ -394,6 +394,7 @@ void Harness::control(double dt) {
     controlWalking(dt);
     return;
   }
+  record_.plan_dcm.setConstant(std::numeric_limits<double>::quiet_NaN());
   record_.controller_dcm = *controllerFeedback().dcm;
   const std::array<double, 2> load = {pipeline_->output().feet[0].load,
                                       pipeline_->output().feet[1].load};
@@ -499,6 +500,7 @@ void Harness::controlWalking(double dt) {
   in.dcm = *feedback.dcm;
   in.com = *feedback.com;
   record_.controller_dcm = in.dcm;
+  record_.plan_dcm = walk_reference_.dcm;
   in.foot_load = {pipeline_->output().feet[0].load, pipeline_->output().feet[1].load};
   in.feet = config_.dcm_source == DcmSource::kTrue ? record_.true_feet : record_.est_feet;
   if (gravity_) {

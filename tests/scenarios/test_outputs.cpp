@@ -18,6 +18,7 @@
 
 #include "ow/estimator/status.hpp"
 #include "ow/scenarios/atomic_file.hpp"
+#include "ow/scenarios/footstep_log.hpp"
 #include "ow/scenarios/outputs.hpp"
 
 namespace {
@@ -92,9 +93,9 @@ TEST_F(OutputsTest, AtomicFileMoveKeepsOneOwner) {
 
 TEST(Outputs, ColumnsAreTheDocumentedNames) {
   const std::vector<std::string>& c = ow::scenarios::timeseriesColumns();
-  // 1 time + 5 sources × (com, comvel) × 3 + 6 DCM sources × 3 + 2 CoP + 3 push + 3 variance
+  // 1 time + 5 sources × (com, comvel) × 3 + 7 DCM sources × 3 + 2 CoP + 3 push + 3 variance
   // + 3 × 2 CoM offset + 2 status
-  ASSERT_EQ(c.size(), 1u + 30u + 18u + 2u + 3u + 3u + 6u + 2u);
+  ASSERT_EQ(c.size(), 1u + 30u + 21u + 2u + 3u + 3u + 6u + 2u);
   std::string header;
   for (const std::string& s : c) header += (header.empty() ? "" : ",") + s;
   EXPECT_EQ(header,
@@ -107,6 +108,7 @@ TEST(Outputs, ColumnsAreTheDocumentedNames) {
             "dcm_true_x,dcm_true_y,dcm_true_z,dcm_est_x,dcm_est_y,dcm_est_z,"
             "dcm_raw_x,dcm_raw_y,dcm_raw_z,dcm_lpf_x,dcm_lpf_y,dcm_lpf_z,"
             "dcm_cmd_x,dcm_cmd_y,dcm_cmd_z,dcm_lipm_x,dcm_lipm_y,dcm_lipm_z,"
+            "dcm_plan_x,dcm_plan_y,dcm_plan_z,"
             "cop_true_x,cop_true_y,push_fx,push_fy,push_fz,"
             "dcm_est_var_x,dcm_est_var_y,dcm_est_var_z,"
             "com_offset_est_x,com_offset_est_y,com_offset_est_var_x,com_offset_est_var_y,"
@@ -159,6 +161,35 @@ TEST_F(OutputsTest, TimeseriesWritesHeaderAndRowsInColumnOrder) {
   EXPECT_EQ(at("dcm_est_x"), "nan");  // not set = not available
   EXPECT_EQ(at("status_est"), "2147483649");
   EXPECT_EQ(at("status_cmd"), "4096");
+}
+
+TEST_F(OutputsTest, FootstepsCsvHasAHeaderAndALinePerRecord) {
+  ow::scenarios::FootstepRecord planned;
+  planned.kind = "walk";
+  planned.index = 3;
+  planned.foot = ow::walking::Side::kRight;
+  planned.lift_s = 1.3;
+  planned.land_s = 1.9;
+  planned.plan = {{0.18, -0.1}, 0.25};
+  planned.sole_half_length = 0.11;
+  planned.sole_half_width = 0.06;
+  ow::scenarios::FootstepRecord landed = planned;
+  landed.landed = true;
+  landed.landed_s = 1.901;
+  landed.actual = {{0.21, -0.06}, 0.3};
+  ow::scenarios::writeFootstepsCsv(dir_ / "footsteps.csv", {planned, landed});
+  std::ifstream in(dir_ / "footsteps.csv");
+  std::string header, a, b, end;
+  std::getline(in, header);
+  std::getline(in, a);
+  std::getline(in, b);
+  EXPECT_FALSE(std::getline(in, end));
+  EXPECT_EQ(header,
+            "kind,index,foot,lift_s,land_s,plan_x_m,plan_y_m,plan_yaw_rad,landed,landed_s,"
+            "landed_x_m,landed_y_m,landed_yaw_rad,error_m,sole_half_length_m,sole_half_width_m");
+  EXPECT_EQ(a, "walk,3,right,1.3,1.9,0.18,-0.1,0.25,0,nan,nan,nan,nan,nan,0.11,0.06");
+  // the error is |(0.03, 0.04)| = 0.05
+  EXPECT_EQ(b, "walk,3,right,1.3,1.9,0.18,-0.1,0.25,1,1.901,0.21,-0.06,0.3,0.05,0.11,0.06");
 }
 
 TEST_F(OutputsTest, InterruptedTimeseriesLeavesOnlyAPartialThenNothing) {

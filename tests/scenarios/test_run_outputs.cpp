@@ -141,6 +141,7 @@ TEST(RunOutputs, FinishedRunLeavesNoFileOfAnEarlierRun) {
   earlierRun(s.path(), dir);
   std::ofstream(dir / "video.mp4") << "an old video";
   std::ofstream(dir / "report.html") << "an old report";
+  std::ofstream(dir / "footsteps.csv") << "an old walk's footsteps";  // a standing run has none
   // neither trajectory nor timeseries: only summary.json belongs to the new run
   const Result r = owcomm(
       s.path(), {"run", scenario("standing"), "--set", "expect={}", "--set", "duration_s=0.6",

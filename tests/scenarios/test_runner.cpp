@@ -310,15 +310,15 @@ pushes:
 
 namespace {
 
-/// The columns `names` of a timeseries.csv, by name.
-std::map<std::string, std::vector<double>> readColumns(const fs::path& path,
-                                                       const std::vector<std::string>& names) {
+/// The columns `names` of a CSV file (timeseries.csv, footsteps.csv), by name, as text.
+std::map<std::string, std::vector<std::string>> readCells(const fs::path& path,
+                                                          const std::vector<std::string>& names) {
   std::ifstream in(path);
   std::string line;
   std::getline(in, line);
   std::vector<std::string> header;
   for (std::stringstream ss(line); std::getline(ss, line, ',');) header.push_back(line);
-  std::map<std::string, std::vector<double>> out;
+  std::map<std::string, std::vector<std::string>> out;
   std::vector<int> index;
   for (const std::string& n : names) {
     const auto it = std::find(header.begin(), header.end(), n);
@@ -330,8 +330,18 @@ std::map<std::string, std::vector<double>> readColumns(const fs::path& path,
     std::stringstream ss(line);
     for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
     for (std::size_t c = 0; c < names.size(); ++c) {
-      out[names[c]].push_back(std::stod(cells[static_cast<std::size_t>(index[c])]));
+      out[names[c]].push_back(cells.at(static_cast<std::size_t>(index[c])));
     }
+  }
+  return out;
+}
+
+/// The numeric columns `names` of a CSV file, by name ("nan" is NaN).
+std::map<std::string, std::vector<double>> readColumns(const fs::path& path,
+                                                       const std::vector<std::string>& names) {
+  std::map<std::string, std::vector<double>> out;
+  for (const auto& [name, cells] : readCells(path, names)) {
+    for (const std::string& c : cells) out[name].push_back(std::stod(c));
   }
   return out;
 }
@@ -422,6 +432,79 @@ TEST(Runner, WalkInPlaceReportsTheGaitMetricsTheTimeseriesGives) {
   fs::remove_all(out);
 }
 
+// footsteps.csv and the dcm_plan columns of the shipped walk in place, against what the test
+// derives itself: the generator's footsteps from the stance rows, their timing from walk.start_s,
+// each landing error from the landed and planned poses, the plan at rest over the last two
+// footsteps' mid-point after plan_end_s; a standing run writes neither.
+TEST(Runner, WalkWritesItsFootstepsAndThePlannedDcm) {
+  const fs::path out = tempDir("walk_footsteps");
+  const ScenarioSpec spec = loadScenarioFile(kRepo / "scenarios" / "walk_in_place.yaml");
+  const RunResult r = runScenario(spec, options(out));
+  const auto text = readCells(out / "footsteps.csv", {"kind", "index", "foot"});
+  const auto num = readColumns(
+      out / "footsteps.csv", {"lift_s", "land_s", "plan_x_m", "plan_y_m", "plan_yaw_rad", "landed",
+                              "landed_x_m", "landed_y_m", "error_m", "sole_half_length_m"});
+  ow::walking::Stance stance;
+  ASSERT_EQ(text.at("kind").at(0), "stance");
+  ASSERT_EQ(text.at("foot").at(0), "left");
+  ASSERT_EQ(text.at("foot").at(1), "right");
+  stance.left = {{num.at("plan_x_m")[0], num.at("plan_y_m")[0]}, num.at("plan_yaw_rad")[0]};
+  stance.right = {{num.at("plan_x_m")[1], num.at("plan_y_m")[1]}, num.at("plan_yaw_rad")[1]};
+  const std::vector<ow::walking::Footstep> steps = spec.walk->generator.generate(stance);
+  ASSERT_EQ(text.at("kind").size(), 2 + steps.size());
+  double t = spec.walk->start_s, max_error = 0.0;
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    const std::size_t row = 2 + k;
+    EXPECT_EQ(text.at("kind")[row], "walk");
+    EXPECT_EQ(text.at("index")[row], std::to_string(k));
+    EXPECT_EQ(text.at("foot")[row], ow::walking::sideName(steps[k].foot));
+    EXPECT_NEAR(num.at("plan_x_m")[row], steps[k].position.x(), 1e-8);
+    EXPECT_NEAR(num.at("plan_y_m")[row], steps[k].position.y(), 1e-8);
+    t += steps[k].double_support_time;
+    EXPECT_NEAR(num.at("lift_s")[row], t, 1e-8);
+    t += steps[k].step_time;
+    EXPECT_NEAR(num.at("land_s")[row], t, 1e-8);
+    EXPECT_EQ(num.at("landed")[row], 1.0);
+    const double e = std::hypot(num.at("landed_x_m")[row] - num.at("plan_x_m")[row],
+                                num.at("landed_y_m")[row] - num.at("plan_y_m")[row]);
+    EXPECT_NEAR(num.at("error_m")[row], e, 1e-8);
+    max_error = std::max(max_error, e);
+    EXPECT_GT(num.at("sole_half_length_m")[row], 0.05);
+  }
+  EXPECT_NEAR(r.summary.metrics.at("walk_landing_error_max_m"), max_error, 1e-8);
+  ASSERT_EQ(r.footsteps.size(), 2 + steps.size());
+
+  // the planned DCM: every tick; held before the walk starts; at rest over the final feet after
+  const auto c = readColumns(out / "timeseries.csv", {"t", "dcm_plan_x", "dcm_plan_y"});
+  const double plan_end = r.summary.extra["walk"]["plan_end_s"].get<double>();
+  Eigen::Vector2d last[2];
+  for (const ow::walking::Footstep& f : steps) last[ow::walking::footIndex(f.foot)] = f.position;
+  const Eigen::Vector2d rest = 0.5 * (last[0] + last[1]);
+  std::size_t after = 0;
+  for (std::size_t i = 0; i < c.at("t").size(); ++i) {
+    ASSERT_TRUE(std::isfinite(c.at("dcm_plan_x")[i]) && std::isfinite(c.at("dcm_plan_y")[i])) << i;
+    if (c.at("t")[i] < spec.walk->start_s - 1e-6) {
+      EXPECT_EQ(c.at("dcm_plan_x")[i], c.at("dcm_plan_x")[0]);
+    }
+    if (c.at("t")[i] > plan_end + 1e-6) {
+      EXPECT_NEAR(c.at("dcm_plan_x")[i], rest.x(), 1e-6);
+      EXPECT_NEAR(c.at("dcm_plan_y")[i], rest.y(), 1e-6);
+      ++after;
+    }
+  }
+  EXPECT_GT(after, 100u);
+  fs::remove_all(out);
+
+  // standing: no footsteps.csv, no planned DCM
+  const fs::path still = tempDir("stand_footsteps");
+  runScenario(loadScenarioString(kShortPush, "short_push.yaml"), options(still));
+  EXPECT_FALSE(fs::exists(still / "footsteps.csv"));
+  for (const double v : readColumns(still / "timeseries.csv", {"dcm_plan_x"}).at("dcm_plan_x")) {
+    ASSERT_TRUE(std::isnan(v));
+  }
+  fs::remove_all(still);
+}
+
 // dcm_feet_est_rmse_m recomputed tick by tick from the records: the DCM against the loaded feet,
 // the robot side's foot origins for the estimate and MuJoCo's for the truth. On seed 4 of the
 // large forward push the feet slip, so the leg odometry's feet drift in W by millimetres and the
@@ -493,6 +576,21 @@ TEST(Runner, RecoveryStepIsTakenForwardAndDeclinedWhenNoStepCaptures) {
   EXPECT_LT(step.summary.metrics.at("step_landing_error_m"), 0.08);
   ASSERT_EQ(step.summary.extra["recovery_steps"].size(), 1u);
   EXPECT_EQ(step.summary.extra["recovery_steps"][0]["capture_region_status"], "ok");
+  // footsteps.csv's rows: the stance at the decision, the step as last chosen and where it landed
+  ASSERT_EQ(step.footsteps.size(), 3u);
+  const FootstepRecord& k = step.footsteps[2];
+  EXPECT_EQ(k.kind, "recovery");
+  EXPECT_EQ(ow::walking::sideName(k.foot),
+            step.summary.extra["recovery_steps"][0]["foot"].get<std::string>());
+  EXPECT_EQ(k.plan.position.x(), step.summary.extra["recovery_steps"][0]["position"][0]);
+  EXPECT_TRUE(k.landed);
+  EXPECT_NEAR((k.actual.position - k.plan.position).norm(),
+              step.summary.metrics.at("step_landing_error_m"), 1e-12);
+  const ScenarioSpec stepping = loadScenarioFile(file);
+  const double decided = step.summary.extra["recovery_steps"][0]["decided_s"].get<double>();
+  EXPECT_NEAR(k.lift_s, decided + stepping.stepping->weight_shift_time, 1e-9);
+  EXPECT_NEAR(k.land_s, k.lift_s + stepping.stepping->swing_time, 1e-9);
+  EXPECT_GE(k.landed_s, k.land_s - 0.1);
   const RunResult ankles = runScenario(loadScenarioFile(file, {"stepping=null"}), options());
   EXPECT_EQ(ankles.summary.metrics.at("fell"), 1.0);
   const auto taken = ankles.summary.metrics.find("steps_taken");

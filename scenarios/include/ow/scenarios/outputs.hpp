@@ -27,14 +27,16 @@ enum class Source {
   kLpf,   ///< low-pass baseline (kinematic velocity through Butterworth2)
   kCmd,   ///< the CoMM on the commanded joints
   kLipm,  ///< analytic LIPM reference (DCM only)
+  kPlan,  ///< the walking controller's reference ξ_ref: a walk's plan or a recovery step's (DCM
+          ///< only; nan while no walk or step is tracked)
 };
 
-/// Column spelling of a source: true, est, raw, lpf, cmd, lipm.
+/// Column spelling of a source: true, est, raw, lpf, cmd, lipm, plan.
 const char* name(Source source);
 
 /// The standard timeseries.csv columns, in file order: t; com_S_A, comvel_S_A for S in true, est,
-/// raw, lpf, cmd (A in x, y, z); dcm_S_A for S in true, est, raw, lpf, cmd, lipm; cop_true_x/y;
-/// push_fx/fy/fz; dcm_est_var_x/y/z; com_offset_est_x/y, com_offset_est_var_x/y,
+/// raw, lpf, cmd (A in x, y, z); dcm_S_A for S in true, est, raw, lpf, cmd, lipm, plan;
+/// cop_true_x/y; push_fx/fy/fz; dcm_est_var_x/y/z; com_offset_est_x/y, com_offset_est_var_x/y,
 /// com_offset_true_x/y; status_est, status_cmd (integers: the CoMMs' UpdateStatus
 /// bits).
 const std::vector<std::string>& timeseriesColumns();
@@ -48,8 +50,8 @@ struct TimeseriesRow {
   std::array<Eigen::Vector3d, 5> com;
   /// CoM velocity in W (m/s), indexed by Source kTrue..kCmd
   std::array<Eigen::Vector3d, 5> comvel;
-  /// DCM ξ = c + b ċ in W (m), indexed by Source kTrue..kLipm
-  std::array<Eigen::Vector3d, 6> dcm;
+  /// DCM ξ = c + b ċ in W (m), indexed by Source kTrue..kPlan
+  std::array<Eigen::Vector3d, 7> dcm;
   /// true centre of pressure in W, x and y (m)
   Eigen::Vector2d cop_true = Eigen::Vector2d::Constant(kNaN);
   /// total external push force in W (N)

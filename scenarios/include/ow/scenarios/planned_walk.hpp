@@ -26,6 +26,10 @@ class PlannedWalk final : public ow::sim::WalkReferenceSource {
   /// simulation time at which the plan ends (DCM at rest over the final mid-feet point) (s)
   double endTime() const noexcept { return start_time_ + plan_.duration(); }
   double startTime() const noexcept { return start_time_; }
+  /// the stance the walk starts from
+  const Stance& stance() const noexcept { return before_.front(); }
+  /// simulation time footstep k lifts off (its single support begins) (s)
+  double liftTime(std::size_t k) const noexcept { return start_time_ + swing_begin_[k]; }
 
  private:
   std::vector<Footstep> steps_;

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "ow/scenarios/footstep_log.hpp"
 #include "ow/scenarios/metrics.hpp"
 #include "ow/scenarios/outputs.hpp"
 #include "ow/scenarios/recovery.hpp"
@@ -72,6 +73,8 @@ struct RunResult {
   std::vector<RecoveryResult> recoveries;
   /// wall-clock time of the run (s)
   double wall_time_s = 0.0;
+  /// footsteps.csv's rows (empty for a run that neither walks nor took a recovery step)
+  std::vector<FootstepRecord> footsteps;
 
   /// true iff every expectation passed
   bool allPassed() const { return ow::scenarios::allPassed(summary.expectations); }

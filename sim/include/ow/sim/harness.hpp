@@ -130,6 +130,9 @@ struct StepRecord {
   Eigen::Vector3d controller_dcm = Eigen::Vector3d::Zero();
   Eigen::Vector2d cop_desired = Eigen::Vector2d::Zero();
   Eigen::Vector2d cop_clamped = Eigen::Vector2d::Zero();
+  /// the walking controller's reference DCM ξ_ref (m, W): the walk's plan or the recovery step's;
+  /// NaN while the balancer stands (no walk tracked)
+  Eigen::Vector3d plan_dcm = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   /// total push force applied during this tick (N, W)
   Eigen::Vector3d push_force = Eigen::Vector3d::Zero();
   /// fused attitude: the stance foot's orientation corrected it this tick (foot loaded, its CoP
