@@ -11,6 +11,7 @@ add_library(owcomm_renders
   src/frame_pipeline.cpp
   src/plots.cpp
   src/report.cpp
+  src/footprints.cpp
 )
 add_library(ow::renders ALIAS owcomm_renders)
 target_include_directories(owcomm_renders PUBLIC

@@ -75,6 +75,24 @@ void checkVideoOptions(const VideoOptions& o) {
   }
 }
 
+namespace {
+
+/// A run that stepped: its footsteps (`path`) drawn in every frame of `clip`. A malformed file is
+/// an input error (exit 3), not a failed render.
+void addFootsteps(const fs::path& path, ow::renders::Trajectory& clip) {
+  if (!fs::exists(path)) return;
+  std::shared_ptr<const std::vector<ow::renders::Footprint>> footsteps;
+  try {
+    footsteps = std::make_shared<const std::vector<ow::renders::Footprint>>(
+        ow::renders::readFootstepsCsv(path));
+  } catch (const ow::renders::RenderError& e) {
+    throw InputError(e.what());
+  }
+  for (ow::renders::FrameOverlay& o : clip.overlay) o.footsteps = footsteps;
+}
+
+}  // namespace
+
 ow::renders::RenderStats renderRunVideo(const fs::path& dir, const RunTrajectory& trajectory,
                                         const VideoOptions& options) {
   // the model the run simulated, loaded anew (renderTrajectory needs only its geometry): the
@@ -111,18 +129,22 @@ ow::renders::RenderStats renderRunVideo(const fs::path& dir, const RunTrajectory
   ow::renders::applyRenderQuality(quality, settings);
   settings.workers = options.render_jobs;
   const fs::path video = dir / "video.mp4";
+  ow::renders::Trajectory clip = toRenderTrajectory(trajectory);
+  addFootsteps(dir / "footsteps.csv", clip);
   const ow::renders::RenderStats stats =
-      ow::renders::renderTrajectory(model.get(), toRenderTrajectory(trajectory), settings, video);
+      ow::renders::renderTrajectory(model.get(), clip, settings, video);
   std::cout << "wrote " << video.string() << " (" << stats.frames << " frames, " << options.width
             << "x" << options.height << " at " << options.fps << " fps, " << options.quality
             << " quality, in " << static_cast<int>(stats.total_seconds + 0.5) << " s)\n";
   return stats;
 }
 
-bool writeReportOrWarn(const char* command, const fs::path& dir, std::ostream& log) {
+bool writeReportOrWarn(const char* command, const fs::path& dir, std::ostream& log,
+                       const fs::path& shown) {
   try {
     const ow::renders::RunReport r = ow::renders::writeRunReport(dir);
-    log << "wrote " << r.html.string() << (r.has_video ? " (with the video)" : "") << "\n";
+    const fs::path html = shown.empty() ? r.html : shown / r.html.filename();
+    log << "wrote " << html.string() << (r.has_video ? " (with the video)" : "") << "\n";
     return true;
   } catch (const std::exception& e) {  // RenderError (gnuplot missing …) or a file error
     std::cerr << "owcomm " << command << ": warning: no report.html: " << e.what() << "\n";

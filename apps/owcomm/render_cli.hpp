@@ -39,9 +39,10 @@ ow::renders::RenderStats renderRunVideo(const std::filesystem::path& dir,
 
 /// (Re)writes dir/report.html; prints "wrote …" on `log` (stdout; stderr where stdout is JSON), or
 /// one warning line "owcomm COMMAND: warning: no report.html: …" on stderr when the report cannot
-/// be made (e.g. gnuplot missing). Returns whether the report was written.
+/// be made (e.g. gnuplot missing). Returns whether the report was written. `shown`: the folder the
+/// "wrote" line names, if not `dir` (a run's staging folder is renamed to its final name after).
 bool writeReportOrWarn(const char* command, const std::filesystem::path& dir,
-                       std::ostream& log = std::cout);
+                       std::ostream& log = std::cout, const std::filesystem::path& shown = {});
 
 void addRenderCommand(CLI::App& app);
 

@@ -48,11 +48,13 @@ ow::scenarios::ScenarioSpec loadRunScenario(const RunArgs& a) {
 }
 
 /// The files beside the run's outputs in `dir` (the staging folder): trajectory.bin, the support
-/// polygon, the report. In --json mode stdout is the JSON only, so the "wrote" line goes to stderr.
+/// polygon, the report (footsteps.csv, of a run that stepped, is the runner's). In --json mode
+/// stdout is the JSON only, so the "wrote" line goes to stderr.
 void writeRunFiles(const RunArgs& a, const fs::path& dir, TrajectoryRecorder* recorder,
                    const ow::scenarios::RunResult& r) {
   std::ostream& log = a.json ? std::cerr : std::cout;
   log << "wrote " << a.out << "/{" << (a.no_timeseries ? "" : "timeseries.csv,") << "summary.json";
+  if (!r.footsteps.empty()) log << ",footsteps.csv";
   if (recorder != nullptr) {
     recorder->commit();
     log << ",trajectory.bin";
@@ -62,7 +64,8 @@ void writeRunFiles(const RunArgs& a, const fs::path& dir, TrajectoryRecorder* re
     }
   }
   log << "}\n";
-  if (!a.no_timeseries) writeReportOrWarn("run", dir, log);  // the report plots timeseries.csv
+  // the report plots timeseries.csv; the staging folder becomes a.out
+  if (!a.no_timeseries) writeReportOrWarn("run", dir, log, a.out);
 }
 
 /// Prints the metrics (table or JSON) and the failed expectations; returns the exit code.

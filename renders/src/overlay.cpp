@@ -89,20 +89,40 @@ Ellipse2 covarianceEllipse(const std::array<double, 4>& cov, double n_sigma) {
   return e;
 }
 
+/// The closed loop through `points` on the ground as thin capsules; false once the scene is full.
+template <typename Points>
+bool addLoop(mjvScene* scn, const Points& points, double z, const OverlayStyle& style,
+             const Rgba& rgba) {
+  for (std::size_t i = 0; i < points.size() && points.size() >= 2; ++i) {
+    const Vec2& p = points[i];
+    const Vec2& q = points[(i + 1) % points.size()];
+    if (!addConnector(scn, mjGEOM_CAPSULE, 0.5 * style.line_width, {p[0], p[1], z}, {q[0], q[1], z},
+                      rgba, 1.0F)) {
+      return false;
+    }
+  }
+  return true;
+}
+
 int addOverlayGeoms(const FrameOverlay& overlay, const OverlayStyle& style, mjvScene* scn) {
   const int before = scn->ngeom;
   const double z0 = style.ground_height;
   const double r0 = style.marker_radius;
 
-  // support polygon edges (closed loop)
-  const auto& poly = overlay.support_polygon_W;
-  for (std::size_t i = 0; i < poly.size() && poly.size() >= 2; ++i) {
-    const Vec2& p = poly[i];
-    const Vec2& q = poly[(i + 1) % poly.size()];
-    if (!addConnector(scn, mjGEOM_CAPSULE, 0.5 * style.line_width, {p[0], p[1], z0 + kPolygonZ},
-                      {q[0], q[1], z0 + kPolygonZ}, style.support_polygon, 1.0F)) {
-      return scn->ngeom - before;
+  // planned footsteps: sole outlines (the stance rows are where the feet stood: not drawn)
+  if (overlay.footsteps) {
+    for (const Footprint& f : *overlay.footsteps) {
+      if (f.kind == "stance") continue;
+      const auto corners = footprintCorners(f.plan, f.plan_yaw, f.half_length, f.half_width);
+      if (!addLoop(scn, corners, z0 + kPolygonZ, style, style.footstep)) {
+        return scn->ngeom - before;
+      }
     }
+  }
+
+  // support polygon edges (closed loop)
+  if (!addLoop(scn, overlay.support_polygon_W, z0 + kPolygonZ, style, style.support_polygon)) {
+    return scn->ngeom - before;
   }
 
   // estimated DCM covariance ellipse
@@ -151,10 +171,10 @@ int addOverlayGeoms(const FrameOverlay& overlay, const OverlayStyle& style, mjvS
 std::vector<LegendEntry> legendEntries(const OverlayStyle& style) {
   char sigma[48];
   std::snprintf(sigma, sizeof(sigma), "DCM estimated, %g-sigma", style.ellipse_sigma);
-  return {{"CoM true", style.com},   {"DCM true", style.dcm_true},
-          {sigma, style.dcm_est},    {"LIPM capture point", style.capture_point},
-          {"CoP", style.cop},        {"support polygon", style.support_polygon},
-          {"push force", style.push}};
+  return {{"CoM true", style.com},    {"DCM true", style.dcm_true},
+          {sigma, style.dcm_est},     {"LIPM capture point", style.capture_point},
+          {"CoP", style.cop},         {"support polygon", style.support_polygon},
+          {"push force", style.push}, {"planned footsteps", style.footstep}};
 }
 
 }  // namespace ow::renders

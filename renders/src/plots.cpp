@@ -20,12 +20,9 @@
 extern char** environ;
 
 namespace ow::renders::detail {
-namespace {
 
 namespace fs = std::filesystem;
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-/// Splits one CSV line on commas (no quoting: the run's CSV has none).
 void splitFields(const std::string& line, std::vector<std::string_view>& fields) {
   fields.clear();
   std::size_t start = 0;
@@ -43,7 +40,6 @@ void splitFields(const std::string& line, std::vector<std::string_view>& fields)
   }
 }
 
-/// Parses a number (`nan`, `inf` allowed); false if the text is not one.
 bool parseNumber(std::string_view text, double& value) {
   if (text.empty()) return false;
   if (text.front() == '+') text.remove_prefix(1);
@@ -54,6 +50,10 @@ bool parseNumber(std::string_view text, double& value) {
 std::string where(const fs::path& path, std::size_t line) {
   return path.string() + ":" + std::to_string(line) + ": ";
 }
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// Counts the lines of a file (a last line without newline counts).
 std::size_t countLines(const fs::path& path) {
@@ -84,10 +84,10 @@ std::string quoted(const std::string& text) {
 /// Columns of plot_data.dat, in order; column k (0-based) is gnuplot column k + 1.
 const std::vector<std::string>& plotDataColumns() {
   static const std::vector<std::string> columns = {
-      "t",          "dcm_true_x", "dcm_est_x", "dcm_raw_x",    "dcm_lpf_x",
-      "dcm_lipm_x", "dcm_true_y", "dcm_est_y", "dcm_raw_y",    "dcm_lpf_y",
-      "dcm_lipm_y", "dcm_err_x",  "dcm_err_y", "dcm_2sigma_x", "dcm_2sigma_y",
-      "cop_true_x", "cop_true_y", "push_fx",   "push_fy",      "push_fz"};
+      "t",          "dcm_true_x",   "dcm_est_x",    "dcm_raw_x",  "dcm_lpf_x",  "dcm_lipm_x",
+      "dcm_true_y", "dcm_est_y",    "dcm_raw_y",    "dcm_lpf_y",  "dcm_lipm_y", "dcm_err_x",
+      "dcm_err_y",  "dcm_2sigma_x", "dcm_2sigma_y", "cop_true_x", "cop_true_y", "push_fx",
+      "push_fy",    "push_fz",      "dcm_plan_x",   "dcm_plan_y"};
   return columns;
 }
 
@@ -499,6 +499,13 @@ std::vector<Series> dcmSeries(const std::string& a) {
   };
 }
 
+/// The walking controller's reference DCM of axis `a` (a run that walks or steps).
+Series planSeries(const std::string& a) {
+  return {{"dcm_plan_" + a},
+          usingColumns("t", "dcm_plan_" + a) +
+              " with lines lw 1.5 dt 3 lc rgb \"#000000\" title \"planned (walking reference)\""};
+}
+
 /// The y range of the DCM plot of axis `a`. The raw kinematic DCM (differentiated encoders) can
 /// be far noisier than the rest: the range then follows the other series and the raw curve is
 /// clipped, which `clipped` says and a note records.
@@ -524,8 +531,10 @@ std::string dcmYRange(RunPlotScript& s, const std::string& file, const std::stri
 void addDcmPlot(RunPlotScript& s, char axis) {
   const std::string a(1, axis);
   const std::string file = "dcm_" + a + ".svg";
+  std::vector<Series> series = dcmSeries(a);
+  if (s.data.has("dcm_plan_" + a)) series.insert(series.begin() + 3, planSeries(a));
   std::string command;
-  if (!plotCommand(s, file, dcmSeries(a), command)) {
+  if (!plotCommand(s, file, series, command)) {
     s.out.notes.push_back(file + ": no DCM " + a + " data at all, plot left out");
     return;
   }
@@ -538,9 +547,11 @@ void addDcmPlot(RunPlotScript& s, char axis) {
   s.out.plots.push_back({file, "DCM " + a,
                          "Divergent component of motion, " + a +
                              " (world frame W, m): raw kinematic (bottom), low-pass baseline, "
-                             "analytic LIPM reference, true and estimated (CoMM, top); pushes "
-                             "shaded." +
-                             clipped});
+                             "analytic LIPM reference, " +
+                             (s.data.has("dcm_plan_" + a)
+                                  ? std::string("the walking controller's planned DCM (dotted), ")
+                                  : std::string()) +
+                             "true and estimated (CoMM, top); pushes shaded." + clipped});
 }
 
 /// The ±2σ band of the estimate's covariance and the error est − true, of axis `axis`.
@@ -666,6 +677,88 @@ void addCopPlot(RunPlotScript& s, const std::vector<std::array<double, 2>>& poly
   if (polygon.empty()) s.out.notes.push_back("cop.svg: no support_polygon.csv, polygon not drawn");
 }
 
+/// Appends the closed outline of a sole rectangle to a gnuplot data block.
+void appendOutline(std::string& block, const std::array<double, 2>& centre, double yaw,
+                   const Footprint& f) {
+  const auto corners = footprintCorners(centre, yaw, f.half_length, f.half_width);
+  for (std::size_t k = 0; k <= corners.size(); ++k) {
+    const auto& c = corners[k % corners.size()];
+    block += formatDouble(c[0]) + " " + formatDouble(c[1]) + "\n";
+  }
+  block += "\n";
+}
+
+/// plots/footsteps.dat: three blocks (gnuplot `index`): the planned footsteps (walk and recovery
+/// rows), the soles where the left foot stood and landed, the right's.
+void writeFootstepData(const std::vector<Footprint>& footprints, const fs::path& plots_dir) {
+  std::array<std::string, 3> blocks;
+  for (const Footprint& f : footprints) {
+    if (f.kind != "stance") appendOutline(blocks[0], f.plan, f.plan_yaw, f);
+    if (f.landed) appendOutline(blocks[f.left ? 1 : 2], f.actual, f.actual_yaw, f);
+  }
+  std::string text = "# sole outlines x y (W, m): planned; left landed; right landed\n";
+  for (std::string& b : blocks) text += (b.empty() ? std::string("NaN NaN\n") : b) + "\n\n";
+  writeFileAtomically(plots_dir / "footsteps.dat", text);
+}
+
+/// A height (px) for the top view of `footprints` at `width` px with equal axis scales: the
+/// soles' extent in y over that in x (a walk forward is long and narrow), plus the key below.
+int footstepPlotHeight(const std::vector<Footprint>& footprints, int width) {
+  Range x, y;
+  for (const Footprint& f : footprints) {
+    for (const auto& c : footprintCorners(f.plan, f.plan_yaw, f.half_length, f.half_width)) {
+      x.lo = std::min(x.lo, c[0]), x.hi = std::max(x.hi, c[0]);
+      y.lo = std::min(y.lo, c[1]), y.hi = std::max(y.hi, c[1]);
+    }
+  }
+  const double aspect = (y.hi - y.lo + 0.2) / std::max(x.hi - x.lo + 0.2, 0.1);
+  return std::clamp(static_cast<int>(0.8 * width * aspect) + 200, 320, 2 * width);
+}
+
+/// The footsteps (planned dashed, landed solid) under the planned, true and estimated DCM paths.
+void addFootstepPlot(RunPlotScript& s, const std::vector<Footprint>& footprints,
+                     const fs::path& plots_dir) {
+  if (footprints.empty()) return;  // a run that did not step
+  const std::string file = "footsteps.svg";
+  writeFootstepData(footprints, plots_dir);
+  const std::vector<Series> series = {
+      {{},
+       "\"footsteps.dat\" index 0 using 1:2 with lines lw 1.5 dt 2 lc rgb \"#7f7f7f\" title "
+       "\"planned footsteps\""},
+      {{},
+       "\"footsteps.dat\" index 1 using 1:2 with lines lw 2 lc rgb \"#2ca02c\" title \"left "
+       "sole, landed\""},
+      {{},
+       "\"footsteps.dat\" index 2 using 1:2 with lines lw 2 lc rgb \"#9467bd\" title \"right "
+       "sole, landed\""},
+      {{"dcm_plan_x", "dcm_plan_y"},
+       usingColumns("dcm_plan_x", "dcm_plan_y") +
+           " with lines lw 1.5 dt 3 lc rgb \"#000000\" title \"DCM planned\""},
+      {{"dcm_true_x", "dcm_true_y"},
+       usingColumns("dcm_true_x", "dcm_true_y") +
+           " with lines lw 2 lc rgb \"#d62728\" title \"DCM true\""},
+      {{"dcm_est_x", "dcm_est_y"},
+       usingColumns("dcm_est_x", "dcm_est_y") +
+           " with lines lw 1.2 lc rgb \"#1f77b4\" title \"DCM estimated\""}};
+  std::string command;
+  plotCommand(s, file, series, command);  // the footsteps always have data
+  s.script += "\n# footsteps and DCM paths\n" +
+              terminal(s.options, footstepPlotHeight(footprints, s.options.plot_width)) +
+              "set output " + quoted(file) +
+              "\nset key outside bottom center horizontal\nset size ratio -1\n"
+              "set xlabel \"x (m)\"\nset ylabel \"y (m)\"\n" +
+              command +
+              "unset output\nset size noratio\nset size 1,1\nset key outside right top\n" +
+              printAxes("footsteps.axes", "panel", false);
+  s.out.plots.push_back(
+      {file, "Footsteps and DCM paths",
+       "Top view (W, m, equal axis scales): the soles as planned (dashed grey: the walk's "
+       "footsteps, or a recovery step's landing as last chosen) and where they stood and landed "
+       "(solid: left green, right purple; true sole poses, footsteps.csv), under the walking "
+       "controller's planned DCM (dotted black), the true DCM (red) and the estimate (blue). "
+       "In W the estimate carries the leg odometry's drift."});
+}
+
 /// The push force, per axis.
 void addPushPlot(RunPlotScript& s) {
   const std::string file = "push.svg";
@@ -707,7 +800,8 @@ void runPlotScript(const fs::path& plots_dir, const std::string& script,
 }  // namespace
 
 RunPlots drawRunPlots(const PlotTable& table, const std::vector<std::array<double, 2>>& polygon,
-                      const fs::path& plots_dir, const ReportOptions& options) {
+                      const std::vector<Footprint>& footprints, const fs::path& plots_dir,
+                      const ReportOptions& options) {
   RunPlots out;
   // plot_data.dat: the kept rows of the plotted columns, plus the error and its 2σ band
   const PlotData data = writePlotData(table, plots_dir);
@@ -719,6 +813,8 @@ RunPlots drawRunPlots(const PlotTable& table, const std::vector<std::array<doubl
   addDcmErrorPlot(s);
   // CoP trace with the support polygon and the true DCM's ground track
   addCopPlot(s, polygon, plots_dir);
+  // a run that stepped: the footsteps under the planned, true and estimated DCM paths
+  addFootstepPlot(s, footprints, plots_dir);
   // push force per axis
   addPushPlot(s);
   // plots.gp: written, run by gnuplot, each plot it should draw checked

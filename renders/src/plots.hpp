@@ -6,9 +6,11 @@
 #include <cstddef>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
+#include "ow/renders/footprints.hpp"
 #include "ow/renders/report.hpp"
 
 namespace ow::renders::detail {
@@ -53,10 +55,12 @@ struct RunPlots {
   std::vector<std::string> notes;
 };
 
-/// Writes plots/plot_data.dat, plots/support_polygon.dat, plots/plots.gp, runs gnuplot in
-/// `plots_dir` and returns the plots it drew (a plot without any finite data is left out and
-/// noted). Throws RenderError when gnuplot is missing or fails.
+/// Writes plots/plot_data.dat, plots/support_polygon.dat, plots/footsteps.dat (with
+/// `footprints`), plots/plots.gp, runs gnuplot in `plots_dir` and returns the plots it drew (a
+/// plot without any finite data is left out and noted). Throws RenderError when gnuplot is
+/// missing or fails.
 RunPlots drawRunPlots(const PlotTable& table, const std::vector<std::array<double, 2>>& polygon,
+                      const std::vector<Footprint>& footprints,
                       const std::filesystem::path& plots_dir, const ReportOptions& options);
 
 /// One direction of a capturability sweep.
@@ -88,5 +92,15 @@ void writeFileAtomically(const std::filesystem::path& path, const std::string& t
 
 /// `%.{digits}g` of a double ("NaN" for a non-finite value, as gnuplot reads it).
 std::string formatDouble(double value, int digits = 9);
+
+/// Splits one CSV line on commas into `fields`, blanks trimmed (no quoting: the run's CSVs have
+/// none).
+void splitFields(const std::string& line, std::vector<std::string_view>& fields);
+
+/// Parses a number (`nan`, `inf` allowed); false if the text is not one.
+bool parseNumber(std::string_view text, double& value);
+
+/// "PATH:LINE: ", the start of an error message about that line.
+std::string where(const std::filesystem::path& path, std::size_t line);
 
 }  // namespace ow::renders::detail

@@ -230,14 +230,18 @@ RunVerdict checkSummary(const Json& summary, const fs::path& path) {
   return s;
 }
 
-/// Draws the plots of the run in plots/ (cleared first), with the support polygon if there is one.
+/// Draws the plots of the run in plots/ (cleared first), with the support polygon and the
+/// footsteps if there are any.
 detail::RunPlots plotRun(const fs::path& run_dir, const detail::PlotTable& table,
                          const ReportOptions& options) {
   const fs::path polygon_path = run_dir / "support_polygon.csv";
   std::vector<std::array<double, 2>> polygon;
   if (fs::exists(polygon_path)) polygon = detail::readPolygon(polygon_path);
+  const fs::path footsteps_path = run_dir / "footsteps.csv";
+  std::vector<Footprint> footprints;
+  if (fs::exists(footsteps_path)) footprints = readFootstepsCsv(footsteps_path);
   clearPlots(run_dir / "plots");
-  return detail::drawRunPlots(table, polygon, run_dir / "plots", options);
+  return detail::drawRunPlots(table, polygon, footprints, run_dir / "plots", options);
 }
 
 /// The report's notes: the decimation (if the table is decimated), then the plots' notes.

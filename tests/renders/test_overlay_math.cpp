@@ -1,6 +1,8 @@
 // Frame selection, covariance ellipses and the overlay geom list: the parts without pixels.
 #include <gtest/gtest.h>
 
+#include <memory>
+
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -148,6 +150,42 @@ TEST(OverlayGeoms, StopsAtMaxGeomAndSkipsAbsentItems) {
   scn.ngeom = 0;
   // no push, no points: nothing
   EXPECT_EQ(addOverlayGeoms(FrameOverlay{}, OverlayStyle{}, &scn), 0);
+  mjv_freeScene(&scn);
+}
+
+TEST(OverlayGeoms, PlannedFootstepsAreSoleOutlinesOnTheGround) {
+  auto model = test::loadXmlString(test::kFloorXml);
+  ASSERT_TRUE(model);
+  mjvScene scn;
+  mjv_defaultScene(&scn);
+  mjv_makeScene(model.get(), &scn, 100);
+  Footprint stance;  // where a foot stood: the foot itself shows it, no outline
+  stance.kind = "stance";
+  stance.half_length = 0.1;
+  stance.half_width = 0.05;
+  Footprint step = stance;
+  step.kind = "walk";
+  step.plan = {1.0, 2.0};
+  step.plan_yaw = 0.5 * 3.14159265358979323846;  // turned 90°: the length along y
+  FrameOverlay o;
+  o.footsteps =
+      std::make_shared<const std::vector<Footprint>>(std::vector<Footprint>{stance, step});
+  const OverlayStyle style;
+  ASSERT_EQ(addOverlayGeoms(o, style, &scn), 4);  // one capsule per edge of the one planned sole
+  // the capsules' midpoints: the edge centres of a 0.1 x 0.2 (x, y) rectangle around (1, 2)
+  std::vector<std::pair<float, float>> mids;
+  for (int i = 0; i < scn.ngeom; ++i) {
+    EXPECT_EQ(scn.geoms[i].type, mjGEOM_CAPSULE);
+    EXPECT_LT(scn.geoms[i].pos[2], 0.01F);
+    EXPECT_FLOAT_EQ(scn.geoms[i].rgba[0], style.footstep[0]);
+    mids.emplace_back(scn.geoms[i].pos[0], scn.geoms[i].pos[1]);
+  }
+  const std::vector<std::pair<float, float>> want = {
+      {0.95F, 2.0F}, {1.0F, 1.9F}, {1.05F, 2.0F}, {1.0F, 2.1F}};
+  for (std::size_t k = 0; k < 4; ++k) {
+    EXPECT_NEAR(mids[k].first, want[k].first, 1e-5F) << k;
+    EXPECT_NEAR(mids[k].second, want[k].second, 1e-5F) << k;
+  }
   mjv_freeScene(&scn);
 }
 

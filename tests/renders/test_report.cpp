@@ -72,8 +72,10 @@ std::map<std::string, double> signalRow(std::size_t i) {
   v["cop_true_x"] = 0.03 * std::sin(2 * kPi * t);
   v["cop_true_y"] = 0.04 * std::cos(2 * kPi * t);
   v["push_fx"] = (t >= 0.5 - 1e-9 && t < 0.6 - 1e-9) ? 150.0 : 0.0;
-  v["dcm_est_var_x"] = 1e-6;  // 2σ = 2 mm
-  v["dcm_est_var_y"] = 4e-6;  // 2σ = 4 mm
+  v["dcm_est_var_x"] = 1e-6;    // 2σ = 2 mm
+  v["dcm_est_var_y"] = 4e-6;    // 2σ = 4 mm
+  v["dcm_plan_x"] = xt + 0.01;  // written only where a test adds the column
+  v["dcm_plan_y"] = yt - 0.01;
   return v;
 }
 
@@ -493,6 +495,82 @@ TEST(RunReport, CopPlotShowsTraceAndSupportPolygon) {
   }
 }
 
+// footsteps.csv: the planned soles (walk and recovery rows, not the stance), the left and the
+// right soles where they stood and landed, under the planned, true and estimated DCM; and the
+// planned DCM in the per-axis plot. Without footsteps.csv there is no such plot.
+const char* kFootsteps =
+    "kind,index,foot,lift_s,land_s,plan_x_m,plan_y_m,plan_yaw_rad,landed,landed_s,landed_x_m,"
+    "landed_y_m,landed_yaw_rad,error_m,sole_half_length_m,sole_half_width_m\n"
+    "stance,0,left,nan,nan,0,0.1,0,1,0.5,0,0.1,0,0,0.1,0.05\n"
+    "stance,1,right,nan,nan,0,-0.1,0,1,0.5,0,-0.1,0,0,0.1,0.05\n"
+    "walk,0,left,0.6,1.2,0.3,0.1,1.5707963267948966,1,1.2,0.32,0.12,1.5707963267948966,0.028,"
+    "0.1,0.05\n"
+    "recovery,0,right,1.3,1.8,0.5,-0.1,0,0,nan,nan,nan,nan,nan,0.1,0.05\n";
+
+TEST(RunReport, FootstepPlotShowsTheSolesAndTheDcmPaths) {
+  ScratchDir dir("report-footsteps");
+  const std::size_t rows = 2001;
+  std::vector<std::string> columns = documentedColumns();
+  columns.insert(columns.end(), {"dcm_plan_x", "dcm_plan_y"});
+  writeRun(dir.path(), rows);
+  writeRunReport(dir.path());
+  EXPECT_FALSE(fs::exists(dir.path() / "plots" / "footsteps.svg"));  // did not step
+  writeCsv(dir.path(), rows, columns);
+  writeText(dir.path() / "footsteps.csv", kFootsteps);
+  const RunReport r = writeRunReport(dir.path());
+  EXPECT_TRUE(r.notes.empty()) << r.notes.front();
+  const fs::path plots = dir.path() / "plots";
+  EXPECT_NE(readText(dir.path() / "report.html").find("plots/footsteps.svg"), std::string::npos);
+  const std::string svg = readText(plots / "footsteps.svg");
+  const Axes axes = readAxes(plots / "footsteps.axes", "panel", svg);
+  // a closed outline: the corners counter-clockwise from the front left, the first again
+  const auto outline = [](double x, double y, double yaw) {
+    const double c = std::cos(yaw), s = std::sin(yaw);
+    std::vector<std::pair<double, double>> p;
+    for (const auto& [u, v] : std::vector<std::pair<double, double>>{
+             {0.1, 0.05}, {-0.1, 0.05}, {-0.1, -0.05}, {0.1, -0.05}, {0.1, 0.05}}) {
+      p.emplace_back(x + c * u - s * v, y + s * u + c * v);
+    }
+    return p;
+  };
+  const auto expectOutlines = [&](const std::string& id,
+                                  const std::vector<std::vector<std::pair<double, double>>>& want) {
+    const auto got = plotted(svg, id, axes);
+    std::size_t n = 0;
+    for (const auto& w : want) n += w.size();
+    ASSERT_EQ(got.size(), n) << id;
+    std::size_t i = 0;
+    for (const auto& w : want) {
+      for (const auto& [x, y] : w) {
+        EXPECT_NEAR(got[i].first, x, axes.xTol()) << id << " " << i;
+        EXPECT_NEAR(got[i].second, y, axes.yTol()) << id << " " << i;
+        ++i;
+      }
+    }
+  };
+  expectOutlines("gnuplot_plot_1", {outline(0.3, 0.1, kPi / 2), outline(0.5, -0.1, 0.0)});
+  expectOutlines("gnuplot_plot_2", {outline(0.0, 0.1, 0.0), outline(0.32, 0.12, kPi / 2)});
+  expectOutlines("gnuplot_plot_3", {outline(0.0, -0.1, 0.0)});
+  // the DCM paths: planned, true, estimated, every row at its (x, y)
+  const char* paths[][2] = {
+      {"dcm_plan_x", "dcm_plan_y"}, {"dcm_true_x", "dcm_true_y"}, {"dcm_est_x", "dcm_est_y"}};
+  for (int k = 0; k < 3; ++k) {
+    const auto got = plotted(svg, "gnuplot_plot_" + std::to_string(4 + k), axes);
+    ASSERT_EQ(got.size(), rows) << paths[k][0];
+    for (std::size_t i = 0; i < rows; i += 100) {
+      const auto v = signalRow(i);
+      EXPECT_NEAR(got[i].first, v.at(paths[k][0]), axes.xTol()) << paths[k][0] << " " << i;
+      EXPECT_NEAR(got[i].second, v.at(paths[k][1]), axes.yTol()) << paths[k][1] << " " << i;
+    }
+  }
+  // the per-axis DCM plot draws the plan too (its fourth series, after raw, low-pass, LIPM)
+  const std::string dcm_x = readText(plots / "dcm_x.svg");
+  const Axes ax = readAxes(plots / "dcm_x.axes", "panel", dcm_x);
+  expectCurve(
+      plotted(dcm_x, "gnuplot_plot_4", ax), rows, [](const auto& v) { return v.at("dcm_plan_x"); },
+      ax, "dcm_plan_x");
+}
+
 TEST(RunReport, PushPlotShowsThePush) {
   ScratchDir dir("report-push");
   const std::size_t rows = 2001;
@@ -533,6 +611,7 @@ TEST(RunReport, PlotDataFileHoldsTheCsvValues) {
       if (n == "dcm_err_y") expected = v.at("dcm_est_y") - v.at("dcm_true_y");
       if (n == "dcm_2sigma_x") expected = 2 * std::sqrt(v.at("dcm_est_var_x"));
       if (n == "dcm_2sigma_y") expected = 2 * std::sqrt(v.at("dcm_est_var_y"));
+      if (n.rfind("dcm_plan_", 0) == 0) expected = kNaN;  // a column writeRun leaves out
       if (std::isnan(expected)) {
         EXPECT_EQ(field, "NaN") << n << " row " << i;
       } else {
@@ -730,6 +809,18 @@ TEST(RunReport, MalformedInputsNameFileAndLine) {
   writeText(dir.path() / "support_polygon.csv", "x,y\n0,0\n1,one\n");
   expectError("support_polygon.csv:3: expected two finite numbers x,y");
   writeText(dir.path() / "support_polygon.csv", kPolygon);
+
+  // footsteps.csv: a column missing, a foot that is neither, a landed sole without its pose
+  std::string steps = kFootsteps;
+  writeText(dir.path() / "footsteps.csv", "kind,foot\nwalk,left\n");
+  expectError("footsteps.csv:1: expected a column 'plan_x_m'");
+  writeText(dir.path() / "footsteps.csv",
+            std::regex_replace(steps, std::regex("walk,0,left"), "walk,0,middle"));
+  expectError("footsteps.csv:4: column 'foot': expected left or right, got 'middle'");
+  writeText(dir.path() / "footsteps.csv",
+            std::regex_replace(steps, std::regex("1,1.2,0.32"), "1,1.2,nan"));
+  expectError("footsteps.csv:4: column 'landed_x_m': expected a finite number, got 'nan'");
+  writeText(dir.path() / "footsteps.csv", steps);
   EXPECT_EQ(reportError(dir.path()), "");  // restored inputs: a report again
 }
 

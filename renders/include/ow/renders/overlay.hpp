@@ -2,11 +2,14 @@
 // Per-frame overlay data (plain values, no harness types) and the 3-D marker geoms it becomes.
 
 #include <array>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <mujoco/mujoco.h>
+
+#include "ow/renders/footprints.hpp"
 
 namespace ow::renders {
 
@@ -38,6 +41,9 @@ struct FrameOverlay {
   /// estimated − true DCM (x, y in W, m) at recent times, oldest first: the DCM inset draws it
   /// around the true DCM as the recent error trail
   std::vector<Vec2> dcm_error_trail_W;
+  /// the run's footsteps (footsteps.csv; the same for every frame, so shared): the planned ones
+  /// (walk and recovery rows) are drawn as sole outlines on the ground; null or empty: none
+  std::shared_ptr<const std::vector<Footprint>> footsteps;
 };
 
 /// A time series for the plot under the video (e.g. the DCM error over the whole clip).
@@ -59,6 +65,7 @@ struct OverlayStyle {
   Rgba cop{0, 1, 0, 1};                        ///< CoP: green
   Rgba support_polygon{0, 1, 1, 1};            ///< support polygon edges: cyan
   Rgba push{1, 0.45F, 0, 1};                   ///< push arrow: orange
+  Rgba footstep{0, 0, 0, 1};                   ///< planned footstep outlines: black
   double ground_height = 0.0;                  ///< z of the ground the points are projected on (m)
   double marker_radius = 0.045;   ///< CoM disc radius (m); the others are nested inside it
   double ellipse_sigma = 2.0;     ///< covariance ellipse half-axes in standard deviations
