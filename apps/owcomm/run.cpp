@@ -1,6 +1,7 @@
 // `owcomm run SCENARIO [--out DIR] [--seed N] [--set KEY=VALUE]... [--render [--width W]
 // [--height H] [--fps F]]`: one scenario, its metrics table on stdout; in DIR timeseries.csv,
-// summary.json, trajectory.bin, support_polygon.csv, report.html and, with --render, video.mp4.
+// summary.json, trajectory.bin, support_polygon.csv, footsteps.csv (a run that steps),
+// report.html and, with --render, video.mp4.
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -149,7 +150,8 @@ void addRunCommand(CLI::App& app) {
       "Run one scenario: simulate, compare the estimated, raw and low-pass DCMs with the truth,\n"
       "check its expect: block, print the metrics; with --out write timeseries.csv,\n"
       "summary.json (docs/scenarios.md), trajectory.bin (for `owcomm render DIR`),\n"
-      "support_polygon.csv and report.html atomically; with --render also video.mp4\n"
+      "support_polygon.csv, footsteps.csv (a run that walks or steps) and report.html\n"
+      "atomically; with --render also video.mp4\n"
       "(docs/rendering.md). A scenario with a sweep: block is `owcomm sweep`'s (exit 2).");
   cmd->add_option("scenario", args->scenario, "scenario YAML file")->required();
   cmd->add_option("--out,-o", args->out,
