@@ -9,6 +9,7 @@ Everything heavy is C++ (owcomm._owcomm); this file turns its results into a dic
 frames and finds the data (scenarios, the humanoid's models) that ``owcomm run`` uses.
 """
 
+import io
 import json
 import os
 import sys
@@ -81,12 +82,15 @@ def _with_seed(seed, overrides):
 
 
 class RunResult:
-    """One run: ``summary`` (summary.json's document as a dict) and ``timeseries`` (a pandas
-    DataFrame with timeseries.csv's columns at full precision, one row per control tick)."""
+    """One run: ``summary`` (summary.json's document as a dict), ``timeseries`` (a pandas
+    DataFrame with timeseries.csv's columns at full precision, one row per control tick) and
+    ``footsteps`` (footsteps.csv as a pandas DataFrame for a run that walks or took a recovery
+    step, else None)."""
 
-    def __init__(self, summary, timeseries):
+    def __init__(self, summary, timeseries, footsteps=None):
         self.summary = summary
         self.timeseries = timeseries
+        self.footsteps = footsteps
 
     @property
     def metrics(self):
@@ -106,7 +110,7 @@ def run(scenario, seed=None, overrides=None, timeseries=True):
     ["pushes[0].impulse_ns=[30,0,0]"]. Raises ScenarioError (ValueError) for a malformed scenario,
     SimulationError (RuntimeError) when MuJoCo fails. The GIL is released while simulating."""
     pandas = _pandas() if timeseries else None
-    summary, columns, table = _run(
+    summary, columns, table, footsteps_csv = _run(
         os.fspath(scenario), _with_seed(seed, overrides), data_dir(), timeseries
     )
     frame = pandas.DataFrame(table, columns=columns) if timeseries else None
@@ -114,7 +118,10 @@ def run(scenario, seed=None, overrides=None, timeseries=True):
         # the CoMMs' status flags (docs/scenarios.md, "Status flags") as the integers they are
         for column in ("status_est", "status_cmd"):
             frame[column] = frame[column].astype("uint32")
-    return RunResult(json.loads(summary), frame)
+    footsteps = None
+    if footsteps_csv:  # the file's own text (docs/scenarios.md, "footsteps.csv")
+        footsteps = _pandas().read_csv(io.StringIO(footsteps_csv))
+    return RunResult(json.loads(summary), frame, footsteps)
 
 
 def sweep(scenario, grid=None, uniform=None, samples=1, sweep_seed=1, seed=None, overrides=None,

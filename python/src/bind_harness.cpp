@@ -28,7 +28,8 @@ void refuseSweepBlock(const sc::ScenarioSpec& spec, const std::string& path) {
   }
 }
 
-/// One run: (summary.json text, column names, rows × columns array).
+/// One run: (summary.json text, column names, rows × columns array, footsteps.csv's text or "" for
+/// a run that did not step).
 py::tuple run(const std::string& path, const std::vector<std::string>& overrides,
               const std::string& data_dir, bool timeseries) {
   const sc::ScenarioSpec spec = sc::loadScenarioFile(path, overrides);
@@ -43,16 +44,17 @@ py::tuple run(const std::string& path, const std::vector<std::string>& overrides
       sc::appendTimeseriesValues(row, values);
     };
   }
-  std::string summary;
+  std::string summary, footsteps;
   {
     py::gil_scoped_release release;
     const sc::RunResult r = sc::runScenario(spec, options);
     summary = sc::jsonText(sc::summaryToJson(r.summary));
+    if (!r.footsteps.empty()) footsteps = sc::footstepsCsv(r.footsteps);
   }
   const std::size_t cols = sc::timeseriesColumns().size();
   py::array_t<double> table({values.size() / cols, cols});
   std::copy(values.begin(), values.end(), table.mutable_data());
-  return py::make_tuple(summary, sc::timeseriesColumns(), table);
+  return py::make_tuple(summary, sc::timeseriesColumns(), table, footsteps);
 }
 
 /// The points of a sweep: their --set overrides, in point order.

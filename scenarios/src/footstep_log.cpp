@@ -71,13 +71,17 @@ std::string footstepLine(const FootstepRecord& record) {
   return line;
 }
 
-void writeFootstepsCsv(const std::filesystem::path& path,
-                       const std::vector<FootstepRecord>& records) {
+std::string footstepsCsv(const std::vector<FootstepRecord>& records) {
   std::string text;
   for (const std::string& name : footstepColumns()) text += (text.empty() ? "" : ",") + name;
   text += '\n';
   for (const FootstepRecord& r : records) text += footstepLine(r) + '\n';
-  writeFileAtomically(path, text);
+  return text;
+}
+
+void writeFootstepsCsv(const std::filesystem::path& path,
+                       const std::vector<FootstepRecord>& records) {
+  writeFileAtomically(path, footstepsCsv(records));
 }
 
 }  // namespace ow::scenarios

@@ -54,6 +54,28 @@ def test_run_equals_the_cli_and_its_timeseries_csv(source_dir, cli, tmp_path):
         assert r.timeseries[column].iloc[0] & int(owcomm.UpdateFlag.initialized) != 0
 
 
+def test_a_walk_returns_footsteps_csv_as_a_data_frame(source_dir, cli, tmp_path):
+    path = scenario(source_dir, "walk_in_place")
+    r = owcomm.run(path, timeseries=False)
+    out = tmp_path / "walk"
+    subprocess.run([cli, "run", path, "--no-trajectory", "--out", str(out)],
+                   capture_output=True, text=True, check=True)
+    with open(out / "footsteps.csv") as f:
+        rows = list(csv.reader(f))
+    assert list(r.footsteps.columns) == rows[0]
+    assert len(r.footsteps) == len(rows) - 1 == 2 + r.summary["walk"]["footsteps_planned"]
+    assert list(r.footsteps["kind"]) == [row[0] for row in rows[1:]]
+    assert list(r.footsteps["foot"]) == [row[2] for row in rows[1:]]
+    for name in ("plan_x_m", "landed_y_m", "error_m"):
+        k = rows[0].index(name)
+        assert np.allclose(r.footsteps[name], [float(row[k]) for row in rows[1:]], equal_nan=True)
+    assert r.footsteps["error_m"].max() == pytest.approx(r.metrics["walk_landing_error_max_m"],
+                                                         rel=1e-8)
+    # standing: no footsteps
+    assert owcomm.run(scenario(source_dir, "push_forward_small"), overrides=SHORT,
+                      timeseries=False).footsteps is None
+
+
 def test_sweep_points_are_the_runs(source_dir):
     path = scenario(source_dir, "push_forward_small")
     frame = owcomm.sweep(path, grid={"seed": [1, 3]}, overrides=SHORT, jobs=2)

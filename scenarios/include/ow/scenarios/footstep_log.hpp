@@ -42,7 +42,10 @@ const std::vector<std::string>& footstepColumns();
 /// One CSV line (no newline) of `record`, in the order of footstepColumns().
 std::string footstepLine(const FootstepRecord& record);
 
-/// Writes the header and a line per record to `path` atomically (AtomicFile).
+/// footsteps.csv's text: the header and a line per record.
+std::string footstepsCsv(const std::vector<FootstepRecord>& records);
+
+/// Writes footstepsCsv(records) to `path` atomically (AtomicFile).
 void writeFootstepsCsv(const std::filesystem::path& path,
                        const std::vector<FootstepRecord>& records);
 
