@@ -425,8 +425,56 @@ void Harness::actuate(const ControllerOutput& u) {
   record_.cop_clamped = u.cop_clamped;
 }
 
+namespace {
+
+Eigen::Isometry3d bodyOffset(const mjModel* m, int b) {
+  const mjtNum* q = m->body_quat + 4 * b;  // w, x, y, z
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
+  T.translation() = Eigen::Map<const Eigen::Vector3d>(m->body_pos + 3 * b);
+  return T;
+}
+
+}  // namespace
+
+LegChain legChain(const mjModel* m, int base, int foot, const std::string& model_path) {
+  std::vector<int> bodies;  // base's child first
+  for (int b = foot; b != base && b > 0; b = m->body_parentid[b]) bodies.insert(bodies.begin(), b);
+  LegChain chain;
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  std::size_t i = 0;
+  for (const int b : bodies) {
+    T = T * bodyOffset(m, b);
+    if (m->body_jntnum[b] == 0) continue;
+    const int j = m->body_jntadr[b];
+    if (m->body_jntnum[b] != 1 || m->jnt_type[j] != mjJNT_HINGE || i == 6) {
+      throw std::invalid_argument(model_path + ": walking expects one hinge per leg body, got " +
+                                  std::to_string(m->body_jntnum[b]) + " joint(s) in '" +
+                                  mj_id2name(m, mjOBJ_BODY, b) + "'");
+    }
+    const Eigen::Vector3d at = Eigen::Map<const Eigen::Vector3d>(m->jnt_pos + 3 * j);
+    chain.link[i] = T * Eigen::Translation3d(at);
+    chain.axis[i] = Eigen::Map<const Eigen::Vector3d>(m->jnt_axis + 3 * j).normalized();
+    if (m->jnt_limited[j])
+      chain.range[i] = Eigen::Vector2d(m->jnt_range[2 * j], m->jnt_range[2 * j + 1]);
+    T = Eigen::Isometry3d(Eigen::Translation3d(-at));
+    ++i;
+  }
+  chain.foot = T;
+  // the foot link's orientation at zero angles
+  Eigen::Isometry3d zero = Eigen::Isometry3d::Identity();
+  for (std::size_t h = 0; h < 6; ++h) zero = zero * chain.link[h];
+  chain.foot_neutral = (zero * chain.foot).linear();
+  for (std::size_t h = 0; h < 6; ++h) {
+    chain.restart[static_cast<Eigen::Index>(h)] =
+        std::clamp(h == 3 ? 0.5 : 0.0, chain.range[h].x(), chain.range[h].y());
+  }
+  return chain;
+}
+
 LegChains Harness::legChains() const {
-  // each foot's chain of hinges up to the base: yaw z, roll x, pitch y, knee y, ankle y, roll x
+  // each foot's chain of 6 hinges up to the base; the closed form's geometry where they are yaw
+  // z, roll x, pitch y, knee y, ankle y, roll x with intersecting hip and ankle axes (both legs)
   const mjModel* m = world_.model();
   const int base = world_.bodyId(config_.robot_spec.base_body);
   const int axes[6] = {2, 0, 1, 1, 1, 0};
@@ -453,20 +501,24 @@ LegChains Harness::legChains() const {
     };
     ok = ok && m->body_parentid[body(0)] == base && at(1).norm() == 0.0 && at(2).norm() == 0.0 &&
          at(5).norm() == 0.0 && at(3).head<2>().norm() == 0.0 && at(4).head<2>().norm() == 0.0;
-    if (!ok) {
+    legs.closed_form = legs.closed_form && ok;
+    if (n != 6) {
       throw std::invalid_argument(config_.model_path + ": walking expects the leg of '" + foot +
-                                  "' to be 6 hinges yaw z, roll x, pitch y, knee y, ankle pitch y, "
-                                  "roll x with intersecting hip and ankle axes");
+                                  "' to be 6 hinges from the base, got " + std::to_string(n) +
+                                  " joints");
     }
+    legs.chain[k] = legChain(m, base, world_.bodyId(foot), config_.model_path);
     for (std::size_t i = 0; i < 6; ++i) {
       for (int h = 0; h < n_joints_; ++h) {
         if (joint_names_[static_cast<std::size_t>(h)] == mj_id2name(m, mjOBJ_JOINT, joints[i]))
           legs.joints[k][i] = h;
       }
     }
-    legs.geometry[k].P_p_hip = at(0);
-    legs.geometry[k].thigh = -at(3).z();
-    legs.geometry[k].shank = -at(4).z();
+    if (ok) {
+      legs.geometry[k].P_p_hip = at(0);
+      legs.geometry[k].thigh = -at(3).z();
+      legs.geometry[k].shank = -at(4).z();
+    }
     legs.sole_min[k] = Eigen::Vector2d(feet[k].x_min, feet[k].y_min);
     legs.sole_max[k] = Eigen::Vector2d(feet[k].x_max, feet[k].y_max);
     legs.sole_depth[k] = -feet[k].z;

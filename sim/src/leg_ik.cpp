@@ -53,6 +53,62 @@ bool legInverseKinematics(const LegGeometry& leg, const Eigen::Vector3d& P_p_ank
   return reachable;
 }
 
+namespace {
+
+/// The chain's frames at `q`: each hinge's origin and axis in P (for the Jacobian), the foot
+/// link's pose in P.
+void chainFrames(const LegChain& leg, const LegAngles& q, std::array<Eigen::Vector3d, 6>& origin,
+                 std::array<Eigen::Vector3d, 6>& axis, Eigen::Isometry3d& foot) noexcept {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  for (std::size_t i = 0; i < 6; ++i) {
+    T = T * leg.link[i];
+    origin[i] = T.translation();
+    axis[i] = T.linear() * leg.axis[i];
+    T.rotate(Eigen::AngleAxisd(q[static_cast<Eigen::Index>(i)], leg.axis[i]));
+  }
+  foot = T * leg.foot;
+}
+
+}  // namespace
+
+void legForwardKinematics(const LegChain& leg, const LegAngles& q, Eigen::Vector3d& P_p_ankle,
+                          Eigen::Matrix3d& P_R_F) noexcept {
+  std::array<Eigen::Vector3d, 6> origin, axis;
+  Eigen::Isometry3d foot;
+  chainFrames(leg, q, origin, axis, foot);
+  P_p_ankle = foot.translation();
+  P_R_F = foot.linear() * leg.foot_neutral.transpose();
+}
+
+bool legInverseKinematics(const LegChain& leg, const Eigen::Vector3d& P_p_ankle,
+                          const Eigen::Matrix3d& P_R_F, LegAngles& q) noexcept {
+  // the foot link's orientation wanted: the sole's times the neutral one
+  const Eigen::Matrix3d R_wanted = P_R_F * leg.foot_neutral;
+  constexpr double kDamping = 1e-6;  // λ² of (JᵀJ + λ² I) δ = Jᵀ e: well-posed at a straight knee
+  std::array<Eigen::Vector3d, 6> origin, axis;
+  Eigen::Isometry3d foot;
+  for (int it = 0; it < kLegChainIterations; ++it) {
+    chainFrames(leg, q, origin, axis, foot);
+    Eigen::Matrix<double, 6, 1> e;
+    e.head<3>() = P_p_ankle - foot.translation();
+    const Eigen::AngleAxisd r(R_wanted * foot.linear().transpose());
+    e.tail<3>() = r.angle() * r.axis();
+    if (e.norm() < 1e-9) return true;
+    Eigen::Matrix<double, 6, 6> J;
+    for (std::size_t i = 0; i < 6; ++i) {
+      J.col(static_cast<Eigen::Index>(i)) << axis[i].cross(foot.translation() - origin[i]), axis[i];
+    }
+    const Eigen::Matrix<double, 6, 6> A =
+        J.transpose() * J + kDamping * Eigen::Matrix<double, 6, 6>::Identity();
+    q += A.ldlt().solve(J.transpose() * e);
+    for (std::size_t i = 0; i < 6; ++i) {
+      const auto j = static_cast<Eigen::Index>(i);
+      q[j] = std::clamp(q[j], leg.range[i].x(), leg.range[i].y());
+    }
+  }
+  return false;
+}
+
 SwingPoint swingFoot(const Eigen::Vector3d& lift, double lift_yaw, const Eigen::Vector3d& land,
                      double land_yaw, double height, double s) noexcept {
   s = std::clamp(s, 0.0, 1.0);

@@ -80,18 +80,48 @@ Eigen::Vector3d WalkingController::ankleTarget(int side, const Eigen::Vector2d& 
   return a;
 }
 
+void WalkingController::legPose(std::size_t k, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                Eigen::Vector3d& P_p, Eigen::Matrix3d& P_R_F) const noexcept {
+  LegAngles angles;
+  for (std::size_t j = 0; j < 6; ++j) angles[static_cast<Eigen::Index>(j)] = q[legs_.joints[k][j]];
+  if (legs_.closed_form) {
+    legForwardKinematics(legs_.geometry[k], angles, P_p, P_R_F);
+  } else {
+    legForwardKinematics(legs_.chain[k], angles, P_p, P_R_F);
+  }
+}
+
+void WalkingController::solveLeg(std::size_t k, const Eigen::Vector3d& P_p,
+                                 const Eigen::Matrix3d& P_R_F) noexcept {
+  LegAngles angles;
+  for (std::size_t j = 0; j < 6; ++j) {
+    angles[static_cast<Eigen::Index>(j)] = target_[legs_.joints[k][j]];
+  }
+  if (legs_.closed_form) {
+    legInverseKinematics(legs_.geometry[k], P_p, P_R_F, angles);
+  } else {
+    // out of reach it ends near the nearest pose, as the closed form
+    LegAngles solved = angles;
+    if (!legInverseKinematics(legs_.chain[k], P_p, P_R_F, solved)) {
+      solved = legs_.chain[k].restart;  // e.g. the first solve from a stretched knee
+      legInverseKinematics(legs_.chain[k], P_p, P_R_F, solved);
+    }
+    if (solved.allFinite()) angles = solved;
+  }
+  for (std::size_t j = 0; j < 6; ++j) {
+    target_[legs_.joints[k][j]] = angles[static_cast<Eigen::Index>(j)];
+  }
+}
+
 void WalkingController::start(const Eigen::Ref<const Eigen::VectorXd>& q,
                               const WalkingInput& in) noexcept {
   // the pelvis from the standing feet by leg FK (pelvis upright), its offset from the CoM
   Eigen::Vector3d pelvis = Eigen::Vector3d::Zero();
   for (int side = 0; side < 2; ++side) {
     const auto k = static_cast<std::size_t>(side);
-    LegAngles angles;
-    for (std::size_t j = 0; j < 6; ++j)
-      angles[static_cast<Eigen::Index>(j)] = q[legs_.joints[k][j]];
     Eigen::Vector3d P_p_ankle;
     Eigen::Matrix3d P_R_F;
-    legForwardKinematics(legs_.geometry[k], angles, P_p_ankle, P_R_F);
+    legPose(k, q, P_p_ankle, P_R_F);
     const FootReference& f = in.reference->feet[k];
     pelvis += 0.5 * (ankleTarget(side, f.land_position, f.land_yaw, 0.0) - P_p_ankle);
   }
@@ -187,12 +217,8 @@ void WalkingController::legTargets(const Eigen::Ref<const Eigen::VectorXd>& q,
   const int swing = ref.feet[0].swinging ? 0 : ref.feet[1].swinging ? 1 : -1;
   Eigen::Vector3d P_p_stance = Eigen::Vector3d::Zero();
   if (swing >= 0) {
-    const auto s = static_cast<std::size_t>(1 - swing);
-    LegAngles angles;
-    for (std::size_t j = 0; j < 6; ++j)
-      angles[static_cast<Eigen::Index>(j)] = q[legs_.joints[s][j]];
     Eigen::Matrix3d R;
-    legForwardKinematics(legs_.geometry[s], angles, P_p_stance, R);
+    legPose(static_cast<std::size_t>(1 - swing), q, P_p_stance, R);
   }
   for (int side = 0; side < 2; ++side) {
     const auto k = static_cast<std::size_t>(side);
@@ -200,12 +226,7 @@ void WalkingController::legTargets(const Eigen::Ref<const Eigen::VectorXd>& q,
     if (side == swing && config_.swing_from_stance) {
       P_p_ankle = P_p_stance + W_R_P.transpose() * (ankle_cmd_[k] - ankle_cmd_[1 - k]);
     }
-    const Eigen::Matrix3d P_R_F = W_R_P.transpose() * rotZ(foot_yaw[k]);
-    LegAngles angles;
-    legInverseKinematics(legs_.geometry[k], P_p_ankle, P_R_F, angles);
-    for (std::size_t j = 0; j < 6; ++j) {
-      target_[legs_.joints[k][j]] = angles[static_cast<Eigen::Index>(j)];
-    }
+    solveLeg(k, P_p_ankle, W_R_P.transpose() * rotZ(foot_yaw[k]));
   }
 }
 

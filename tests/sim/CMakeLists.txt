@@ -20,6 +20,7 @@ target_include_directories(owcomm-test-sim PRIVATE ${PROJECT_SOURCE_DIR}/tests/s
 target_link_libraries(owcomm-test-sim PRIVATE ow::sim GTest::gtest_main ow::warnings)
 # the world/harness tests load the project humanoid (MJCF source, URDF generated at build time)
 target_compile_definitions(owcomm-test-sim PRIVATE
-  OWCOMM_HUMANOID_MJCF="${OWCOMM_HUMANOID_MJCF}" OWCOMM_HUMANOID_URDF="${OWCOMM_HUMANOID_URDF}")
+  OWCOMM_HUMANOID_MJCF="${OWCOMM_HUMANOID_MJCF}" OWCOMM_HUMANOID_URDF="${OWCOMM_HUMANOID_URDF}"
+  OWCOMM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(owcomm-test-sim owcomm_humanoid_urdf)
 gtest_discover_tests(owcomm-test-sim DISCOVERY_TIMEOUT 30)

@@ -6,6 +6,8 @@
 
 #include <random>
 
+#include "ow/models/mjcf_compat.hpp"
+#include "ow/sim/harness.hpp"
 #include "ow/sim/leg_ik.hpp"
 
 namespace ow::sim {
@@ -79,6 +81,90 @@ TEST(LegIk, MatchesMujocoForwardKinematicsOfTheHumanoid) {
   }
   mj_deleteData(d);
   mj_deleteModel(m);
+}
+
+/// MuJoCo's foot body pose relative to the pelvis (at the origin, identity orientation) for the
+/// leg angles q of the six joints from `first` (their qpos addresses, in order).
+void mujocoFoot(const mjModel* m, mjData* d, const std::array<int, 6>& qpos, int foot,
+                const LegAngles& q, Eigen::Vector3d& p, Eigen::Matrix3d& R) {
+  mju_zero(d->qpos, m->nq);
+  d->qpos[3] = 1.0;
+  for (std::size_t j = 0; j < 6; ++j) d->qpos[qpos[j]] = q[static_cast<Eigen::Index>(j)];
+  mj_kinematics(m, d);
+  p = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * foot);
+  R = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->xmat + 9 * foot);
+}
+
+// The chain read from the humanoid's model is the closed form's geometry: the same forward
+// kinematics (to rounding), and its numerical IK lands where the closed form does.
+TEST(LegChain, HumanoidChainAgreesWithTheClosedForm) {
+  char error[512] = "";
+  mjModel* m = mj_loadXML(OWCOMM_HUMANOID_MJCF, nullptr, error, sizeof(error));
+  ASSERT_NE(m, nullptr) << error;
+  const LegChain chain = legChain(m, mj_name2id(m, mjOBJ_BODY, "pelvis"),
+                                  mj_name2id(m, mjOBJ_BODY, "l_foot"), "humanoid");
+  std::mt19937 rng(5);
+  for (int i = 0; i < 200; ++i) {
+    const LegAngles q = randomAngles(rng);
+    Eigen::Vector3d p_closed, p_chain;
+    Eigen::Matrix3d R_closed, R_chain;
+    legForwardKinematics(leftLeg(), q, p_closed, R_closed);
+    legForwardKinematics(chain, q, p_chain, R_chain);
+    EXPECT_LT((p_chain - p_closed).norm(), 1e-12) << i;
+    EXPECT_LT((R_chain - R_closed).cwiseAbs().maxCoeff(), 1e-12) << i;
+    // numerical IK from 0.1 rad off
+    LegAngles solved = q + 0.1 * LegAngles::Ones();
+    ASSERT_TRUE(legInverseKinematics(chain, p_closed, R_closed, solved)) << i;
+    EXPECT_LT((solved - q).cwiseAbs().maxCoeff(), 1e-7) << i;
+  }
+  mj_deleteModel(m);
+}
+
+// The G1's legs (hip pitch-roll-yaw with offsets between the axes, tilted link frames): the
+// chain's forward kinematics is MuJoCo's, and its IK, started 0.15 rad off, puts MuJoCo's foot on
+// the target pose.
+TEST(LegChain, MatchesMujocoOnTheG1AndItsIkReachesThePose) {
+  // MuJoCo 2.2 reads the G1's MJCF through the project's compatibility edits (as the harness)
+  std::vector<std::string> notes;
+  const ow::models::MjModelPtr model = ow::models::loadMjcfCompatible(
+      OWCOMM_SOURCE_DIR "/models/third_party/unitree_g1/g1_29dof_rev_1_0.xml", notes);
+  const mjModel* m = model.get();
+  mjData* d = mj_makeData(m);
+  const int foot = mj_name2id(m, mjOBJ_BODY, "left_ankle_roll_link");
+  const LegChain chain = legChain(m, mj_name2id(m, mjOBJ_BODY, "pelvis"), foot, "g1");
+  std::array<int, 6> qpos{};
+  const char* names[6] = {"left_hip_pitch_joint",   "left_hip_roll_joint",
+                          "left_hip_yaw_joint",     "left_knee_joint",
+                          "left_ankle_pitch_joint", "left_ankle_roll_joint"};
+  for (std::size_t j = 0; j < 6; ++j) {
+    qpos[j] = m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, names[j])];
+  }
+  // at zero angles the sole is the identity (the neutral orientation taken out)
+  Eigen::Vector3d p;
+  Eigen::Matrix3d R, R_chain;
+  legForwardKinematics(chain, LegAngles::Zero(), p, R_chain);
+  EXPECT_LT((R_chain - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff(), 1e-12);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int i = 0; i < 200; ++i) {
+    // a walking leg: hip pitch back, knee bent, the rest within a few tenths
+    LegAngles q;
+    q << -0.4 + 0.3 * u(rng), 0.2 * u(rng), 0.3 * u(rng), 0.8 + 0.5 * u(rng), -0.4 + 0.3 * u(rng),
+        0.2 * u(rng);
+    mujocoFoot(m, d, qpos, foot, q, p, R);
+    Eigen::Vector3d p_chain;
+    legForwardKinematics(chain, q, p_chain, R_chain);
+    EXPECT_LT((p_chain - p).norm(), 1e-12) << i;
+    EXPECT_LT((R_chain * chain.foot_neutral - R).cwiseAbs().maxCoeff(), 1e-12) << i;
+    LegAngles solved = q + 0.15 * LegAngles::Ones();
+    ASSERT_TRUE(legInverseKinematics(chain, p, R * chain.foot_neutral.transpose(), solved)) << i;
+    Eigen::Vector3d reached;
+    Eigen::Matrix3d R_reached;
+    mujocoFoot(m, d, qpos, foot, solved, reached, R_reached);
+    EXPECT_LT((reached - p).norm(), 1e-9) << i;
+    EXPECT_LT((R_reached - R).cwiseAbs().maxCoeff(), 1e-9) << i;
+  }
+  mj_deleteData(d);
 }
 
 TEST(LegIk, ReportsAnUnreachableAnkle) {

@@ -142,6 +142,12 @@ struct StepRecord {
   bool fell = false;
 };
 
+/// The leg of `model` from body `base` to body `foot` as a LegChain (leg_ik.hpp): each body's
+/// offset from its parent, a hinge about its axis through its position. Throws
+/// std::invalid_argument (naming `model_path` and the body) for a body with more than one joint
+/// or a joint that is not a hinge, or more than 6 hinges.
+LegChain legChain(const mjModel* model, int base, int foot, const std::string& model_path);
+
 /// Summary of run().
 struct RunSummary {
   /// ticks executed

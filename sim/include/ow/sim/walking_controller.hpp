@@ -106,7 +106,10 @@ struct LegChains {
   /// left, right: joint indices (controller order) in chain order yaw, roll, pitch, knee, ankle
   /// pitch, ankle roll
   std::array<std::array<int, 6>, 2> joints{};
+  /// the closed form's geometry (closed_form), or any 6-hinge chain (numerical IK)
+  bool closed_form = true;
   std::array<LegGeometry, 2> geometry{};
+  std::array<LegChain, 2> chain{};
   /// sole rectangle of each foot in its foot frame: [min, max] (x, y, m) and the sole's height
   /// below the foot link origin (m, > 0)
   std::array<Eigen::Vector2d, 2> sole_min{}, sole_max{};
@@ -164,6 +167,11 @@ class WalkingController {
   void ankleStrategy(const WalkReference& ref, const WalkingInput& in) noexcept;
   Eigen::Vector3d ankleTarget(int side, const Eigen::Vector2d& sole, double yaw,
                               double height) const noexcept;
+  /// leg `k`'s forward kinematics at the joint angles of `q` (controller order), by its chain
+  void legPose(std::size_t k, const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Vector3d& P_p,
+               Eigen::Matrix3d& P_R_F) const noexcept;
+  /// leg `k`'s joint targets for the foot pose, into target_ (a chain solves from the last ones)
+  void solveLeg(std::size_t k, const Eigen::Vector3d& P_p, const Eigen::Matrix3d& P_R_F) noexcept;
 
   WalkingConfig config_;
   LegChains legs_;
