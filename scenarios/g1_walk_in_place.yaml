@@ -17,8 +17,8 @@ walk:
   swing_height: 0.04
   # the G1 stands on straight legs (qpos0): walking bends the knees
   pelvis_height_offset: -0.05
-  # with the model's gravity feed-forward the G1 rocks side to side before the first step (the
-  # true DCM's y 13 mm RMS at rest against 0.1 mm without) and fell on the second step, seed 1
+  # with the model's gravity feed-forward 6 of 8 seeds fell here (and 6 of 8 of g1_walk_forward);
+  # at rest before the first step the true DCM then sways 1.9-2.5 mm RMS in y, 0.1 mm without
   gravity_feedforward: false
 expect:
   # seeds 1-8 (stop 29): no fall, every footstep touched down; the landings 8.6 cm behind the
