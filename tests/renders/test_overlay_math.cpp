@@ -85,6 +85,19 @@ TEST(CovarianceEllipse, DegenerateAndSlightlyIndefinite) {
   EXPECT_NEAR(flat.angle, 0.0, 1e-12);
 }
 
+/// A scene of the floor model holding up to `max_geom` geoms, freed with it.
+struct Scene {
+  explicit Scene(int max_geom) : model(test::loadXmlString(test::kFloorXml)) {
+    mjv_defaultScene(&scn);
+    if (model) mjv_makeScene(model.get(), &scn, max_geom);
+  }
+  ~Scene() { mjv_freeScene(&scn); }
+  Scene(const Scene&) = delete;
+  Scene& operator=(const Scene&) = delete;
+  decltype(test::loadXmlString(test::kFloorXml)) model;
+  mjvScene scn;
+};
+
 FrameOverlay fullOverlay() {
   FrameOverlay o;
   o.com_W = Vec3{0.0, 0.0, 0.9};
@@ -101,11 +114,9 @@ FrameOverlay fullOverlay() {
 }
 
 TEST(OverlayGeoms, OneGeomPerItemAtGroundProjection) {
-  auto model = test::loadXmlString(test::kFloorXml);
-  ASSERT_TRUE(model);
-  mjvScene scn;
-  mjv_defaultScene(&scn);
-  mjv_makeScene(model.get(), &scn, 100);
+  Scene scene(100);
+  ASSERT_TRUE(scene.model);
+  mjvScene& scn = scene.scn;
   const OverlayStyle style;
   const int added = addOverlayGeoms(fullOverlay(), style, &scn);
   // 4 polygon edges + ellipse + 5 discs + arrow
@@ -136,29 +147,23 @@ TEST(OverlayGeoms, OneGeomPerItemAtGroundProjection) {
   EXPECT_NEAR(arrow.pos[0] + length * arrow.mat[2], -0.15F, 1e-5F);  // float geoms: 1e-5 m
   EXPECT_NEAR(arrow.pos[2] + length * arrow.mat[8], 1.1F, 1e-5F);
   EXPECT_NEAR(length, style.push_scale * 200.0, 1e-5);
-  mjv_freeScene(&scn);
 }
 
 TEST(OverlayGeoms, StopsAtMaxGeomAndSkipsAbsentItems) {
-  auto model = test::loadXmlString(test::kFloorXml);
-  ASSERT_TRUE(model);
-  mjvScene scn;
-  mjv_defaultScene(&scn);
-  mjv_makeScene(model.get(), &scn, 5);
+  Scene scene(5);
+  ASSERT_TRUE(scene.model);
+  mjvScene& scn = scene.scn;
   EXPECT_EQ(addOverlayGeoms(fullOverlay(), OverlayStyle{}, &scn), 5);
   EXPECT_EQ(scn.ngeom, 5);
   scn.ngeom = 0;
   // no push, no points: nothing
   EXPECT_EQ(addOverlayGeoms(FrameOverlay{}, OverlayStyle{}, &scn), 0);
-  mjv_freeScene(&scn);
 }
 
 TEST(OverlayGeoms, PlannedFootstepsAreSoleOutlinesOnTheGround) {
-  auto model = test::loadXmlString(test::kFloorXml);
-  ASSERT_TRUE(model);
-  mjvScene scn;
-  mjv_defaultScene(&scn);
-  mjv_makeScene(model.get(), &scn, 100);
+  Scene scene(100);
+  ASSERT_TRUE(scene.model);
+  mjvScene& scn = scene.scn;
   Footprint stance;  // where a foot stood: the foot itself shows it, no outline
   stance.kind = "stance";
   stance.half_length = 0.1;
@@ -186,7 +191,6 @@ TEST(OverlayGeoms, PlannedFootstepsAreSoleOutlinesOnTheGround) {
     EXPECT_NEAR(mids[k].first, want[k].first, 1e-5F) << k;
     EXPECT_NEAR(mids[k].second, want[k].second, 1e-5F) << k;
   }
-  mjv_freeScene(&scn);
 }
 
 }  // namespace
