@@ -1,5 +1,5 @@
 name: g1_walk_forward
-description: The Unitree G1 walking forward, 12 steps of 0.1 m at 0.14 m/s, estimated DCM in the loop (the walking controller through its numerical leg IK)
+description: The Unitree G1 walking forward, 12 steps of 0.16 m at 0.23 m/s, estimated DCM in the loop (the walking controller through its numerical leg IK)
 robot: robots/unitree_g1.yaml
 duration_s: 12.0
 check_seeds: 8
@@ -7,7 +7,7 @@ controller:
   dcm_source: estimated
 walk:
   steps: 12
-  stride: 0.1
+  stride: 0.16  # the humanoid walk_forward's
   width: 0.24
   step_time: 0.5
   double_support_time: 0.2
@@ -16,9 +16,12 @@ walk:
   start_s: 0.5
   swing_height: 0.04
   pelvis_height_offset: -0.05  # as g1_walk_in_place
+  pelvis_height_time: 0.5      # as g1_walk_in_place
   gravity_feedforward: false   # as g1_walk_in_place
 expect:
-  # seeds 1-8 (stop 29): no fall, every footstep touched down, landings 10 cm from the plan
-  # (NOT met: 3 cm); at 0.16 m strides 3 of 8 seeds fell
+  # seeds 1-8 (stop 29): no fall (2 of 32 seeds fall: 10, 18), every footstep touched down,
+  # landings 2.1 cm from the plan (mean), the largest 3.4-4.2 cm: issue 15's 3 cm NOT met on
+  # every step, gated at the worst + 20 %; at 0.2 m strides all 8 fell
   fell: false
   walk_touchdowns_missed: {max: 0}
+  walk_landing_error_max_m: {max: 0.0503}

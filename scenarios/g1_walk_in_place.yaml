@@ -17,12 +17,15 @@ walk:
   swing_height: 0.04
   # the G1 stands on straight legs (qpos0): walking bends the knees
   pelvis_height_offset: -0.05
-  # with the model's gravity feed-forward 6 of 8 seeds fell here (and 6 of 8 of g1_walk_forward);
-  # at rest before the first step the true DCM then sways 1.9-2.5 mm RMS in y, 0.1 mm without
+  # blended in over 0.5 s: lowered at once, the G1 lurched back 7 cm in its first weight shift
+  # and every landing was 8.6 cm off the plan (8 seeds in place; 1.4 cm blended)
+  pelvis_height_time: 0.5
+  # with the model's gravity feed-forward 7 of 8 seeds fall here (and 7 of 8 of g1_walk_forward)
   gravity_feedforward: false
 expect:
-  # seeds 1-8 (stop 29): no fall, every footstep touched down; the landings 8.6 cm behind the
-  # plan on every seed (the robot lurches back 7 cm in the first weight shift, then 0.5 cm per
-  # step): issue 15's 3 cm NOT met, so not gated
+  # seeds 1-8 (stop 29): no fall (none on 32 seeds), every footstep touched down, landings
+  # 1.35 cm from the plan (mean; the largest 2.37 cm): issue 15's 3 cm met, gated at the worst
+  # + 20 %; the DCM in W 7.3 mm RMS (13.0 worst): <= 6 mm NOT met
   fell: false
   walk_touchdowns_missed: {max: 0}
+  walk_landing_error_max_m: {max: 0.0284}

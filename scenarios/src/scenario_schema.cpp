@@ -722,7 +722,10 @@ const Table<WalkSpec>& walkTable() {
         .number("ankle_cop_gain", c(&C::ankle_cop_gain), Range::closed(0.0, 2.0), "1",
                 "scale of the stance ankles' CoP torques; 0 = IK and joint PD alone")
         .number("pelvis_height_offset", c(&C::pelvis_height_offset), Range::closed(-0.2, 0.05), "m",
-                "pelvis height change from the start while walking");
+                "pelvis height change from the start while walking")
+        .number("pelvis_height_time", c(&C::pelvis_height_time), Range::closed(0.0, 5.0), "s",
+                "the height change blended in over this time from the walk's first tick "
+                "(0: at once)");
     return t;
   }();
   return t;

@@ -126,7 +126,7 @@ void WalkingController::start(const Eigen::Ref<const Eigen::VectorXd>& q,
     pelvis += 0.5 * (ankleTarget(side, f.land_position, f.land_yaw, 0.0) - P_p_ankle);
   }
   pelvis_offset_ = pelvis - in.com;
-  pelvis_offset_.z() += config_.pelvis_height_offset;
+  elapsed_ = 0.0;
   com_cmd_ = in.com;
   com_velocity_cmd_.setZero();
   started_ = true;
@@ -188,6 +188,16 @@ void WalkingController::trackDcm(const WalkingInput& in) noexcept {
   com_cmd_.head<2>() += in.dt * com_velocity_cmd_.head<2>();
 }
 
+namespace {
+/// The share of the pelvis height offset at `t` (s) after the start: 10s³ − 15s⁴ + 6s⁵ of
+/// s = t / T, all of it at once for T = 0.
+double heightBlend(double t, double T) {
+  if (!(T > 0.0) || t >= T) return 1.0;
+  const double s = std::max(t, 0.0) / T;
+  return s * s * s * (10.0 - 15.0 * s + 6.0 * s * s);
+}
+}  // namespace
+
 void WalkingController::legTargets(const Eigen::Ref<const Eigen::VectorXd>& q,
                                    const WalkReference& ref) noexcept {
   // the pelvis: CoM command plus the start offset, heading the mean of the feet's
@@ -196,6 +206,7 @@ void WalkingController::legTargets(const Eigen::Ref<const Eigen::VectorXd>& q,
   const double yaw =
       std::atan2(std::sin(yaw_l) + std::sin(yaw_r), std::cos(yaw_l) + std::cos(yaw_r));
   pelvis_cmd_ = com_cmd_ + pelvis_offset_;
+  pelvis_cmd_.z() += config_.pelvis_height_offset * heightBlend(elapsed_, config_.pelvis_height_time);
   const Eigen::Matrix3d W_R_P = rotZ(yaw);
   // each foot in W: standing where planned or on its swing
   std::array<double, 2> foot_yaw{};
@@ -264,6 +275,7 @@ const ControllerOutput& WalkingController::update(const Eigen::Ref<const Eigen::
     dq_filtered_ += alpha * (dq - dq_filtered_);
   }
   // DCM feedback → CoM command; feet and pelvis → leg joint targets
+  elapsed_ += in.dt;
   trackDcm(fb);
   legTargets(q, *in.reference);
   // joint PD about the targets, the ankle strategy, the actuator limits

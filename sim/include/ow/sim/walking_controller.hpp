@@ -88,8 +88,10 @@ struct WalkingConfig {
   double cop_margin = 0.015;
   /// the ankle-strategy torques are scaled by this (0: IK and PD alone)
   double ankle_cop_gain = 1.0;
-  /// pelvis height change from the start (m), negative = lower
+  /// pelvis height change from the start (m), negative = lower, blended in over
+  /// pelvis_height_time (s) from the controller's first tick (quintic; 0: at once)
   double pelvis_height_offset = 0.0;
+  double pelvis_height_time = 0.0;
   /// aim the swing foot relative to the stance foot's measured pose (leg FK) instead of the
   /// commanded pelvis
   bool swing_from_stance = true;
@@ -179,6 +181,7 @@ class WalkingController {
   Eigen::VectorXd posture_, target_, limits_, kp_, kd_, dq_filtered_;
   double velocity_cutoff_hz_ = 20.0;
   bool started_ = false;
+  double elapsed_ = 0.0;  // s since the first tick
   Eigen::Vector3d com_cmd_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d com_velocity_cmd_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d pelvis_offset_ = Eigen::Vector3d::Zero();  // pelvis − CoM at the start (W)
