@@ -499,9 +499,10 @@ TEST(Runner, WalkWritesItsFootstepsAndThePlannedDcm) {
   const fs::path still = tempDir("stand_footsteps");
   runScenario(loadScenarioString(kShortPush, "short_push.yaml"), options(still));
   EXPECT_FALSE(fs::exists(still / "footsteps.csv"));
-  for (const double v : readColumns(still / "timeseries.csv", {"dcm_plan_x"}).at("dcm_plan_x")) {
-    ASSERT_TRUE(std::isnan(v));
-  }
+  const auto plan = readColumns(still / "timeseries.csv", {"dcm_plan_x"});  // (the loop's range
+  // must not be a member of a temporary: it would dangle)
+  ASSERT_FALSE(plan.at("dcm_plan_x").empty());
+  for (const double v : plan.at("dcm_plan_x")) ASSERT_TRUE(std::isnan(v));
   fs::remove_all(still);
 }
 
