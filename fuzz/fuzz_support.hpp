@@ -2,6 +2,7 @@
 // input as a crash), the covariance checks, and the decoder of the tick targets' byte stream.
 #pragma once
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 
@@ -72,13 +73,24 @@ inline void check(bool ok, int tick, const char* what, const char* detail = "") 
 /// outputs, e.g. the Euler-angle Jacobian of the pose covariance).
 template <typename Matrix>
 bool symmetricPsd(const Matrix& P) {
-  if (!P.allFinite()) return false;
-  const double scale = std::max(1.0, P.cwiseAbs().maxCoeff());
-  if ((P - P.transpose()).cwiseAbs().maxCoeff() > 1e-9 * scale) return false;
+  // in one pass the figures of P.allFinite(), P.cwiseAbs().maxCoeff() and
+  // (P - P.transpose()).cwiseAbs().maxCoeff() (a maximum does not depend on the order), and
+  // below the factorization alone: the same verdicts, robot_tick 8 % faster (docs/fuzzing.md)
+  double largest = 0.0, asymmetry = 0.0;
+  for (Eigen::Index j = 0; j < P.cols(); ++j) {
+    for (Eigen::Index i = 0; i < P.rows(); ++i) {
+      if (!std::isfinite(P(i, j))) return false;
+      largest = std::max(largest, std::abs(P(i, j)));
+      asymmetry = std::max(asymmetry, std::abs(P(i, j) - P(j, i)));
+    }
+  }
+  const double scale = std::max(1.0, largest);
+  if (asymmetry > 1e-9 * scale) return false;
   // λ_min ≥ −ε ⟸ P + εI has a Cholesky factor: the cheap test first (the eigenvalues, the
-  // targets' costliest check, only when it fails, e.g. for a covariance at the boundary)
-  const Matrix shifted = P + Matrix::Identity(P.rows(), P.cols()) * (1e-9 * scale);
-  if (Eigen::LLT<Matrix>(shifted).info() == Eigen::Success) return true;
+  // targets' costliest check, only when it fails, e.g. for a covariance at the boundary): the
+  // factorization Eigen::LLT::compute() runs, without the L1 norm it computes for rcond()
+  Matrix shifted = P + Matrix::Identity(P.rows(), P.cols()) * (1e-9 * scale);
+  if (Eigen::internal::llt_inplace<double, Eigen::Lower>::blocked(shifted) == -1) return true;
   const Eigen::SelfAdjointEigenSolver<Matrix> eig(P, Eigen::EigenvaluesOnly);
   return eig.info() == Eigen::Success && eig.eigenvalues().minCoeff() >= -1e-9 * scale;
 }
