@@ -13,7 +13,8 @@
 #   scripts/fuzz.sh --long [TARGET]  TARGET (default robot_tick) for $OWCOMM_FUZZ_RUNS executions
 #                                    (default 1e7), its mode as listed, prints exec/s
 #   scripts/fuzz.sh --long-fast [TARGET]  the same without ASan (UBSan and libFuzzer only,
-#                                    OWCOMM_FUZZ_ASAN=OFF, in build-fuzz-ubsan/): com_tick 1.5x
+#                                    OWCOMM_FUZZ_ASAN=OFF, at -O2, in build-fuzz-ubsan/): com_tick
+#                                    1.5x
 #   scripts/fuzz.sh --build-only
 #   scripts/fuzz.sh --configure      only configures build-fuzz/ (scripts/test-sanitized.sh)
 # $OWCOMM_FUZZ_BUILD_DIR (default build-fuzz), $OWCOMM_JOBS (default nproc), $OWCOMM_FUZZ_NO_BUILD
@@ -57,10 +58,14 @@ deep_inputs=(
 
 # configure: the one sanitized build (scripts/test-sanitized.sh uses it too). -O1 with line
 # tables only and Eigen's assertions on (no NDEBUG): ASan's recommended level, and half the
-# compile time of -O2 -g (docs/fuzzing.md, CI cost)
+# compile time of -O2 -g (docs/fuzzing.md, CI cost). The UBSan-only build of --long-fast, which
+# only the long runs use, at -O2: robot_tick 1.3x the executions per second of -O1
+# (docs/fuzzing.md, robot_tick's long run)
+opt=-O1
+[ "$asan" = ON ] || opt=-O2
 configure() {
   cmake -S "$here" -B "$build_dir" -DCMAKE_BUILD_TYPE=Debug \
-    "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -gline-tables-only" -DCMAKE_CXX_COMPILER=clang++ \
+    "-DCMAKE_CXX_FLAGS_DEBUG=$opt -gline-tables-only" -DCMAKE_CXX_COMPILER=clang++ \
     -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DOWCOMM_FUZZ=ON -DOWCOMM_FUZZ_ASAN="$asan" \
     -DOWCOMM_BUILD_BENCH=OFF -DOWCOMM_WITH_PYTHON=OFF >/dev/null
 }
