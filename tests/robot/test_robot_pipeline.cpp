@@ -564,5 +564,29 @@ TEST(RobotPipeline, ComOffsetKeepsAFiniteZmpThroughANanJoint) {
   expectFinite(s.pipeline);
 }
 
+// Without a gyro sample the fused attitude takes the legs' rate of the last tick; a finite but
+// absurd joint rate (1.9e306 rad/s) made it a rate the gyro could never have measured, and the
+// attitude propagated over it was not finite (robot_tick fuzz finding
+// seed-joint-rate-1.9e306-then-gyro-beyond-full-scale). Such a rate is unknown, as over a gap.
+TEST(RobotPipeline, LegRateBeyondTheGyrosFullScaleIsNotIntegrated) {
+  Standing s;
+  s.run(300);
+  const RobotInput good = s.in;
+  s.in.dq[4] = 1.9e306;
+  s.tick();
+  s.in = good;
+  s.in.imu.angular_velocity.z() = 50.0;  // beyond the 2000 °/s full scale: no gyro sample
+  for (int k = 0; k < 6; ++k) {
+    const RobotOutput& o = s.tick();
+    EXPECT_TRUE(o.status.has(RobotFlag::kGyroMissing));
+    expectFinite(s.pipeline);
+  }
+  s.in = good;
+  s.run(300);
+  expectFinite(s.pipeline);
+  const double angle = Eigen::AngleAxisd(s.pipeline.attitude().baseOrientation()).angle();
+  EXPECT_LT(angle, 1e-3) << "the base still " << angle << " rad off level";
+}
+
 }  // namespace
 }  // namespace ow

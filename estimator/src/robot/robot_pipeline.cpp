@@ -449,14 +449,20 @@ void RobotPipeline::propagateAttitude(const RobotInput& in, const ImuChannels& i
   }
   // without a gyro sample the legs give the rate, the stance foot taken at rest (last tick's
   // odometry; the bias added back, since predict removes it): holding the last gyro sample
-  // through a 50 ms dropout during a push had turned the attitude by 13 mrad
-  const Eigen::Vector3d I_omega =
-      imu.gyro ? in.imu.angular_velocity
-               : Eigen::Vector3d(model_->I_R_B() * real_.output().B_omega_B_stance +
-                                 attitude_.gyroBias());
+  // through a 50 ms dropout during a push had turned the attitude by 13 mrad. A leg rate the
+  // gyro could not have measured (not finite or beyond its full scale: a finite joint rate of
+  // 1e306 rad/s) is no rate of the base: the rate is unknown, as over a gap
+  const ComEstimatorConfig& e = model_->config().comm.estimator;
+  Eigen::Vector3d I_omega = in.imu.angular_velocity;
+  bool rate_unknown = false;
+  if (!imu.gyro) {
+    const Eigen::Vector3d legs = model_->I_R_B() * real_.output().B_omega_B_stance;
+    rate_unknown = !insideFullScale(legs, e.gyro_full_scale);
+    I_omega = (rate_unknown ? Eigen::Vector3d::Zero() : legs) + attitude_.gyroBias();
+  }
   // a gap beyond max_period (a late sample, a clock jump): the rate between is unknown
-  const bool gap = dt_ > model_->config().comm.estimator.max_period;
-  attitude_.predict(I_omega, dt_, gap ? kGapRateStddev : 0.0);
+  const bool gap = dt_ > e.max_period;
+  attitude_.predict(I_omega, dt_, gap || rate_unknown ? kGapRateStddev : 0.0);
 }
 
 void RobotPipeline::realOdometryStep(const RobotInput& in, const ImuChannels& imu) noexcept {
