@@ -588,5 +588,26 @@ TEST(RobotPipeline, LegRateBeyondTheGyrosFullScaleIsNotIntegrated) {
   EXPECT_LT(angle, 1e-3) << "the base still " << angle << " rad off level";
 }
 
+// Joint angles beyond their limits are no measurement for the CoMM either: a knee read at
+// 1000 rad is finite, and its kinematics had initialized the real CoMM 14 cm ahead of the
+// robot, after which the CoM offset took in 5.4 cm and gated every observation for good
+// (robot_tick fuzz finding seed-first-samples-hip-rate-1000-knee-1000rad-then-period-0.2s).
+TEST(RobotPipeline, JointAnglesBeyondTheirLimitsAreNotFedToTheCoMM) {
+  Standing b;
+  b.in.dq[4] = 1000.0;  // an implausible velocity: the pipeline starts, the CoMM does not
+  EXPECT_TRUE(b.tick().real_status.has(UpdateFlag::kNotInitialized));
+  b.in.dq[4] = 0.0;
+  b.in.q[5] = 1000.0;  // l_knee, limits [-0.1, 2.5] rad
+  const RobotOutput& o = b.tick();
+  EXPECT_TRUE(o.status.has(RobotFlag::kJointPositionImplausible));
+  EXPECT_FALSE(b.pipeline.comm().real().initialized()) << "CoM " << o.real->pose.head<3>();
+  b.in.q[5] = 0.0;
+  b.run(300);
+  EXPECT_LT((b.pipeline.output().real->pose.head<3>() - standingCom()).norm(), 1e-3);
+  // started: the tick's kinematics are left out (flagged), not gated against the estimate
+  b.in.q[5] = 1000.0;
+  EXPECT_TRUE(b.tick().real_status.has(UpdateFlag::kPositionNonFinite));
+}
+
 }  // namespace
 }  // namespace ow

@@ -552,9 +552,16 @@ void RobotPipeline::commandedOdometryStep(const RobotInput& in) noexcept {
 void RobotPipeline::estimateCom(const RobotInput& in) noexcept {
   // each odometry's own values (NaN where the joints were: the CoMM leaves those out itself);
   // the commanded odometry has no joint noise, so its covariance is NaN and the CoMM's
-  // configured standard deviations apply
-  const ComModuleOutput o = comm_.update(comInput(in.stamp, real_.output(), in.imu),
-                                         comInput(in.stamp, commanded_.output(), in.imu));
+  // configured standard deviations apply. Joint angles beyond their limits are no measurement:
+  // their finite kinematics are left out as NaN ones are (a knee read at 1000 rad had
+  // initialized the real CoMM 14 cm off)
+  ComInput real = comInput(in.stamp, real_.output(), in.imu);
+  if (!joints_ok_) {
+    constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+    real.W_T_M.setConstant(nan);
+    real.W_v_M.setConstant(nan);
+  }
+  const ComModuleOutput o = comm_.update(real, comInput(in.stamp, commanded_.output(), in.imu));
   out_.commanded = o.commanded;
   out_.real_status = o.real_status;
   out_.commanded_status = o.commanded_status;
