@@ -609,5 +609,25 @@ TEST(RobotPipeline, JointAnglesBeyondTheirLimitsAreNotFedToTheCoMM) {
   EXPECT_TRUE(b.tick().real_status.has(UpdateFlag::kPositionNonFinite));
 }
 
+// ... and neither is their lever arm: an ankle read at -6.9e274 rad for 8 ticks, its kinematics
+// left out but its lever arm jumping, had driven the real CoMM's velocity to 1.2 m/s; after a
+// 0.2 s gap the CoM offset took in 6 cm from it and gated every observation for good (robot_tick
+// fuzz finding seed-ankle-roll-6.9e274-8ms-then-period-0.2s).
+TEST(RobotPipeline, LeverArmOfJointsBeyondTheirLimitsIsNotUsed) {
+  Standing b(BaseOrientationSource::kStanceFoot);
+  b.run(300);
+  b.in.q[7] = -6.924462103994729e274;  // l_ankle_roll, limits [-1, 1] rad
+  for (int k = 0; k < 8; ++k) {
+    const RobotOutput& o = b.tick();
+    EXPECT_TRUE(o.status.has(RobotFlag::kJointPositionImplausible));
+    EXPECT_LT(o.real->twist.head<3>().norm(), 0.05) << "tick " << k;
+  }
+  b.in.q[7] = 0.0;
+  b.ticks += 200;  // the next sample 0.2 s late
+  b.run(1000);
+  EXPECT_TRUE(b.pipeline.output().real_status.clean());
+  EXPECT_LT((b.pipeline.output().real->pose.head<3>() - standingCom()).norm(), 1e-3);
+}
+
 }  // namespace
 }  // namespace ow

@@ -553,13 +553,16 @@ void RobotPipeline::estimateCom(const RobotInput& in) noexcept {
   // each odometry's own values (NaN where the joints were: the CoMM leaves those out itself);
   // the commanded odometry has no joint noise, so its covariance is NaN and the CoMM's
   // configured standard deviations apply. Joint angles beyond their limits are no measurement:
-  // their finite kinematics are left out as NaN ones are (a knee read at 1000 rad had
-  // initialized the real CoMM 14 cm off)
+  // their finite kinematics are left out as NaN ones are, the lever arm and the covariance too
+  // (a knee read at 1000 rad had initialized the real CoMM 14 cm off; an ankle's lever arm
+  // jumping with it had driven its velocity to 1.2 m/s in 8 ticks)
   ComInput real = comInput(in.stamp, real_.output(), in.imu);
   if (!joints_ok_) {
     constexpr double nan = std::numeric_limits<double>::quiet_NaN();
     real.W_T_M.setConstant(nan);
     real.W_v_M.setConstant(nan);
+    real.W_r_IM.setConstant(nan);
+    real.kinematic_covariance.setConstant(nan);
   }
   const ComModuleOutput o = comm_.update(real, comInput(in.stamp, commanded_.output(), in.imu));
   out_.commanded = o.commanded;
