@@ -564,5 +564,70 @@ TEST(RobotPipeline, ComOffsetKeepsAFiniteZmpThroughANanJoint) {
   expectFinite(s.pipeline);
 }
 
+// Without a gyro sample the fused attitude takes the legs' rate of the last tick; a finite but
+// absurd joint rate (1.9e306 rad/s) made it a rate the gyro could never have measured, and the
+// attitude propagated over it was not finite (robot_tick fuzz finding
+// seed-joint-rate-1.9e306-then-gyro-beyond-full-scale). Such a rate is unknown, as over a gap.
+TEST(RobotPipeline, LegRateBeyondTheGyrosFullScaleIsNotIntegrated) {
+  Standing s;
+  s.run(300);
+  const RobotInput good = s.in;
+  s.in.dq[4] = 1.9e306;
+  s.tick();
+  s.in = good;
+  s.in.imu.angular_velocity.z() = 50.0;  // beyond the 2000 °/s full scale: no gyro sample
+  for (int k = 0; k < 6; ++k) {
+    const RobotOutput& o = s.tick();
+    EXPECT_TRUE(o.status.has(RobotFlag::kGyroMissing));
+    expectFinite(s.pipeline);
+  }
+  s.in = good;
+  s.run(300);
+  expectFinite(s.pipeline);
+  const double angle = Eigen::AngleAxisd(s.pipeline.attitude().baseOrientation()).angle();
+  EXPECT_LT(angle, 1e-3) << "the base still " << angle << " rad off level";
+}
+
+// Joint angles beyond their limits are no measurement for the CoMM either: a knee read at
+// 1000 rad is finite, and its kinematics had initialized the real CoMM 14 cm ahead of the
+// robot, after which the CoM offset took in 5.4 cm and gated every observation for good
+// (robot_tick fuzz finding seed-first-samples-hip-rate-1000-knee-1000rad-then-period-0.2s).
+TEST(RobotPipeline, JointAnglesBeyondTheirLimitsAreNotFedToTheCoMM) {
+  Standing b;
+  b.in.dq[4] = 1000.0;  // an implausible velocity: the pipeline starts, the CoMM does not
+  EXPECT_TRUE(b.tick().real_status.has(UpdateFlag::kNotInitialized));
+  b.in.dq[4] = 0.0;
+  b.in.q[5] = 1000.0;  // l_knee, limits [-0.1, 2.5] rad
+  const RobotOutput& o = b.tick();
+  EXPECT_TRUE(o.status.has(RobotFlag::kJointPositionImplausible));
+  EXPECT_FALSE(b.pipeline.comm().real().initialized()) << "CoM " << o.real->pose.head<3>();
+  b.in.q[5] = 0.0;
+  b.run(300);
+  EXPECT_LT((b.pipeline.output().real->pose.head<3>() - standingCom()).norm(), 1e-3);
+  // started: the tick's kinematics are left out (flagged), not gated against the estimate
+  b.in.q[5] = 1000.0;
+  EXPECT_TRUE(b.tick().real_status.has(UpdateFlag::kPositionNonFinite));
+}
+
+// ... and neither is their lever arm: an ankle read at -6.9e274 rad for 8 ticks, its kinematics
+// left out but its lever arm jumping, had driven the real CoMM's velocity to 1.2 m/s; after a
+// 0.2 s gap the CoM offset took in 6 cm from it and gated every observation for good (robot_tick
+// fuzz finding seed-ankle-roll-6.9e274-8ms-then-period-0.2s).
+TEST(RobotPipeline, LeverArmOfJointsBeyondTheirLimitsIsNotUsed) {
+  Standing b(BaseOrientationSource::kStanceFoot);
+  b.run(300);
+  b.in.q[7] = -6.924462103994729e274;  // l_ankle_roll, limits [-1, 1] rad
+  for (int k = 0; k < 8; ++k) {
+    const RobotOutput& o = b.tick();
+    EXPECT_TRUE(o.status.has(RobotFlag::kJointPositionImplausible));
+    EXPECT_LT(o.real->twist.head<3>().norm(), 0.05) << "tick " << k;
+  }
+  b.in.q[7] = 0.0;
+  b.ticks += 200;  // the next sample 0.2 s late
+  b.run(1000);
+  EXPECT_TRUE(b.pipeline.output().real_status.clean());
+  EXPECT_LT((b.pipeline.output().real->pose.head<3>() - standingCom()).norm(), 1e-3);
+}
+
 }  // namespace
 }  // namespace ow

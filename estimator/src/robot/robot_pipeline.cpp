@@ -449,14 +449,20 @@ void RobotPipeline::propagateAttitude(const RobotInput& in, const ImuChannels& i
   }
   // without a gyro sample the legs give the rate, the stance foot taken at rest (last tick's
   // odometry; the bias added back, since predict removes it): holding the last gyro sample
-  // through a 50 ms dropout during a push had turned the attitude by 13 mrad
-  const Eigen::Vector3d I_omega =
-      imu.gyro ? in.imu.angular_velocity
-               : Eigen::Vector3d(model_->I_R_B() * real_.output().B_omega_B_stance +
-                                 attitude_.gyroBias());
+  // through a 50 ms dropout during a push had turned the attitude by 13 mrad. A leg rate the
+  // gyro could not have measured (not finite or beyond its full scale: a finite joint rate of
+  // 1e306 rad/s) is no rate of the base: the rate is unknown, as over a gap
+  const ComEstimatorConfig& e = model_->config().comm.estimator;
+  Eigen::Vector3d I_omega = in.imu.angular_velocity;
+  bool rate_unknown = false;
+  if (!imu.gyro) {
+    const Eigen::Vector3d legs = model_->I_R_B() * real_.output().B_omega_B_stance;
+    rate_unknown = !insideFullScale(legs, e.gyro_full_scale);
+    I_omega = (rate_unknown ? Eigen::Vector3d::Zero() : legs) + attitude_.gyroBias();
+  }
   // a gap beyond max_period (a late sample, a clock jump): the rate between is unknown
-  const bool gap = dt_ > model_->config().comm.estimator.max_period;
-  attitude_.predict(I_omega, dt_, gap ? kGapRateStddev : 0.0);
+  const bool gap = dt_ > e.max_period;
+  attitude_.predict(I_omega, dt_, gap || rate_unknown ? kGapRateStddev : 0.0);
 }
 
 void RobotPipeline::realOdometryStep(const RobotInput& in, const ImuChannels& imu) noexcept {
@@ -546,9 +552,19 @@ void RobotPipeline::commandedOdometryStep(const RobotInput& in) noexcept {
 void RobotPipeline::estimateCom(const RobotInput& in) noexcept {
   // each odometry's own values (NaN where the joints were: the CoMM leaves those out itself);
   // the commanded odometry has no joint noise, so its covariance is NaN and the CoMM's
-  // configured standard deviations apply
-  const ComModuleOutput o = comm_.update(comInput(in.stamp, real_.output(), in.imu),
-                                         comInput(in.stamp, commanded_.output(), in.imu));
+  // configured standard deviations apply. Joint angles beyond their limits are no measurement:
+  // their finite kinematics are left out as NaN ones are, the lever arm and the covariance too
+  // (a knee read at 1000 rad had initialized the real CoMM 14 cm off; an ankle's lever arm
+  // jumping with it had driven its velocity to 1.2 m/s in 8 ticks)
+  ComInput real = comInput(in.stamp, real_.output(), in.imu);
+  if (!joints_ok_) {
+    constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+    real.W_T_M.setConstant(nan);
+    real.W_v_M.setConstant(nan);
+    real.W_r_IM.setConstant(nan);
+    real.kinematic_covariance.setConstant(nan);
+  }
+  const ComModuleOutput o = comm_.update(real, comInput(in.stamp, commanded_.output(), in.imu));
   out_.commanded = o.commanded;
   out_.real_status = o.real_status;
   out_.commanded_status = o.commanded_status;
