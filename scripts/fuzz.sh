@@ -48,7 +48,7 @@ targets=(
   "com_tick plausible off 641"
   "robot_tick plausible off 641"
   "com_tick full on 641"
-  "robot_tick full on 641"
+  "robot_tick full off 641"
 )
 # generated inputs (fuzz/make_seeds.py --deep): target | file | CI
 deep_inputs=(
