@@ -28,10 +28,9 @@ constexpr std::array<const char*, 11> kNeeded{"kind",
                                               "sole_half_width_m"};
 enum Needed { kKind, kFoot, kPlanX, kPlanY, kPlanYaw, kLanded, kX, kY, kYaw, kHalfL, kHalfW };
 
-/// Index of each needed column in the header line.
-std::array<std::size_t, kNeeded.size()> columnsOf(const std::string& header, const fs::path& path) {
-  std::vector<std::string_view> names;
-  detail::splitFields(header, names);
+/// Index of each needed column among the header line's `names`.
+std::array<std::size_t, kNeeded.size()> columnsOf(const std::vector<std::string_view>& names,
+                                                  const std::string& header, const fs::path& path) {
   std::array<std::size_t, kNeeded.size()> at{};
   for (std::size_t k = 0; k < kNeeded.size(); ++k) {
     const auto it = std::find(names.begin(), names.end(), std::string_view(kNeeded[k]));
@@ -107,15 +106,16 @@ std::vector<Footprint> readFootstepsCsv(const fs::path& path) {
   std::ifstream in(path);
   std::string line;
   if (!in || !std::getline(in, line)) throw RenderError(where(path, 1) + "expected a header line");
-  const auto at = columnsOf(line, path);
   std::vector<std::string_view> header;
   detail::splitFields(line, header);
+  const auto at = columnsOf(header, line, path);
+  const std::size_t columns = header.size();  // (header views `line`, read over below)
   std::vector<Footprint> out;
   for (std::size_t n = 2; std::getline(in, line); ++n) {
     if (out.size() == kMaxFootsteps) {
       throw RenderError(where(path, n) + "more than " + std::to_string(kMaxFootsteps) + " rows");
     }
-    out.push_back(parseFootprint(line, at, header.size(), path, n));
+    out.push_back(parseFootprint(line, at, columns, path, n));
   }
   return out;
 }

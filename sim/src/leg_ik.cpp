@@ -109,11 +109,15 @@ bool legInverseKinematics(const LegChain& leg, const Eigen::Vector3d& P_p_ankle,
   return false;
 }
 
+double quinticBlend(double s) noexcept {
+  s = std::clamp(s, 0.0, 1.0);
+  return s * s * s * (10.0 - 15.0 * s + 6.0 * s * s);
+}
+
 SwingPoint swingFoot(const Eigen::Vector3d& lift, double lift_yaw, const Eigen::Vector3d& land,
                      double land_yaw, double height, double s) noexcept {
   s = std::clamp(s, 0.0, 1.0);
-  // quintic blend: zero velocity and acceleration at both ends
-  const double blend = s * s * s * (10.0 - 15.0 * s + 6.0 * s * s);
+  const double blend = quinticBlend(s);
   // lift bump: 64 s³(1 − s)³ is 1 at s = ½, its slope zero at both ends
   const double u = s * (1.0 - s);
   SwingPoint p;

@@ -188,16 +188,6 @@ void WalkingController::trackDcm(const WalkingInput& in) noexcept {
   com_cmd_.head<2>() += in.dt * com_velocity_cmd_.head<2>();
 }
 
-namespace {
-/// The share of the pelvis height offset at `t` (s) after the start: 10s³ − 15s⁴ + 6s⁵ of
-/// s = t / T, all of it at once for T = 0.
-double heightBlend(double t, double T) {
-  if (!(T > 0.0) || t >= T) return 1.0;
-  const double s = std::max(t, 0.0) / T;
-  return s * s * s * (10.0 - 15.0 * s + 6.0 * s * s);
-}
-}  // namespace
-
 void WalkingController::legTargets(const Eigen::Ref<const Eigen::VectorXd>& q,
                                    const WalkReference& ref) noexcept {
   // the pelvis: CoM command plus the start offset, heading the mean of the feet's
@@ -206,7 +196,10 @@ void WalkingController::legTargets(const Eigen::Ref<const Eigen::VectorXd>& q,
   const double yaw =
       std::atan2(std::sin(yaw_l) + std::sin(yaw_r), std::cos(yaw_l) + std::cos(yaw_r));
   pelvis_cmd_ = com_cmd_ + pelvis_offset_;
-  pelvis_cmd_.z() += config_.pelvis_height_offset * heightBlend(elapsed_, config_.pelvis_height_time);
+  pelvis_cmd_.z() +=
+      config_.pelvis_height_offset * (config_.pelvis_height_time > 0.0
+                                          ? quinticBlend(elapsed_ / config_.pelvis_height_time)
+                                          : 1.0);
   const Eigen::Matrix3d W_R_P = rotZ(yaw);
   // each foot in W: standing where planned or on its swing
   std::array<double, 2> foot_yaw{};

@@ -80,6 +80,10 @@ struct SwingPoint {
   double yaw = 0.0;
 };
 
+/// The quintic blend 10s³ − 15s⁴ + 6s⁵ of s clamped to [0, 1]: from 0 to 1 with zero velocity
+/// and acceleration at both ends.
+double quinticBlend(double s) noexcept;
+
 /// Swing foot at progress s ∈ [0, 1] from (lift, lift_yaw) to (land, land_yaw): horizontal
 /// position and yaw by the quintic blend 10s³ − 15s⁴ + 6s⁵ (zero velocity and acceleration at
 /// both ends), height `height` · 64 s³ (1 − s)³ above the straight line between the two (zero
